@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(activemap VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ACTIVEMAP_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(ACTIVEMAP_BUILD_TESTS "Build the test suite" ON)
+option(ACTIVEMAP_BUILD_BENCH "Build the benchmarks" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# Warnings as errors for our own code (applied per target by activemap_target_defaults).
+function(activemap_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  # GCC 12 at -O3 reports false -Wrestrict positives inside libstdc++ for
+  # `"literal" + std::string` (GCC bug 105329); keep the warning on for other compilers.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
+  if(ACTIVEMAP_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# The project's asset folder, compiled in as the default; ACTIVEMAP_ASSETS overrides at run time.
+set(ACTIVEMAP_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets")
+set(ACTIVEMAP_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(tinyobjloader REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(slam)
+add_subdirectory(render)
+add_subdirectory(physics)
+add_subdirectory(hw)
+add_subdirectory(app)
+
+if(ACTIVEMAP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

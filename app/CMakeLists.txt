@@ -1,0 +1,24 @@
+# app: the `activemap` binary. May use every room.
+add_executable(activemap
+  main.cpp
+  cli.cpp
+  scene_check_command.cpp
+  render_command.cpp
+  arm_command.cpp
+  number_list.cpp
+  run_info.cpp
+)
+target_link_libraries(activemap PRIVATE activemap_hw activemap_render activemap_physics activemap_slam
+                                        CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json
+                                        opencv_imgcodecs)
+activemap_target_defaults(activemap)
+
+# The git revision, recorded in every run.json.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE ACTIVEMAP_GIT_REVISION
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT ACTIVEMAP_GIT_REVISION)
+  set(ACTIVEMAP_GIT_REVISION "unknown")
+endif()
+set_source_files_properties(run_info.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "ACTIVEMAP_GIT_REVISION=\"${ACTIVEMAP_GIT_REVISION}\"")

@@ -1,0 +1,45 @@
+#pragma once
+// The subcommands of `activemap`. CLI11 parsing lives in cli.cpp alone (one translation
+// unit); each command is a plain function over an options struct, in its own file.
+// Return value: the process exit status (0 ok, 1 runtime failure, 2 bad input).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+#include <cstdint>
+
+namespace activemap::app {
+
+// Exit statuses shared by all commands.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+// activemap scene check FILE...
+struct SceneCheckOptions {
+  std::vector<std::filesystem::path> files;
+  bool quiet = false;
+};
+int run_scene_check(const SceneCheckOptions& o);
+
+// activemap render --scene FILE (--camera "x y z r p y" | --look-at "..." | --views init) --out DIR
+struct RenderOptions {
+  std::filesystem::path scene;
+  std::string camera;   // "x y z roll pitch yaw" (m, rad): T_world_camera, OpenCV axes
+  std::string look_at;  // "ex ey ez tx ty tz" (m)
+  std::string views;    // "init": the four top views of SPEC section 5
+  std::filesystem::path out;
+  bool no_noise = false;
+  std::optional<uint64_t> seed;  // overrides the scene's sensor and detector seeds
+};
+int run_render(const RenderOptions& o);
+
+// activemap arm --scene FILE (--report | --view "ex ey ez tx ty tz")
+struct ArmOptions {
+  std::filesystem::path scene;
+  bool report = false;
+  std::string view;  // "ex ey ez tx ty tz" (m)
+};
+int run_arm(const ArmOptions& o);
+
+}  // namespace activemap::app

@@ -1,0 +1,42 @@
+#include "run_info.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <nlohmann/json.hpp>
+
+#include "activemap/slam/io/atomic_file.hpp"
+
+namespace activemap::app {
+
+namespace {
+std::vector<std::string>& args() {
+  static std::vector<std::string> a;
+  return a;
+}
+}  // namespace
+
+void set_command_line(int argc, char** argv) {
+  args().assign(argv, argv + argc);
+}
+const std::vector<std::string>& command_line() { return args(); }
+
+void write_run_info(const std::filesystem::path& dir, const RunInfo& info) {
+  nlohmann::json j;
+  j["command"] = info.command;
+  j["argv"] = command_line();
+  j["seed"] = info.seed;
+  j["git_revision"] = ACTIVEMAP_GIT_REVISION;
+  j["version"] = "0.1.0";
+  const std::time_t now = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  j["finished_utc"] = buf;
+  j["wall_s"] = info.wall_s;
+  nlohmann::json t = nlohmann::json::object();
+  for (const auto& [k, v] : info.timings_s) t[k] = v;
+  j["timings_s"] = t;
+  std::filesystem::create_directories(dir);
+  slam::io::write_file_atomic(dir / "run.json", j.dump(2) + "\n");
+}
+
+}  // namespace activemap::app

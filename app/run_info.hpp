@@ -1,0 +1,21 @@
+#pragma once
+// run.json of a run folder: the command line, seed, git revision and timings.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace activemap::app {
+
+struct RunInfo {
+  std::string command;  // e.g. "render"
+  std::vector<std::string> argv;
+  std::string seed;
+  double wall_s = 0.0;
+  std::vector<std::pair<std::string, double>> timings_s;
+};
+
+void set_command_line(int argc, char** argv);
+const std::vector<std::string>& command_line();
+void write_run_info(const std::filesystem::path& dir, const RunInfo& info);
+
+}  // namespace activemap::app

@@ -1,0 +1,28 @@
+# hw: the robot's body (cameras, arm, detectors) and its backends. May use slam, render, physics.
+add_library(activemap_hw STATIC
+  src/asset_paths.cpp
+  src/sim/scene.cpp
+  src/sim/scene_loader.cpp
+  src/sim/yaml_field_reader.cpp
+  src/sim/obj_mesh_loader.cpp
+  src/sim/sensor_noise.cpp
+  src/sim/sim_detector.cpp
+  src/sim/sim_camera.cpp
+  src/sim/ground_truth.cpp
+  src/sim/frame_writer.cpp
+)
+target_include_directories(activemap_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(activemap_hw PRIVATE
+  ACTIVEMAP_ASSET_DIR="${ACTIVEMAP_ASSET_DIR}"
+  ACTIVEMAP_SHARED_DATA_DIR="${ACTIVEMAP_SHARED_DATA_DIR}")
+target_link_libraries(activemap_hw
+  PUBLIC activemap_slam activemap_render activemap_physics
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader
+          opencv_imgproc opencv_imgcodecs)
+activemap_target_defaults(activemap_hw)
+
+# The arm (URDF + KDL kinematics, IK, collision, paths, candidate views) lists its own
+# sources and libraries.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/arm/sources.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/src/arm/sources.cmake)
+endif()

@@ -1,0 +1,128 @@
+#pragma once
+// The simulated desk: everything a scene file (YAML, docs/formats.md) describes.
+// World frame = the arm base frame: right-handed, z up, metres, radians.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "activemap/slam/geometry/pinhole_camera.hpp"
+#include "activemap/slam/geometry/pose.hpp"
+
+namespace activemap::render {
+struct MeshData;
+}
+
+namespace activemap::hw::sim {
+
+// Shape of an object's ground-truth solid.
+enum class Shape { kCuboid, kCylinder };
+
+const char* shape_name(Shape s);
+
+struct DeskSpec {
+  Eigen::Vector2d size{0.8, 0.6};     // full extent along world x and y, m
+  Eigen::Vector2d centre{0.4, 0.0};   // centre of the top surface in the world, m
+  double height = 0.0;                // z of the top surface, m
+  double thickness = 0.03;            // m (the desk is a slab, its sides render too)
+  std::filesystem::path texture;      // resolved absolute path
+  double texture_tile_m = 0.4;        // one texture repeat covers this many metres
+  Eigen::Vector2d min_corner() const { return centre - 0.5 * size; }
+  Eigen::Vector2d max_corner() const { return centre + 0.5 * size; }
+};
+
+struct LightSpec {
+  Eigen::Vector3d direction{0.0, 0.0, -1.0};  // direction the light travels (world), unit
+  Eigen::Vector3d colour{1.0, 1.0, 1.0};      // linear RGB in [0, 1]
+  double intensity = 0.7;
+};
+
+struct CameraSpec {
+  slam::PinholeCamera intrinsics;
+  double near_m = 0.05;  // clip planes of the renderer, m
+  double far_m = 4.0;
+};
+
+// Depth sigma(z) = a + b (z - z0)^2 (m); RGB noise sigma in 8-bit levels.
+struct SensorNoiseSpec {
+  bool enabled = true;
+  double depth_sigma_a = 0.0012;
+  double depth_sigma_b = 0.0019;
+  double depth_sigma_z0 = 0.4;
+  double disparity_step_px = 0.125;  // disparity quantisation (0 = off)
+  double baseline_m = 0.075;         // stereo/projector baseline for the disparity model
+  double min_range_m = 0.15;         // depth below this is invalid (0)
+  double max_range_m = 3.5;          // depth beyond this is invalid (0)
+  double edge_threshold_m = 0.02;    // depth jump to a 4-neighbour that invalidates a pixel,
+  double edge_threshold_rel = 0.02;  //   max(edge_threshold_m, edge_threshold_rel * z)
+  double rgb_sigma = 2.0;            // 8-bit levels
+  uint64_t seed = 1;
+};
+
+struct ArmSpec {
+  std::filesystem::path urdf;                                 // resolved absolute path
+  slam::Isometry3 T_world_base = slam::Isometry3::Identity();  // arm base in the world
+  bool has_camera_mount = false;                              // camera_mount given in file
+  slam::Isometry3 T_ee_camera = slam::Isometry3::Identity();   // wrist camera mount
+  std::vector<double> home_joints;                            // rad; empty = model default
+  double encoder_noise_rad = 0.0005;                          // sigma of joint readings
+  uint64_t seed = 3;
+};
+
+struct DetectorSpec {
+  bool enabled = true;
+  double jitter_min_px = 2.0;   // each box side moves by a uniform magnitude in
+  double jitter_max_px = 5.0;   //   [min, max] with a random sign (0, 0 = off)
+  double miss_rate = 0.05;      // probability a visible object is not reported
+  double confusion_rate = 0.02; // probability the class is swapped for a confusable one
+  double score_mean = 0.85, score_sigma = 0.07;
+  int min_pixels = 60;          // fewer visible pixels: not detectable
+  uint64_t seed = 7;
+  std::map<std::string, std::vector<std::string>> confusions;  // class -> look-alikes
+};
+
+struct SceneObject {
+  std::string name;
+  std::string class_name;
+  Shape shape = Shape::kCuboid;         // shape of the ground-truth solid
+  Eigen::Vector2d position{0.0, 0.0};   // centre of the footprint on the desk, m
+  double yaw = 0.0;                     // rad, of the ground-truth solid
+  Eigen::Vector3d size{0.1, 0.1, 0.1};  // full extents (cylinder: d, d, h), m
+  std::filesystem::path texture;        // resolved path, may be empty (then colour)
+  double texture_tile_m = 0.0;          // m per texture repeat; 0 = once per face
+  Eigen::Vector3d colour{0.7, 0.7, 0.7};
+  double mass = 0.2;                    // kg
+  int line = 0;                         // line in the scene file (for messages)
+
+  // Mesh objects only: the OBJ file, and T_object_mesh, which maps the raw mesh
+  // coordinates (after `scale`) into the ground-truth solid's frame (centred box).
+  std::filesystem::path mesh;
+  double mesh_scale = 1.0;
+  Eigen::Affine3d T_object_mesh = Eigen::Affine3d::Identity();
+  std::shared_ptr<const render::MeshData> mesh_data;  // loaded by the scene loader
+
+  bool is_mesh() const { return !mesh.empty(); }
+  Eigen::Vector3d half_extents() const { return 0.5 * size; }
+  // Pose of the ground-truth solid's centre in the world, given the desk surface z.
+  slam::Isometry3 T_world_object(double desk_z) const;
+};
+
+struct Scene {
+  std::filesystem::path file;  // where it was loaded from
+  DeskSpec desk;
+  std::vector<LightSpec> lights;
+  double ambient = 0.35;
+  CameraSpec camera;
+  SensorNoiseSpec noise;
+  ArmSpec arm;
+  DetectorSpec detector;
+  std::vector<SceneObject> objects;
+
+  slam::Isometry3 T_world_object(size_t i) const { return objects[i].T_world_object(desk.height); }
+};
+
+}  // namespace activemap::hw::sim

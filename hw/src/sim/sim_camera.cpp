@@ -1,0 +1,128 @@
+#include "activemap/hw/sim/sim_camera.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+#include "activemap/hw/sim/sensor_noise.hpp"
+#include "activemap/hw/sim/sim_detector.hpp"
+#include "activemap/render/mesh_data.hpp"
+
+namespace activemap::hw::sim {
+
+uint64_t mix_seed(uint64_t seed, uint64_t stream) {
+  uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+namespace {
+int load_texture(render::OffscreenRenderer& r, const std::filesystem::path& p,
+                 std::map<std::string, int>* cache) {
+  if (p.empty()) return -1;
+  if (auto it = cache->find(p.string()); it != cache->end()) return it->second;
+  const cv::Mat img = cv::imread(p.string(), cv::IMREAD_COLOR);
+  if (img.empty()) throw std::runtime_error("cannot read texture " + p.string());
+  const int id = r.add_texture(img);
+  cache->emplace(p.string(), id);
+  return id;
+}
+
+Eigen::Matrix4f to_matrix(const slam::Isometry3& T) { return T.matrix().cast<float>(); }
+}  // namespace
+
+SimCamera::SimCamera(const Scene& scene, SimCameraOptions options)
+    : scene_(scene), options_(options), renderer_(std::make_unique<render::OffscreenRenderer>()) {
+  std::map<std::string, int> textures;
+  std::vector<render::RenderItem> items;
+
+  // The desk: a slab whose top surface is at desk.height.
+  const DeskSpec& d = scene_.desk;
+  {
+    render::RenderItem it;
+    it.mesh = renderer_->add_mesh(render::make_cuboid(
+        Eigen::Vector3d(0.5 * d.size.x(), 0.5 * d.size.y(), 0.5 * d.thickness), d.texture_tile_m));
+    it.texture = load_texture(*renderer_, d.texture, &textures);
+    it.colour = it.texture >= 0 ? Eigen::Vector3f(1, 1, 1) : Eigen::Vector3f(0.55f, 0.45f, 0.35f);
+    slam::Isometry3 T = slam::Isometry3::Identity();
+    T.translation() = Eigen::Vector3d(d.centre.x(), d.centre.y(), d.height - 0.5 * d.thickness);
+    it.T_world_model = to_matrix(T);
+    it.instance_id = kDeskInstanceId;
+    it.specular = 0.05f;
+    items.push_back(it);
+  }
+  class_of_id_.assign(scene_.objects.size() + 1, "");
+  for (size_t i = 0; i < scene_.objects.size(); ++i) {
+    const SceneObject& o = scene_.objects[i];
+    class_of_id_[i + 1] = o.class_name;
+    render::RenderItem it;
+    const slam::Isometry3 T_world_object = scene_.T_world_object(i);
+    if (o.is_mesh()) {
+      if (!o.mesh_data) throw std::runtime_error("object '" + o.name + "': mesh not loaded");
+      it.mesh = renderer_->add_mesh(*o.mesh_data);
+      it.T_world_model = (T_world_object * o.T_object_mesh).matrix().cast<float>();
+    } else if (o.shape == Shape::kCylinder) {
+      it.mesh = renderer_->add_mesh(
+          render::make_cylinder(0.5 * o.size.x(), 0.5 * o.size.z(), 64, o.texture_tile_m));
+      it.T_world_model = to_matrix(T_world_object);
+    } else {
+      it.mesh = renderer_->add_mesh(render::make_cuboid(o.half_extents(), o.texture_tile_m));
+      it.T_world_model = to_matrix(T_world_object);
+    }
+    it.texture = load_texture(*renderer_, o.texture, &textures);
+    it.colour = it.texture >= 0 && !o.is_mesh() ? Eigen::Vector3f(1, 1, 1) : o.colour.cast<float>();
+    if (o.is_mesh() && it.texture >= 0) it.colour = Eigen::Vector3f(1, 1, 1);
+    it.instance_id = static_cast<uint16_t>(i + 1);
+    items.push_back(it);
+  }
+  renderer_->set_items(std::move(items));
+  std::vector<render::DirectionalLight> lights;
+  for (const auto& l : scene_.lights)
+    lights.push_back({l.direction.cast<float>(), l.colour.cast<float>(), static_cast<float>(l.intensity)});
+  renderer_->set_lights(std::move(lights), static_cast<float>(scene_.ambient));
+  renderer_->set_background({0.08f, 0.08f, 0.1f});
+}
+
+SimCamera::~SimCamera() = default;
+
+SimFrame SimCamera::capture(const slam::Isometry3& T_world_camera, uint64_t index, double timestamp) {
+  render::RenderCamera cam;
+  cam.K = scene_.camera.intrinsics;
+  cam.T_world_camera = T_world_camera;
+  cam.near_m = scene_.camera.near_m;
+  cam.far_m = scene_.camera.far_m;
+  render::RenderFrame rf = renderer_->render(cam);
+
+  SimFrame f;
+  f.timestamp = timestamp;
+  f.index = index;
+  f.T_world_camera = T_world_camera;
+  f.K = cam.K;
+  f.ids = rf.ids;
+  f.depth_clean = rf.depth;
+  const uint64_t sensor_seed = options_.seed.value_or(scene_.noise.seed);
+  const uint64_t detector_seed = options_.seed.value_or(scene_.detector.seed);
+  if (options_.sensor_noise && scene_.noise.enabled) {
+    f.depth = apply_depth_noise(rf.depth, scene_.noise, cam.K.fx, mix_seed(sensor_seed, 2 * index));
+    f.bgr = apply_rgb_noise(rf.bgr, scene_.noise, mix_seed(sensor_seed, 2 * index + 1));
+  } else {
+    SensorNoiseSpec no_noise = scene_.noise;  // range limits still apply, no edges, no noise
+    no_noise.edge_threshold_m = 1e9;
+    no_noise.edge_threshold_rel = 0.0;
+    f.depth = rf.depth.clone();
+    for (int v = 0; v < f.depth.rows; ++v) {
+      float* p = f.depth.ptr<float>(v);
+      for (int u = 0; u < f.depth.cols; ++u)
+        if (p[u] < no_noise.min_range_m || p[u] > no_noise.max_range_m) p[u] = 0.0f;
+    }
+    f.bgr = rf.bgr;
+  }
+  SimDetectorOptions dopt;
+  dopt.with_masks = options_.masks;
+  dopt.noise = options_.detector_noise && scene_.detector.enabled;
+  f.detections = detect_from_ids(rf.ids, class_of_id_, scene_.detector, dopt,
+                                 mix_seed(detector_seed, index));
+  return f;
+}
+
+}  // namespace activemap::hw::sim

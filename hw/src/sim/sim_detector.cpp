@@ -1,0 +1,91 @@
+#include "activemap/hw/sim/sim_detector.hpp"
+
+#include <algorithm>
+#include <map>
+#include <random>
+
+namespace activemap::hw::sim {
+
+std::vector<IdStatistics> id_statistics(const cv::Mat& ids) {
+  CV_Assert(ids.type() == CV_16UC1);
+  std::map<uint16_t, IdStatistics> stats;
+  for (int v = 0; v < ids.rows; ++v) {
+    const uint16_t* row = ids.ptr<uint16_t>(v);
+    for (int u = 0; u < ids.cols; ++u) {
+      const uint16_t id = row[u];
+      if (id == 0) continue;
+      auto [it, fresh] = stats.try_emplace(id);
+      IdStatistics& s = it->second;
+      if (fresh) {
+        s.id = id;
+        s.u_min = s.u_max = u;
+        s.v_min = s.v_max = v;
+      }
+      ++s.pixels;
+      s.u_min = std::min(s.u_min, u);
+      s.u_max = std::max(s.u_max, u);
+      s.v_min = std::min(s.v_min, v);
+      s.v_max = std::max(s.v_max, v);
+    }
+  }
+  std::vector<IdStatistics> out;
+  for (auto& [id, s] : stats) out.push_back(s);
+  return out;
+}
+
+std::vector<slam::Detection> detect_from_ids(const cv::Mat& ids,
+                                             const std::vector<std::string>& class_of_id,
+                                             const DetectorSpec& spec,
+                                             const SimDetectorOptions& options, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> score_noise(spec.score_mean, spec.score_sigma);
+  const double W = ids.cols, H = ids.rows;
+  std::vector<slam::Detection> out;
+  for (const IdStatistics& s : id_statistics(ids)) {
+    if (s.id >= class_of_id.size() || class_of_id[s.id].empty()) continue;
+    if (s.pixels < spec.min_pixels) continue;
+    // Draw every random number for every object, used or not, so that changing one
+    // rate does not reshuffle the noise of the other objects.
+    const double miss_draw = unit(rng), confuse_draw = unit(rng), pick_draw = unit(rng);
+    double jitter[4];
+    for (double& j : jitter) {
+      const double mag = spec.jitter_min_px + (spec.jitter_max_px - spec.jitter_min_px) * unit(rng);
+      j = (unit(rng) < 0.5 ? -1.0 : 1.0) * mag;
+    }
+    const double score = score_noise(rng);
+
+    slam::Detection d;
+    d.class_name = class_of_id[s.id];
+    d.x1 = s.u_min;
+    d.y1 = s.v_min;
+    d.x2 = s.u_max;
+    d.y2 = s.v_max;
+    d.truncated = s.u_min == 0 || s.v_min == 0 || s.u_max == ids.cols - 1 || s.v_max == ids.rows - 1;
+    d.score = 1.0;
+    if (options.noise) {
+      if (miss_draw < spec.miss_rate) continue;
+      if (confuse_draw < spec.confusion_rate) {
+        auto it = spec.confusions.find(d.class_name);
+        if (it != spec.confusions.end() && !it->second.empty()) {
+          const auto k = std::min(it->second.size() - 1,
+                                  static_cast<size_t>(pick_draw * static_cast<double>(it->second.size())));
+          d.class_name = it->second[k];
+        }
+      }
+      d.x1 = std::clamp(d.x1 + jitter[0], 0.0, W - 1);
+      d.y1 = std::clamp(d.y1 + jitter[1], 0.0, H - 1);
+      d.x2 = std::clamp(d.x2 + jitter[2], 0.0, W - 1);
+      d.y2 = std::clamp(d.y2 + jitter[3], 0.0, H - 1);
+      if (d.x2 <= d.x1 || d.y2 <= d.y1) continue;  // jitter collapsed a tiny box
+      d.score = std::clamp(score, 0.05, 0.999);
+    }
+    if (options.with_masks) {
+      cv::compare(ids, cv::Scalar(s.id), d.mask, cv::CMP_EQ);
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+}  // namespace activemap::hw::sim

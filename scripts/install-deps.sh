@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages activemap needs to build, test and run.
+# Idempotent: when every package is already installed it does nothing (no apt-get call).
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain
+  cmake ninja-build g++ make pkg-config git python3
+  # core maths, config, CLI, logging, JSON
+  libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  # headless rendering: EGL surfaceless on Mesa llvmpipe
+  libegl-dev libopengl-dev libgl-dev libgl1-mesa-dri libegl-mesa0 libgbm1
+  # images, meshes
+  libopencv-dev libtinyobjloader-dev
+  # the arm: URDF + KDL kinematics, collision
+  liburdfdom-dev liborocos-kdl-dev libfcl-dev
+  # tests and benchmarks; xvfb + xauth for the window viewer under xvfb-run
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,10 @@
+# slam: the core. Uses only third-party libraries (no devices, no GL).
+add_library(activemap_slam STATIC
+  src/geometry/pose.cpp
+  src/geometry/footprint.cpp
+  src/io/atomic_file.cpp
+  src/nbv/init_views.cpp
+)
+target_include_directories(activemap_slam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(activemap_slam PUBLIC Eigen3::Eigen opencv_core)
+activemap_target_defaults(activemap_slam)

@@ -1,0 +1,3 @@
+activemap_add_test(test_render
+  SOURCES test_projection.cpp test_mesh_data.cpp test_offscreen_renderer.cpp
+  LIBS activemap_render)

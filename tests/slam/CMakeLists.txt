@@ -1,0 +1,7 @@
+activemap_add_test(test_slam_geometry
+  SOURCES test_pose.cpp test_footprint.cpp test_init_views.cpp
+  LIBS activemap_slam)
+activemap_add_test(test_slam_io
+  SOURCES test_atomic_file.cpp
+  LIBS activemap_slam)
+target_include_directories(test_slam_io PRIVATE ${CMAKE_SOURCE_DIR}/tests)
