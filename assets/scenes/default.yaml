@@ -61,5 +61,5 @@ objects:
      texture: textures/cc0/rock01_512.jpg, mass: 0.35}
   - {name: wood_block, class: block, shape: cuboid, position: [0.40, 0.02], yaw: 40, size: [0.06, 0.06, 0.06],
      texture: textures/cc0/crate_384.jpg, mass: 0.1}
-  - {name: milk, class: box, mesh: models/household/cc0/tetrapak/tetrapak.obj, scale: 0.01, up: y,
+  - {name: milk, class: box, mesh: models/household/cc0/tetrapak/tetrapak.obj, scale: 0.009, up: y,
      position: [0.58, -0.22], yaw: 15, mass: 1.0}

@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Writes Google Benchmark JSON results into docs/results.md.
+
+Each benchmark binary bench_NAME gets a section between
+<!-- bench:NAME --> and <!-- /bench:NAME --> markers; the rest of the file is kept.
+Counters that end in "_per_s" (or the items_per_second rate) are shown as rates.
+"""
+import json
+import os
+import re
+import sys
+
+
+def table(data):
+    ctx = data.get("context", {})
+    lines = [
+        "Measured %s on %s (%d CPUs); rate = 1 / wall-clock time per iteration." % (
+            ctx.get("date", "?"), ctx.get("host_name", "?"), ctx.get("num_cpus", 0)),
+        "",
+        "| benchmark | time per iteration | rate | counters |",
+        "|---|---|---|---|",
+    ]
+    for b in data.get("benchmarks", []):
+        if b.get("run_type") == "aggregate":
+            continue
+        unit = b.get("time_unit", "ns")
+        scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[unit]
+        t = b.get("real_time", 0.0) * scale
+        rate = "%.1f /s" % (1.0 / t) if t > 0 else "-"
+        skip = {"name", "run_name", "run_type", "repetitions", "repetition_index", "threads",
+                "iterations", "real_time", "cpu_time", "time_unit", "items_per_second",
+                "family_index", "per_family_instance_index", "label"}
+        counters = ", ".join("%s %.4g" % (k, v) for k, v in b.items()
+                             if k not in skip and isinstance(v, (int, float)))
+        label = b.get("label", "")
+        if label:
+            counters = (label + "; " + counters) if counters else label
+        lines.append("| %s | %.3f ms | %s | %s |" % (b["name"], t * 1e3, rate, counters or "-"))
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    results_md = sys.argv[1]
+    text = open(results_md).read() if os.path.exists(results_md) else "# Results\n"
+    for path in sys.argv[2:]:
+        name = os.path.basename(path)[:-len(".json")]
+        name = name[len("bench_"):] if name.startswith("bench_") else name
+        with open(path) as f:
+            body = table(json.load(f))
+        begin, end = "<!-- bench:%s -->" % name, "<!-- /bench:%s -->" % name
+        block = begin + "\n" + body + end
+        pattern = re.compile(re.escape(begin) + ".*?" + re.escape(end), re.S)
+        if pattern.search(text):
+            text = pattern.sub(lambda _m: block, text)
+        else:
+            text += "\n## Benchmark: %s\n\n%s\n" % (name, block)
+    tmp = results_md + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, results_md)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,115 @@
+// The activemap binary as a user runs it: help, exit statuses, files written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "common/temp_dir.hpp"
+
+namespace {
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(ACTIVEMAP_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int s = pclose(p);
+  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  return r;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST(Cli, HelpListsTheSubcommands) {
+  const Result r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* s : {"scene", "render", "arm"}) EXPECT_NE(r.output.find(s), std::string::npos) << s;
+  for (const char* sub : {"render --help", "scene check --help", "arm --help"}) {
+    const Result h = run(sub);
+    EXPECT_EQ(h.status, 0) << sub;
+    EXPECT_NE(h.output.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+TEST(Cli, BadArgumentsExitWithStatusTwo) {
+  EXPECT_EQ(run("no-such-command").status, 2);
+  EXPECT_EQ(run("render --scene assets/scenes/default.yaml --camera \"1 2 x\" --out /tmp/x").status, 2);
+  EXPECT_EQ(run("render --scene assets/scenes/default.yaml --out /tmp/x").status, 2);  // no view given
+  EXPECT_EQ(run("render --scene /no/such.yaml --views init --out /tmp/x").status, 2);
+}
+
+TEST(Cli, SceneCheckPrintsFileAndLineForEachProblem) {
+  activemap::testing::TempDir dir;
+  const auto bad = dir.write("bad.yaml",
+                             "desk: {size: [0.6, 0.8], centre: [0.4, 0]}\n"
+                             "objects:\n"
+                             "  - {name: a, class: cup, shape: cylinder, position: [0.3, 0.0], size: [0.08, 0.08, 0.1]}\n"
+                             "  - {name: b, class: box, shape: cuboid, position: [0.31, 0.0], size: [0.1, 0.1, 0.1]}\n"
+                             "  - {name: c, class: box, shape: cuboid, position: [0.5, 0.2], size: [0.1, 0.1, 0.1], hue: 3}\n");
+  const Result r = run("scene check " + bad.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(bad.string() + ":4: error: object 'b' overlaps object 'a'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(bad.string() + ":5: error: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown key 'hue'"), std::string::npos) << r.output;
+  const Result ok = run("scene check assets/scenes/default.yaml");
+  EXPECT_EQ(ok.status, 0) << ok.output;
+}
+
+TEST(Cli, RenderInitViewsWritesFourCompleteViews) {
+  activemap::testing::TempDir dir;
+  const Result r = run("render --scene assets/scenes/default.yaml --views init --out " + dir.path().string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (int i = 0; i < 4; ++i) {
+    const auto v = dir.path() / ("view_0" + std::to_string(i));
+    for (const char* f : {"rgb.png", "depth.png", "ids.png", "detections.txt", "gt.json"})
+      EXPECT_TRUE(std::filesystem::exists(v / f)) << v / f;
+    std::istringstream lines(slurp(v / "detections.txt"));
+    std::string cls;
+    double score, x1, y1, x2, y2;
+    int n = 0;
+    while (lines >> cls >> score >> x1 >> y1 >> x2 >> y2) {
+      EXPECT_LT(x1, x2);
+      EXPECT_LT(y1, y2);
+      EXPECT_GT(score, 0.0);
+      ++n;
+    }
+    EXPECT_GE(n, 3) << "view " << i << " sees too few objects";
+    const auto gt = nlohmann::json::parse(slurp(v / "gt.json"));
+    EXPECT_EQ(gt["objects"].size(), 6u);
+    EXPECT_EQ(gt["camera"]["width"], 640);
+  }
+  const auto run_json = nlohmann::json::parse(slurp(dir.path() / "run.json"));
+  EXPECT_EQ(run_json["command"], "render");
+  // No temporary files left behind.
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST(Cli, RenderWithExplicitCameraPose) {
+  activemap::testing::TempDir dir;
+  // Camera 0.6 m above the desk centre looking straight down: roll 180 deg turns the
+  // OpenCV z axis (forward) from world +z to world -z.
+  const Result r = run("render --scene assets/scenes/default.yaml --camera \"0.4 0 0.6 180 0 90\" --no-noise --out " +
+                       dir.path().string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto gt = nlohmann::json::parse(slurp(dir.path() / "gt.json"));
+  EXPECT_NEAR(gt["camera"]["T_world_camera"]["position"][2].get<double>(), 0.6, 1e-9);
+  EXPECT_NEAR(gt["camera"]["T_world_camera"]["matrix_row_major"][10].get<double>(), -1.0, 1e-9);
+}
