@@ -1,0 +1,54 @@
+#pragma once
+// hw::Arm: what slam and app know of the robot arm. The simulated arm (hw::SimArm,
+// hw/arm/sim_arm.hpp) implements it; a real arm driver is another implementation of the
+// same interface (see docs/arm.md, "Adding a real arm"): it loads the same ArmModel from
+// the URDF for kinematics, IK, collision and paths, reads its encoders in read(), and
+// streams a planned JointPath to the controller in execute(). slam and app never change.
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "activemap/hw/arm/arm_model.hpp"
+#include "activemap/hw/arm/joint_path.hpp"
+
+namespace activemap::hw {
+
+// One reading of the arm.
+struct ArmSample {
+  double t_s = 0.0;                  // the arm's clock, s
+  arm::JointVector q;                // joint reading (encoders), rad
+  slam::Isometry3 T_world_camera = slam::Isometry3::Identity();  // FK of q: odometry prior
+  // Ground truth; only simulators fill these (a real arm cannot know them).
+  std::optional<arm::JointVector> q_true;
+  std::optional<slam::Isometry3> T_world_camera_true;
+};
+
+// Called while a path executes, e.g. to capture a camera frame at that pose.
+using ArmSampleCallback = std::function<void(const ArmSample&)>;
+
+struct ExecuteResult {
+  bool ok = false;
+  std::string why;        // when !ok
+  int samples = 0;        // callback calls
+  double duration_s = 0.0;
+};
+
+class Arm {
+ public:
+  virtual ~Arm() = default;
+
+  // The kinematic model (URDF, limits, camera mount) this arm moves by.
+  virtual const arm::ArmModel& model() const = 0;
+  // The current reading (joints and the camera pose from them).
+  virtual ArmSample read() = 0;
+  // Moves along `path` (which must start at the current joints, within the tolerance of
+  // the arm). Calls on_sample at the start, every frame_period_s of motion (0: none in
+  // between) and at the end, when the arm has stopped.
+  virtual ExecuteResult execute(const arm::JointPath& path, const ArmSampleCallback& on_sample = {},
+                                double frame_period_s = 0.0) = 0;
+
+  arm::JointVector joints() { return read().q; }
+  slam::Isometry3 T_world_camera() { return read().T_world_camera; }
+};
+
+}  // namespace activemap::hw

@@ -1,0 +1,108 @@
+// Collision of the arm (FCL, real meshes) with the desk plane, objects and itself.
+#include <gtest/gtest.h>
+
+#include "activemap/hw/arm/inverse_kinematics.hpp"
+#include "activemap/hw/arm/scene_arm.hpp"
+#include "arm_test_util.hpp"
+
+namespace activemap::hw::arm {
+namespace {
+using test::mico;
+using test::mico_collision;
+
+// The end effector pointing straight down (approach = world -z) at p.
+slam::Isometry3 ee_down_at(const Eigen::Vector3d& p) {
+  slam::Isometry3 T = slam::Isometry3::Identity();
+  T.linear().col(0) = Eigen::Vector3d::UnitX();
+  T.linear().col(1) = -Eigen::Vector3d::UnitY();
+  T.linear().col(2) = -Eigen::Vector3d::UnitZ();
+  T.translation() = p;
+  return T;
+}
+
+TEST(ArmCollision, FoldedHomePoseIsFree) {
+  const CollisionReport r = mico_collision().check(mico().home());
+  EXPECT_FALSE(r.collides) << r.str();
+}
+
+TEST(ArmCollision, WristThroughTheDeskCollides) {
+  InverseKinematics ik(mico());
+  // Fingertips 15 cm below the desk surface: the hand and wrist pass through it.
+  const IkResult r = ik.solve_base_ee(ee_down_at({0.35, 0.0, -0.15}), mico().home());
+  ASSERT_TRUE(r.ok) << r.why;
+  const CollisionReport c = mico_collision().check(r.q);
+  EXPECT_TRUE(c.collides);
+  EXPECT_EQ(c.second, "desk") << c.str();
+  // The same pose 25 cm higher (fingertips 10 cm above the desk) is free.
+  const IkResult up = ik.solve_base_ee(ee_down_at({0.35, 0.0, 0.10}), r.q);
+  ASSERT_TRUE(up.ok) << up.why;
+  EXPECT_FALSE(mico_collision().check(up.q).collides) << mico_collision().check(up.q).str();
+}
+
+TEST(ArmCollision, ObjectAroundTheHandCollidesAndAFarOneDoesNot) {
+  ArmCollision collision(mico());
+  const JointVector q = mico().home();
+  const Eigen::Vector3d hand = mico().T_world_ee(q).translation();
+  Obstacle box;
+  box.shape = Obstacle::Shape::kBox;
+  box.size = {0.06, 0.06, 0.06};
+  box.T_world_obstacle.translation() = hand;
+  box.name = "box";
+  Obstacle can;
+  can.shape = Obstacle::Shape::kCylinder;
+  can.size = {0.07, 0.07, 0.12};
+  can.T_world_obstacle.translation() = Eigen::Vector3d(0.6, 0.3, 0.06);
+  can.name = "can";
+  collision.set_scene({true, 0.0, {box, can}});
+  const CollisionReport c = collision.check(q);
+  EXPECT_TRUE(c.collides);
+  EXPECT_EQ(c.second, "box") << c.str();
+  collision.set_scene({true, 0.0, {can}});
+  EXPECT_FALSE(collision.check(q).collides) << collision.check(q).str();
+}
+
+TEST(ArmCollision, RaisedDeskReachesTheArm) {
+  ArmCollision collision(mico());
+  collision.set_scene({true, 0.35, {}});  // a desk plane above the elbow
+  EXPECT_TRUE(collision.check(mico().home()).collides);
+}
+
+TEST(ArmCollision, SelfCollisionPairsSkipNeighbours) {
+  const auto pairs = mico_collision().self_pairs();
+  EXPECT_FALSE(pairs.empty());
+  for (const auto& [a, b] : pairs) {
+    EXPECT_FALSE(a == "m1n6s200_link_1" && b == "m1n6s200_link_2");
+    EXPECT_FALSE(a == "m1n6s200_link_5" && b == "m1n6s200_link_6");
+  }
+  // Folding the hand back into the base collides with the arm itself.
+  std::mt19937_64 rng(3);
+  int self = 0;
+  ArmCollision no_desk(mico());
+  no_desk.set_scene({false, 0.0, {}});
+  for (int i = 0; i < 400; ++i) {
+    const CollisionReport r = no_desk.check(mico().random_within_limits(rng));
+    if (r.collides) ++self;
+  }
+  EXPECT_GT(self, 0);
+  EXPECT_LT(self, 200);
+}
+
+TEST(ArmCollision, SceneObjectsBecomeObstacles) {
+  sim::Scene scene;
+  scene.desk.height = 0.02;
+  sim::SceneObject cup;
+  cup.name = "cup";
+  cup.shape = sim::Shape::kCylinder;
+  cup.position = {0.4, 0.1};
+  cup.size = {0.08, 0.08, 0.1};
+  scene.objects.push_back(cup);
+  const CollisionScene c = collision_scene(scene);
+  EXPECT_DOUBLE_EQ(c.desk_height, 0.02);
+  ASSERT_EQ(c.obstacles.size(), 1u);
+  EXPECT_EQ(c.obstacles[0].shape, Obstacle::Shape::kCylinder);
+  EXPECT_NEAR(c.obstacles[0].T_world_obstacle.translation().z(), 0.07, 1e-12);
+  EXPECT_EQ(c.obstacles[0].name, "cup");
+}
+
+}  // namespace
+}  // namespace activemap::hw::arm
