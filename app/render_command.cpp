@@ -50,7 +50,8 @@ int run_render(const RenderOptions& o) {
     }
     poses.push_back(T);
   } else {
-    poses = slam::nbv::init_views(scene.desk.min_corner(), scene.desk.max_corner(), scene.desk.height);
+    poses = slam::nbv::init_views(scene.desk.min_corner(), scene.desk.max_corner(), scene.desk.height,
+                                  scene.arm.T_world_base.translation().head<2>());
   }
 
   hw::sim::SimCameraOptions copt;

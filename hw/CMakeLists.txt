@@ -21,8 +21,9 @@ target_link_libraries(activemap_hw
           opencv_imgproc opencv_imgcodecs)
 activemap_target_defaults(activemap_hw)
 
-# The arm (URDF + KDL kinematics, IK, collision, paths, candidate views) lists its own
-# sources and libraries.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/arm/sources.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/src/arm/sources.cmake)
-endif()
+# Each backend folder with a sources.cmake (arm/: URDF + KDL kinematics, IK, collision,
+# paths, candidate views; replay/: recorded data) adds its own sources and libraries.
+file(GLOB ACTIVEMAP_HW_PARTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/sources.cmake)
+foreach(part ${ACTIVEMAP_HW_PARTS})
+  include(${part})
+endforeach()

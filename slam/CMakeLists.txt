@@ -8,3 +8,10 @@ add_library(activemap_slam STATIC
 target_include_directories(activemap_slam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(activemap_slam PUBLIC Eigen3::Eigen opencv_core)
 activemap_target_defaults(activemap_slam)
+
+# Each module folder with a sources.cmake (tracking/, objects/, eval/, ...) adds its own
+# sources and libraries to activemap_slam.
+file(GLOB ACTIVEMAP_SLAM_PARTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/sources.cmake)
+foreach(part ${ACTIVEMAP_SLAM_PARTS})
+  include(${part})
+endforeach()

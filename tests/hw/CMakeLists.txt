@@ -9,3 +9,7 @@ activemap_add_test(test_hw_sim_camera
   SOURCES test_sim_camera.cpp
   LIBS activemap_hw opencv_imgcodecs opencv_imgproc)
 target_include_directories(test_hw_sim_camera PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+activemap_add_test(test_hw_init_views_reachable
+  SOURCES test_init_views_reachable.cpp
+  LIBS activemap_hw)
+target_include_directories(test_hw_init_views_reachable PRIVATE ${CMAKE_SOURCE_DIR}/tests)

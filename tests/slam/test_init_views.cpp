@@ -4,21 +4,24 @@
 
 using namespace activemap::slam;
 
-TEST(InitViews, FourTiltedTopViewsOneOverEachDeskQuarter) {
-  const Eigen::Vector2d lo(0.1, -0.4), hi(0.7, 0.4);
-  const auto views = nbv::init_views(lo, hi, 0.0, 0.45);
+TEST(InitViews, FourTopViewsOneOverEachDeskQuarterLookingAwayFromTheBase) {
+  const Eigen::Vector2d lo(0.1, -0.4), hi(0.7, 0.4), centre(0.4, 0.0);
+  const auto views = nbv::init_views(lo, hi, 0.0, Eigen::Vector2d::Zero(), 0.40);
   ASSERT_EQ(views.size(), 4u);
   int quarters = 0;
   for (const auto& T : views) {
     const Eigen::Vector3d eye = T.translation();
-    EXPECT_NEAR(eye.z(), 0.45, 1e-12);
-    EXPECT_TRUE(eye.x() > lo.x() && eye.x() < hi.x() && eye.y() > lo.y() && eye.y() < hi.y());
+    EXPECT_NEAR(eye.z(), 0.40, 1e-12);
     const Eigen::Vector3d axis = T.linear().col(2);
-    EXPECT_LT(axis.z(), -0.8);  // mostly looking down
-    // The optical axis meets the desk nearer the centre than the eye is.
+    EXPECT_LT(axis.z(), -0.85);  // a top view: within about 30 deg of vertical
+    // The optical axis meets the desk halfway between the centre and a corner ...
     const Eigen::Vector3d hit = eye + axis * (-eye.z() / axis.z());
-    EXPECT_LT((hit.head<2>() - Eigen::Vector2d(0.4, 0)).norm(), (eye.head<2>() - Eigen::Vector2d(0.4, 0)).norm());
-    quarters |= 1 << ((eye.x() > 0.4 ? 1 : 0) + (eye.y() > 0.0 ? 2 : 0));
+    const Eigen::Vector2d d = (hit.head<2>() - centre).cwiseAbs();
+    EXPECT_NEAR(d.x(), 0.15, 1e-9);
+    EXPECT_NEAR(d.y(), 0.20, 1e-9);
+    // ... and the camera looks away from the arm base at the origin.
+    EXPECT_GT(hit.head<2>().norm(), eye.head<2>().norm());
+    quarters |= 1 << ((hit.x() > centre.x() ? 1 : 0) + (hit.y() > 0.0 ? 2 : 0));
   }
   EXPECT_EQ(quarters, 0b1111);  // one view over each quarter of the desk
 }

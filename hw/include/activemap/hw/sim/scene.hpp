@@ -25,7 +25,7 @@ enum class Shape { kCuboid, kCylinder };
 const char* shape_name(Shape s);
 
 struct DeskSpec {
-  Eigen::Vector2d size{0.8, 0.6};     // full extent along world x and y, m
+  Eigen::Vector2d size{0.6, 0.8};     // full extent along world x and y, m
   Eigen::Vector2d centre{0.4, 0.0};   // centre of the top surface in the world, m
   double height = 0.0;                // z of the top surface, m
   double thickness = 0.03;            // m (the desk is a slab, its sides render too)

@@ -1,8 +1,11 @@
 #pragma once
-// The `init` strategy's views (SPEC section 5): four top views over the desk corners.
-// Each eye is above the point 60 % of the way from the desk centre to a corner, at
-// `height_m` above the desk surface, looking at the point 15 % of the way, so the four
-// views overlap over the middle of the desk. Camera axes: OpenCV, image kept upright.
+// The `init` strategy's views (SPEC section 5): four top views, one over each quarter of
+// the desk. View k looks at the point halfway from the desk centre to corner k; its eye
+// is `height_m` above the desk, over the point 30 % of the way from that target towards
+// the arm base. The camera thus looks down and away from the arm (about 25 deg off
+// vertical on the default desk), which the wrist camera of a small arm can reach; views
+// that look back at the base are out of the MICO's reach (docs/arm.md).
+// Camera axes: OpenCV, image kept upright.
 #include <Eigen/Core>
 #include <vector>
 
@@ -11,6 +14,7 @@
 namespace activemap::slam::nbv {
 
 std::vector<Isometry3> init_views(const Eigen::Vector2d& desk_min, const Eigen::Vector2d& desk_max,
-                                  double desk_z, double height_m = 0.45);
+                                  double desk_z, const Eigen::Vector2d& base_xy = Eigen::Vector2d::Zero(),
+                                  double height_m = 0.40);
 
 }  // namespace activemap::slam::nbv
