@@ -7,6 +7,7 @@ add_executable(activemap
   arm_command.cpp
   number_list.cpp
   run_info.cpp
+  scene_input.cpp
 )
 target_link_libraries(activemap PRIVATE activemap_hw activemap_render activemap_physics activemap_slam
                                         CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json

@@ -16,6 +16,7 @@
 #include "activemap/hw/sim/scene_loader.hpp"
 #include "activemap/slam/nbv/init_views.hpp"
 #include "commands.hpp"
+#include "scene_input.hpp"
 #include "number_list.hpp"
 
 namespace activemap::app {
@@ -149,12 +150,9 @@ int solve_view(const arm::ArmModel& model, const arm::ArmCollision& collision, a
 
 int run_arm(const ArmOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const hw::sim::SceneLoadResult loaded = hw::sim::load_scene(o.scene);
-  if (!loaded.scene) {
-    for (const auto& e : loaded.errors) std::fprintf(stderr, "error: %s\n", e.str().c_str());
-    return kExitBadInput;
-  }
-  const hw::sim::Scene& scene = *loaded.scene;
+  const std::optional<hw::sim::Scene> loaded = load_scene_for_command(o.scene);
+  if (!loaded) return kExitBadInput;
+  const hw::sim::Scene& scene = *loaded;
   try {
     const arm::ArmModel model = arm::load_arm_model(scene.arm);
     arm::ArmCollision collision(model);

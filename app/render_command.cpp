@@ -12,6 +12,7 @@
 #include "activemap/render/render_error.hpp"
 #include "activemap/slam/nbv/init_views.hpp"
 #include "commands.hpp"
+#include "scene_input.hpp"
 #include "number_list.hpp"
 #include "run_info.hpp"
 
@@ -19,12 +20,9 @@ namespace activemap::app {
 
 int run_render(const RenderOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const hw::sim::SceneLoadResult loaded = hw::sim::load_scene(o.scene);
-  if (!loaded.scene) {
-    for (const auto& e : loaded.errors) std::fprintf(stderr, "error: %s\n", e.str().c_str());
-    return kExitBadInput;
-  }
-  const hw::sim::Scene& scene = *loaded.scene;
+  const std::optional<hw::sim::Scene> loaded = load_scene_for_command(o.scene);
+  if (!loaded) return kExitBadInput;
+  const hw::sim::Scene& scene = *loaded;
 
   std::vector<slam::Isometry3> poses;
   std::string error;

@@ -55,15 +55,7 @@ std::vector<CandidateView> sample_candidate_views(InverseKinematics& ik, const A
   st = CandidateStats{};
   std::vector<CandidateView> views;
   const auto spots = options.random ? random_spots(options) : grid_spots(options);
-  const IkOptions ik_saved = ik.options();
-  IkOptions ik_options = ik_saved;
-  ik_options.random_restarts = options.ik_restarts;
-  ik.set_options(ik_options);
-  struct Restore {
-    InverseKinematics& ik;
-    IkOptions saved;
-    ~Restore() { ik.set_options(saved); }
-  } restore{ik, ik_saved};
+  const ScopedIkRestarts restarts(ik, options.ik_restarts);
   for (const Spot& s : spots) {
     if (options.max_views > 0 && views.size() >= options.max_views) break;
     ++st.sampled;

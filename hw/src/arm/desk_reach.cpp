@@ -12,15 +12,7 @@ DeskReachReport desk_reach(InverseKinematics& ik, const ArmCollision& collision,
   report.nx = std::max(1, static_cast<int>(std::round(desk.size.x() / options.grid_m)));
   report.ny = std::max(1, static_cast<int>(std::round(desk.size.y() / options.grid_m)));
   const Eigen::Vector2d lo = desk.min_corner();
-  const IkOptions ik_saved = ik.options();
-  IkOptions ik_options = ik_saved;
-  ik_options.random_restarts = options.ik_restarts;
-  ik.set_options(ik_options);
-  struct Restore {
-    InverseKinematics& ik;
-    IkOptions saved;
-    ~Restore() { ik.set_options(saved); }
-  } restore{ik, ik_saved};
+  const ScopedIkRestarts restarts(ik, options.ik_restarts);
   const double dx = desk.size.x() / report.nx, dy = desk.size.y() / report.ny;
   for (int iy = 0; iy < report.ny; ++iy) {
     for (int ix = 0; ix < report.nx; ++ix) {

@@ -73,4 +73,22 @@ class InverseKinematics {
   std::unique_ptr<Solver> solver_;
 };
 
+// Sets the solver's number of random restarts for the scope of this object and restores
+// the previous options when it goes out of scope (also on exceptions).
+class ScopedIkRestarts {
+ public:
+  ScopedIkRestarts(InverseKinematics& ik, int random_restarts) : ik_(ik), saved_(ik.options()) {
+    IkOptions o = saved_;
+    o.random_restarts = random_restarts;
+    ik_.set_options(o);
+  }
+  ~ScopedIkRestarts() { ik_.set_options(saved_); }
+  ScopedIkRestarts(const ScopedIkRestarts&) = delete;
+  ScopedIkRestarts& operator=(const ScopedIkRestarts&) = delete;
+
+ private:
+  InverseKinematics& ik_;
+  IkOptions saved_;
+};
+
 }  // namespace activemap::hw::arm
