@@ -10,6 +10,8 @@ add_library(activemap_hw STATIC
   src/sim/sim_camera.cpp
   src/sim/ground_truth.cpp
   src/sim/frame_writer.cpp
+  src/replay/detection_file.cpp
+  src/replay/fastestdet_detector.cpp
 )
 target_include_directories(activemap_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(activemap_hw PRIVATE
@@ -18,7 +20,7 @@ target_compile_definitions(activemap_hw PRIVATE
 target_link_libraries(activemap_hw
   PUBLIC activemap_slam activemap_render activemap_physics
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader
-          opencv_imgproc opencv_imgcodecs)
+          opencv_imgproc opencv_imgcodecs opencv_dnn)
 activemap_target_defaults(activemap_hw)
 
 # Each backend folder with a sources.cmake (arm/: URDF + KDL kinematics, IK, collision,

@@ -2,6 +2,7 @@
 add_library(activemap_slam STATIC
   src/geometry/pose.cpp
   src/geometry/footprint.cpp
+  src/geometry/solid_mesh.cpp
   src/io/atomic_file.cpp
   src/nbv/init_views.cpp
 )

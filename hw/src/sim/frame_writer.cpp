@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "activemap/hw/replay/detection_file.hpp"
 #include "activemap/hw/sim/ground_truth.hpp"
 #include "activemap/slam/io/atomic_file.hpp"
 
@@ -23,17 +24,6 @@ cv::Mat depth_to_tum16(const cv::Mat& depth) {
   return out;
 }
 
-std::string detections_text(const std::vector<slam::Detection>& dets) {
-  std::string s;
-  char line[256];
-  for (const auto& d : dets) {
-    std::snprintf(line, sizeof line, "%s %.4f %.1f %.1f %.1f %.1f\n", d.class_name.c_str(), d.score,
-                  d.x1, d.y1, d.x2, d.y2);
-    s += line;
-  }
-  return s;
-}
-
 namespace {
 void write_png(const std::filesystem::path& path, const cv::Mat& img) {
   std::vector<uint8_t> buf;
@@ -47,7 +37,7 @@ void write_sim_frame(const std::filesystem::path& dir, const Scene& scene, const
   write_png(dir / "rgb.png", f.bgr);
   write_png(dir / "depth.png", depth_to_tum16(f.depth));
   write_png(dir / "ids.png", f.ids);
-  slam::io::write_file_atomic(dir / "detections.txt", detections_text(f.detections));
+  slam::io::write_file_atomic(dir / "detections.txt", replay::format_detections(f.detections));
   slam::io::write_file_atomic(dir / "gt.json", ground_truth_json(scene, f));
 }
 

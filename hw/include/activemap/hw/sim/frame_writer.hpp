@@ -16,7 +16,6 @@ inline constexpr double kTumDepthFactor = 5000.0;
 
 // 16-bit TUM depth (0 = invalid; depths beyond 13.1 m are invalid too).
 cv::Mat depth_to_tum16(const cv::Mat& depth_m);
-std::string detections_text(const std::vector<slam::Detection>& detections);
 void write_sim_frame(const std::filesystem::path& dir, const Scene& scene, const SimFrame& frame);
 
 }  // namespace activemap::hw::sim
