@@ -10,8 +10,10 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   # headless rendering: EGL surfaceless on Mesa llvmpipe
   libegl-dev libopengl-dev libgl-dev libgl1-mesa-dri libegl-mesa0 libgbm1
-  # images, meshes
-  libopencv-dev libtinyobjloader-dev
+  # images, meshes, glTF (read in tests, later for the AR models)
+  libopencv-dev libopencv-contrib-dev libtinyobjloader-dev libtinygltf-dev
+  # the SLAM core: optimisation, the table plane
+  libceres-dev libpcl-dev
   # the arm: URDF + KDL kinematics, collision
   liburdfdom-dev liborocos-kdl-dev libfcl-dev
   # tests and benchmarks; xvfb + xauth for the window viewer under xvfb-run
