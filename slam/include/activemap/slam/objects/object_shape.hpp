@@ -9,9 +9,12 @@ enum class ObjectShape { unknown, cuboid, cylinder };
 
 inline const char* to_string(ObjectShape s) {
   switch (s) {
-    case ObjectShape::cuboid: return "cuboid";
-    case ObjectShape::cylinder: return "cylinder";
-    default: return "unknown";
+    case ObjectShape::cuboid:
+      return "cuboid";
+    case ObjectShape::cylinder:
+      return "cylinder";
+    default:
+      return "unknown";
   }
 }
 

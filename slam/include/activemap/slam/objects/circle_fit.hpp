@@ -1,0 +1,39 @@
+#pragma once
+// Circle fits on the top view and the upright cylinder of an object's points (SPEC 2.5).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "activemap/slam/objects/status.hpp"
+
+namespace activemap::slam::objects {
+
+struct CircleFit {
+  Status status = Status::ok;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // m
+  double radius = 0.0;                               // m
+  double rms = 0.0;                                  // rms of |p - c| - r, m
+  int iterations = 0;
+};
+
+// Algebraic (Kasa) fit: least squares of x^2 + y^2 + D x + E y + F = 0.
+CircleFit fit_circle_kasa(const std::vector<Eigen::Vector2d>& points);
+// Kasa start, then geometric refinement (Gauss-Newton with step halving on
+// sum (|p - c| - r)^2). Needs 3 finite, non-collinear points.
+CircleFit fit_circle(const std::vector<Eigen::Vector2d>& points, int max_iterations = 50);
+
+struct CylinderFit {
+  Status status = Status::ok;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // world, m
+  double radius = 0.0;                               // m
+  double half_height = 0.0;                          // m
+  double rms = 0.0;                                  // circle fit rms, m
+};
+
+// Upright cylinder (axis = the table normal, or world z when `table` is null): circle fit
+// on the points' top view; height from the points: from the table plane (when given) or
+// the lowest point up to the highest.
+CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
+                                 const Eigen::Hyperplane<double, 3>* table = nullptr);
+
+}  // namespace activemap::slam::objects

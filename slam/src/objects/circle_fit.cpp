@@ -1,0 +1,176 @@
+#include "activemap/slam/objects/circle_fit.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+
+#include "activemap/slam/objects/tight_box.hpp"
+
+namespace activemap::slam::objects {
+
+namespace {
+double rms_of(const std::vector<Eigen::Vector2d>& pts, const Eigen::Vector2d& c, double r) {
+  double s = 0.0;
+  for (const auto& p : pts) {
+    const double e = (p - c).norm() - r;
+    s += e * e;
+  }
+  return std::sqrt(s / static_cast<double>(pts.size()));
+}
+
+std::vector<Eigen::Vector2d> finite_points(const std::vector<Eigen::Vector2d>& in,
+                                           bool* all_finite) {
+  std::vector<Eigen::Vector2d> out;
+  *all_finite = true;
+  for (const auto& p : in) {
+    if (p.allFinite())
+      out.push_back(p);
+    else
+      *all_finite = false;
+  }
+  return out;
+}
+}  // namespace
+
+CircleFit fit_circle_kasa(const std::vector<Eigen::Vector2d>& input) {
+  CircleFit f;
+  bool all_finite = true;
+  const auto pts = finite_points(input, &all_finite);
+  if (!all_finite) {
+    f.status = Status::non_finite_input;
+    return f;
+  }
+  if (pts.size() < 3) {
+    f.status = Status::too_few_points;
+    return f;
+  }
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : pts) mean += p;
+  mean /= static_cast<double>(pts.size());
+  // Centred coordinates for conditioning: x^2 + y^2 + D x + E y + F = 0.
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  double scale = 0.0;
+  for (const auto& p : pts) scale = std::max(scale, (p - mean).norm());
+  if (!(scale > 0.0)) {
+    f.status = Status::degenerate;
+    return f;
+  }
+  for (const auto& p : pts) {
+    const Eigen::Vector2d q = (p - mean) / scale;
+    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
+    A += row * row.transpose();
+    b -= row * q.squaredNorm();
+  }
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(A);
+  if (lu.rank() < 3) {
+    f.status = Status::degenerate;
+    return f;
+  }
+  const Eigen::Vector3d x = lu.solve(b);
+  const Eigen::Vector2d c(-0.5 * x[0], -0.5 * x[1]);
+  const double r2 = c.squaredNorm() - x[2];
+  // Collinear points give a huge circle: refuse beyond 1000 x the spread.
+  if (!(r2 > 0.0) || !std::isfinite(r2) || std::sqrt(r2) > 1e3) {
+    f.status = Status::degenerate;
+    return f;
+  }
+  f.centre = mean + scale * c;
+  f.radius = scale * std::sqrt(r2);
+  f.rms = rms_of(pts, f.centre, f.radius);
+  return f;
+}
+
+CircleFit fit_circle(const std::vector<Eigen::Vector2d>& input, int max_iterations) {
+  CircleFit f = fit_circle_kasa(input);
+  if (f.status != Status::ok) return f;
+  bool all_finite = true;
+  const auto pts = finite_points(input, &all_finite);
+  Eigen::Vector3d x(f.centre.x(), f.centre.y(), f.radius);
+  auto cost = [&](const Eigen::Vector3d& v) {
+    double s = 0.0;
+    for (const auto& p : pts) {
+      const double e = (p - v.head<2>()).norm() - v[2];
+      s += e * e;
+    }
+    return s;
+  };
+  double c0 = cost(x);
+  for (int it = 0; it < max_iterations; ++it) {
+    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
+    for (const auto& p : pts) {
+      const Eigen::Vector2d d = p - x.head<2>();
+      const double n = d.norm();
+      if (n < 1e-12) continue;
+      const Eigen::Vector3d J(-d.x() / n, -d.y() / n, -1.0);
+      const double r = n - x[2];
+      JtJ += J * J.transpose();
+      Jtr += J * r;
+    }
+    const Eigen::Vector3d step = JtJ.ldlt().solve(-Jtr);
+    if (!step.allFinite()) break;
+    double t = 1.0;
+    bool improved = false;
+    for (int h = 0; h < 20; ++h, t *= 0.5) {
+      const Eigen::Vector3d xn = x + t * step;
+      const double cn = cost(xn);
+      if (cn <= c0 && xn[2] > 0.0) {
+        x = xn;
+        improved = c0 - cn > 1e-18 * std::max(1.0, c0);
+        c0 = cn;
+        break;
+      }
+    }
+    f.iterations = it + 1;
+    if (!improved || step.norm() < 1e-12) break;
+  }
+  f.centre = x.head<2>();
+  f.radius = x[2];
+  f.rms = rms_of(pts, f.centre, f.radius);
+  return f;
+}
+
+CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
+                                 const Eigen::Hyperplane<double, 3>* table) {
+  CylinderFit out;
+  Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+  double bottom_plane = 0.0;
+  if (table) {
+    const double norm = table->normal().norm();
+    if (!(norm > 0.0) || !table->normal().allFinite() || !std::isfinite(table->offset())) {
+      out.status = Status::non_finite_input;
+      return out;
+    }
+    n = table->normal() / norm;
+    bottom_plane = -table->offset() / norm;  // the plane's height along n
+  }
+  const Eigen::Matrix3d R_t = table_aligned_rotation(n, 0.0);
+  std::vector<Eigen::Vector2d> top;
+  double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+  for (const auto& p : points_world) {
+    if (!p.allFinite()) {
+      out.status = Status::non_finite_input;
+      return out;
+    }
+    const Eigen::Vector3d q = R_t.transpose() * p;
+    top.push_back(q.head<2>());
+    zmin = std::min(zmin, q.z());
+    zmax = std::max(zmax, q.z());
+  }
+  const CircleFit c = fit_circle(top);
+  out.status = c.status;
+  if (c.status != Status::ok) return out;
+  const double z0 = table ? bottom_plane : zmin;
+  if (!(zmax > z0)) {
+    out.status = Status::degenerate;
+    return out;
+  }
+  out.radius = c.radius;
+  out.rms = c.rms;
+  out.half_height = 0.5 * (zmax - z0);
+  out.centre = R_t * Eigen::Vector3d(c.centre.x(), c.centre.y(), 0.5 * (zmax + z0));
+  return out;
+}
+
+}  // namespace activemap::slam::objects

@@ -1,0 +1,63 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "activemap/slam/objects/circle_fit.hpp"
+
+using namespace activemap::slam::objects;
+
+TEST(CircleFit, NoisyArc) {
+  // A 120-deg arc of radius 4 cm, 1 mm noise: Kasa is biased on short arcs, the
+  // geometric refinement removes most of it.
+  std::mt19937_64 rng(21);
+  std::normal_distribution<double> n(0.0, 0.001);
+  std::uniform_real_distribution<double> a(-M_PI / 3, M_PI / 3);
+  const Eigen::Vector2d c(0.35, -0.1);
+  const double r = 0.04;
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 300; ++i) {
+    const double t = a(rng);
+    pts.push_back(c + (r + n(rng)) * Eigen::Vector2d(std::cos(t), std::sin(t)));
+  }
+  const auto kasa = fit_circle_kasa(pts);
+  const auto fit = fit_circle(pts);
+  ASSERT_EQ(fit.status, Status::ok);
+  EXPECT_NEAR(fit.radius, r, 0.002);
+  EXPECT_NEAR((fit.centre - c).norm(), 0.0, 0.002);
+  EXPECT_NEAR(fit.rms, 0.001, 0.0003);
+  EXPECT_LE(fit.rms, kasa.rms + 1e-12);
+}
+
+TEST(CircleFit, ExactAndDegenerate) {
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 8; ++i) pts.emplace_back(1 + 2 * std::cos(i), 3 + 2 * std::sin(i));
+  const auto f = fit_circle(pts);
+  EXPECT_NEAR(f.radius, 2.0, 1e-9);
+  EXPECT_NEAR(f.centre.x(), 1.0, 1e-9);
+  EXPECT_EQ(fit_circle({{0, 0}, {1, 1}}).status, Status::too_few_points);
+  EXPECT_EQ(fit_circle({{0, 0}, {1, 1}, {2, 2}, {3, 3}}).status, Status::degenerate);
+  EXPECT_EQ(fit_circle({{0, 0}, {1, std::nan("")}, {2, 0}, {1, 1}}).status,
+            Status::non_finite_input);
+}
+
+TEST(CylinderFit, UprightCylinderFromSidePoints) {
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> n(0.0, 0.0005);
+  std::uniform_real_distribution<double> a(-2.0, 1.0), z(0.012, 0.12);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 500; ++i) {
+    const double t = a(rng);
+    pts.emplace_back(0.3 + 0.035 * std::cos(t) + n(rng), 0.2 + 0.035 * std::sin(t) + n(rng),
+                     z(rng));
+  }
+  const Eigen::Hyperplane<double, 3> table(Eigen::Vector3d::UnitZ(), 0.0);
+  const auto c = fit_upright_cylinder(pts, &table);
+  ASSERT_EQ(c.status, Status::ok);
+  EXPECT_NEAR(c.radius, 0.035, 0.001);
+  EXPECT_NEAR(c.centre.x(), 0.3, 0.001);
+  EXPECT_NEAR(c.centre.y(), 0.2, 0.001);
+  EXPECT_NEAR(c.half_height, 0.06, 0.001);  // from the table to the top
+  EXPECT_NEAR(c.centre.z(), 0.06, 0.001);
+  const auto free = fit_upright_cylinder(pts);  // no table: from the lowest point
+  EXPECT_NEAR(free.half_height, 0.054, 0.001);
+}

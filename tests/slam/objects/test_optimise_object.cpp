@@ -1,0 +1,114 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "activemap/slam/objects/object_parameters.hpp"
+#include "activemap/slam/objects/optimise_object.hpp"
+#include "activemap/slam/objects/projected_iou.hpp"
+#include "synthetic.hpp"
+
+using namespace activemap::slam;
+using namespace activemap::slam::objects;
+using test::kDeg;
+
+namespace {
+double yaw_error_mod90(double a, double b) {
+  double d = std::fmod(std::abs(a - b), M_PI / 2);
+  return std::min(d, M_PI / 2 - d);
+}
+}  // namespace
+
+TEST(ObjectParameters, RoundTrip) {
+  OrientedBox b;
+  b.centre = {0.1, 0.2, 0.3};
+  b.R_world_object = rotation_from_rpy(0.02, -0.03, 0.7);
+  b.half_extents = {0.05, 0.04, 0.03};
+  const OrientedBox c = box_from_object_parameters(object_parameters_from_box(b));
+  EXPECT_NEAR((c.centre - b.centre).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((c.R_world_object - b.R_world_object).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((c.half_extents - b.half_extents).norm(), 0.0, 1e-12);
+}
+
+TEST(OptimiseObject, FourViewsConvergeToTheTruth) {
+  const PinholeCamera cam;
+  const auto truth = test::upright_box({0.42, 0.05, 0.05}, 20 * kDeg, {0.06, 0.04, 0.05});
+  std::vector<ObjectObservation> obs;
+  for (const auto& T : test::views_around(truth.centre, 0.35, 0.3)) {
+    ObjectObservation o;
+    o.T_world_camera = T;
+    o.camera = cam;
+    o.detection = *project_box_corners(truth, T, cam);
+    obs.push_back(o);
+  }
+  const auto pts = test::face_points(truth, 200, 0.001, 17);
+  std::vector<double> line_yaws;
+  std::mt19937_64 rng(4);
+  std::normal_distribution<double> n(0.0, 0.5 * kDeg);
+  for (int i = 0; i < 8; ++i) line_yaws.push_back(20 * kDeg + (i % 2) * 90 * kDeg + n(rng));
+
+  OrientedBox init = truth;
+  init.centre += Eigen::Vector3d(0.012, -0.009, 0.006);
+  init.R_world_object = rotation_from_rpy(1.5 * kDeg, -1 * kDeg, 25 * kDeg);
+  init.half_extents += Eigen::Vector3d(0.012, -0.006, 0.008);
+
+  const auto r = optimise_object(init, obs, pts, line_yaws, Eigen::Vector3d::UnitZ());
+  ASSERT_EQ(r.status, Status::ok) << r.message;
+  EXPECT_LE(r.iterations, 20);
+  EXPECT_LT(r.final_cost, r.initial_cost);
+  EXPECT_LT((r.box.centre - truth.centre).norm(), 0.005) << r.message;
+  const Eigen::Vector3d rpy = rpy_from_rotation(r.box.R_world_object);
+  EXPECT_LT(yaw_error_mod90(rpy.z(), 20 * kDeg), 2 * kDeg);
+  EXPECT_LT(std::abs(rpy.x()), 1 * kDeg);
+  EXPECT_LT(std::abs(rpy.y()), 1 * kDeg);
+  EXPECT_LT((r.box.half_extents - truth.half_extents).cwiseAbs().maxCoeff(), 0.005)
+      << r.box.half_extents.transpose();
+}
+
+TEST(OptimiseObject, RandomStartsConverge) {
+  // Random starts up to 1.5 cm, 6 deg of yaw, 1.5 deg of roll/pitch, 1.2 cm of size off;
+  // noisy detection boxes (+-2 px per side).
+  const PinholeCamera cam;
+  const auto truth = test::upright_box({0.42, 0.05, 0.05}, 20 * kDeg, {0.06, 0.04, 0.05});
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<ObjectObservation> obs;
+    for (const auto& T : test::views_around(truth.centre, 0.35, 0.3)) {
+      ObjectObservation o;
+      o.T_world_camera = T;
+      o.camera = cam;
+      o.detection = *project_box_corners(truth, T, cam);
+      o.detection = {o.detection.x1 + 2 * u(rng), o.detection.y1 + 2 * u(rng),
+                     o.detection.x2 + 2 * u(rng), o.detection.y2 + 2 * u(rng)};
+      obs.push_back(o);
+    }
+    const auto pts = test::face_points(truth, 200, 0.001, seed);
+    std::vector<double> yaws;
+    for (int i = 0; i < 8; ++i)
+      yaws.push_back(20 * kDeg + (i % 2) * 90 * kDeg + 0.5 * kDeg * u(rng));
+    OrientedBox init = truth;
+    init.centre += 0.015 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    init.R_world_object =
+        rotation_from_rpy(1.5 * kDeg * u(rng), 1.5 * kDeg * u(rng), (20 + 6 * u(rng)) * kDeg);
+    init.half_extents += 0.012 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const auto r = optimise_object(init, obs, pts, yaws, Eigen::Vector3d::UnitZ());
+    ASSERT_EQ(r.status, Status::ok) << r.message;
+    EXPECT_LT((r.box.centre - truth.centre).norm(), 0.005) << seed;
+    EXPECT_LT(yaw_error_mod90(rpy_from_rotation(r.box.R_world_object).z(), 20 * kDeg), 2 * kDeg)
+        << seed;
+    EXPECT_LT((r.box.half_extents - truth.half_extents).cwiseAbs().maxCoeff(), 0.005) << seed;
+  }
+}
+
+TEST(OptimiseObject, BadInput) {
+  OrientedBox b;
+  b.half_extents = {0.05, 0.05, 0.05};
+  EXPECT_EQ(optimise_object(b, {}, {}, {}, std::nullopt).status, Status::too_few_points);
+  OrientedBox nan_box = b;
+  nan_box.centre.x() = std::nan("");
+  EXPECT_EQ(optimise_object(nan_box, {}, {{0, 0, 0}}, {}, std::nullopt).status,
+            Status::non_finite_input);
+  OrientedBox flat = b;
+  flat.half_extents.z() = 0.0;
+  EXPECT_EQ(optimise_object(flat, {}, {{0, 0, 0}}, {}, std::nullopt).status, Status::degenerate);
+}
