@@ -1,0 +1,378 @@
+#include "activemap/hw/replay/tum_folder_reader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <optional>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+namespace activemap::hw::replay {
+
+namespace fs = std::filesystem;
+
+std::optional<TumIntrinsics> intrinsics_from_option(const std::string& text, std::string* error) {
+  TumIntrinsics in;
+  in.name = text;
+  // TUM's published calibrations of the Kinect colour cameras.
+  if (text == "fr1") {
+    in.K = {640, 480, 517.3, 516.5, 318.6, 255.3};
+    in.distortion = {0.2624, -0.9531, -0.0054, 0.0026, 1.1633};
+    return in;
+  }
+  if (text == "fr2") {
+    in.K = {640, 480, 520.9, 521.0, 325.1, 249.7};
+    in.distortion = {0.2312, -0.7849, -0.0033, -0.0001, 0.9172};
+    return in;
+  }
+  if (text == "fr3") {
+    in.K = {640, 480, 535.4, 539.2, 320.1, 247.6};
+    return in;
+  }
+  std::string s = text;
+  std::replace(s.begin(), s.end(), ',', ' ');
+  std::istringstream is(s);
+  double v[4];
+  int n = 0;
+  while (n < 4 && is >> v[n]) ++n;
+  std::string rest;
+  if (n != 4 || (is >> rest) || !std::isfinite(v[0] + v[1] + v[2] + v[3]) || v[0] <= 0 || v[1] <= 0) {
+    if (error) *error = "intrinsics must be fr1, fr2, fr3 or \"fx,fy,cx,cy\" (px, fx and fy > 0), got \"" + text + "\"";
+    return std::nullopt;
+  }
+  in.name = "custom";
+  in.K = {640, 480, v[0], v[1], v[2], v[3]};
+  return in;
+}
+
+std::optional<TumIntrinsics> load_intrinsics_yaml(const fs::path& file, std::string* error) {
+  auto fail = [&](const std::string& m, int line) -> std::optional<TumIntrinsics> {
+    if (error) *error = file.string() + ":" + std::to_string(line) + ": " + m;
+    return std::nullopt;
+  };
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    return fail(e.msg, e.mark.line + 1);
+  }
+  if (!root.IsMap()) return fail("expected a map with fx, fy, cx, cy", 1);
+  TumIntrinsics in;
+  in.name = "yaml";
+  const char* known[] = {"fx", "fy", "cx", "cy", "width", "height", "distortion", "depth_factor"};
+  try {
+    for (const auto& kv : root) {
+      const std::string key = kv.first.as<std::string>();
+      if (std::find(std::begin(known), std::end(known), key) == std::end(known))
+        return fail("unknown key '" + key + "' (known: fx fy cx cy width height distortion depth_factor)",
+                    kv.first.Mark().line + 1);
+    }
+    for (const char* k : {"fx", "fy", "cx", "cy"})
+      if (!root[k]) return fail(std::string("missing '") + k + "'", 1);
+    in.K.fx = root["fx"].as<double>();
+    in.K.fy = root["fy"].as<double>();
+    in.K.cx = root["cx"].as<double>();
+    in.K.cy = root["cy"].as<double>();
+    if (root["width"]) in.K.width = root["width"].as<int>();
+    if (root["height"]) in.K.height = root["height"].as<int>();
+    if (root["depth_factor"]) in.depth_factor = root["depth_factor"].as<double>();
+    if (root["distortion"]) {
+      const auto d = root["distortion"];
+      if (!d.IsSequence() || d.size() > 5)
+        return fail("distortion must be a list of at most 5 numbers [k1, k2, p1, p2, k3]", d.Mark().line + 1);
+      for (size_t i = 0; i < d.size(); ++i) in.distortion[i] = d[i].as<double>();
+    }
+  } catch (const YAML::Exception& e) {
+    return fail("bad value: " + e.msg, e.mark.line + 1);
+  }
+  if (!(in.K.fx > 0 && in.K.fy > 0) || in.K.width <= 0 || in.K.height <= 0 || !(in.depth_factor > 0))
+    return fail("fx, fy, width, height and depth_factor must be positive", 1);
+  return in;
+}
+
+namespace {
+struct Stamped {
+  double t;
+  std::string file;
+};
+
+// "timestamp file" lines; '#' comments. Returns false when the file cannot be opened.
+bool read_list(const fs::path& p, std::vector<Stamped>* out, std::vector<std::string>* warnings) {
+  std::ifstream in(p);
+  if (!in) return false;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream is(line);
+    Stamped s;
+    if (!(is >> s.t >> s.file) || !std::isfinite(s.t)) {
+      warnings->push_back(p.filename().string() + ":" + std::to_string(n) + ": skipped unreadable line");
+      continue;
+    }
+    out->push_back(s);
+  }
+  return true;
+}
+
+// One-to-one association of two time-ordered lists, in order (no crossing pairs): the most
+// pairs within max_dt, then the least total |dt|. TUM's associate.py (greedy, closest pair
+// first) can drop frames in a cascade when the depth stream runs about half a frame off
+// the colour stream (fr1: depth 12-17 ms before colour): taking the closer "later" depth
+// for one colour frame steals the next one's. A dynamic programme over the colour frames
+// with state = last depth index used; states whose last index is below every candidate of
+// the current colour frame are equivalent for the rest and merged (few states remain).
+std::vector<std::pair<size_t, size_t>> associate_lists(const std::vector<Stamped>& a, const std::vector<Stamped>& b,
+                                                       double max_dt) {
+  std::vector<size_t> ia(a.size()), ib(b.size());
+  for (size_t i = 0; i < ia.size(); ++i) ia[i] = i;
+  for (size_t j = 0; j < ib.size(); ++j) ib[j] = j;
+  std::stable_sort(ia.begin(), ia.end(), [&](size_t x, size_t y) { return a[x].t < a[y].t; });
+  std::stable_sort(ib.begin(), ib.end(), [&](size_t x, size_t y) { return b[x].t < b[y].t; });
+  struct Node {
+    size_t i, j;
+    long parent;
+  };
+  struct State {
+    long last_j;   // sorted depth index used last, -1 none
+    int count;
+    double cost;
+    long node;     // -1 none
+  };
+  auto better = [](const State& x, const State& y) {
+    return x.count != y.count ? x.count > y.count : x.cost < y.cost;
+  };
+  std::vector<Node> nodes;
+  std::vector<State> states{{-1, 0, 0.0, -1}};
+  size_t lo = 0;
+  for (size_t si = 0; si < ia.size(); ++si) {
+    const double t = a[ia[si]].t;
+    while (lo < ib.size() && b[ib[lo]].t < t - max_dt) ++lo;
+    std::vector<size_t> cand;
+    for (size_t sj = lo; sj < ib.size() && b[ib[sj]].t <= t + max_dt; ++sj) cand.push_back(sj);
+    if (cand.empty()) continue;
+    // Merge the states below the first candidate.
+    std::vector<State> next;
+    std::optional<State> merged;
+    for (const auto& s : states) {
+      if (s.last_j < static_cast<long>(cand.front())) {
+        if (!merged || better(s, *merged)) merged = s;
+      } else {
+        next.push_back(s);
+      }
+    }
+    if (merged) {
+      merged->last_j = static_cast<long>(cand.front()) - 1;
+      next.push_back(*merged);
+    }
+    std::vector<State> grown = next;  // skipping this colour frame keeps every state
+    for (size_t sj : cand) {
+      std::optional<State> best;
+      for (const auto& s : next)
+        if (s.last_j < static_cast<long>(sj)) {
+          State n{static_cast<long>(sj), s.count + 1, s.cost + std::abs(b[ib[sj]].t - t), s.node};
+          if (!best || better(n, *best)) best = n;
+        }
+      if (!best) continue;
+      nodes.push_back({ia[si], ib[sj], best->node});
+      best->node = static_cast<long>(nodes.size()) - 1;
+      auto it = std::find_if(grown.begin(), grown.end(), [&](const State& s) { return s.last_j == best->last_j; });
+      if (it == grown.end()) grown.push_back(*best);
+      else if (better(*best, *it)) *it = *best;
+    }
+    states = std::move(grown);
+  }
+  const State* best = nullptr;
+  for (const auto& s : states)
+    if (!best || better(s, *best)) best = &s;
+  std::vector<std::pair<size_t, size_t>> out;
+  for (long n = best ? best->node : -1; n >= 0; n = nodes[static_cast<size_t>(n)].parent)
+    out.emplace_back(nodes[static_cast<size_t>(n)].i, nodes[static_cast<size_t>(n)].j);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::optional<TumIntrinsics> guess_intrinsics(const fs::path& dir) {
+  const std::string name = fs::absolute(dir).lexically_normal().string();
+  for (const char* fr : {"fr1", "fr2", "fr3"}) {
+    const std::string longname = std::string("freiburg") + fr[2];
+    if (name.find(fr) != std::string::npos || name.find(longname) != std::string::npos)
+      return intrinsics_from_option(fr, nullptr);
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+std::optional<TumFolderReader> TumFolderReader::open(const fs::path& dir, const TumReaderOptions& o, std::string* error) {
+  auto fail = [&](const std::string& m) -> std::optional<TumFolderReader> {
+    if (error) *error = m;
+    return std::nullopt;
+  };
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return fail(dir.string() + ": not a folder");
+  TumFolderReader r;
+  r.dir_ = dir;
+  if (o.intrinsics) {
+    r.intrinsics_ = *o.intrinsics;
+  } else {
+    std::optional<fs::path> yaml;
+    for (const char* n : {"intrinsics.yaml", "camera.yaml"})
+      if (fs::exists(dir / n, ec)) {
+        yaml = dir / n;
+        break;
+      }
+    if (yaml) {
+      std::string e;
+      auto in = load_intrinsics_yaml(*yaml, &e);
+      if (!in) return fail(e);
+      r.intrinsics_ = *in;
+    } else if (auto g = guess_intrinsics(dir)) {
+      r.intrinsics_ = *g;
+      r.warnings_.push_back("no intrinsics given: using " + g->name + " from the folder name");
+    } else {
+      return fail(dir.string() + ": no intrinsics: give --intrinsics fr1|fr2|fr3|fx,fy,cx,cy or put an "
+                                 "intrinsics.yaml in the folder");
+    }
+  }
+
+  std::vector<TumEntry> all;
+  const fs::path assoc = dir / "associations.txt";
+  if (!fs::exists(dir / "rgb.txt", ec) && !fs::exists(assoc, ec))
+    return fail(dir.string() + ": no rgb.txt (nor associations.txt): not a TUM RGB-D folder");
+  // rgb.txt + depth.txt are associated here by timestamp; a precomputed associations.txt
+  // is used only without them (it may have been made with another rule and drop frames).
+  const bool lists = fs::exists(dir / "rgb.txt", ec) && fs::exists(dir / "depth.txt", ec);
+  if (lists && fs::exists(assoc, ec))
+    r.warnings_.push_back("associations.txt ignored: RGB and depth associated by timestamp from rgb.txt and "
+                          "depth.txt");
+  if (!lists && fs::exists(assoc, ec)) {
+    std::ifstream in(assoc);
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+      ++n;
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream is(line);
+      TumEntry e;
+      std::string a, b;
+      if (!(is >> e.t_rgb >> a >> e.t_depth >> b)) {
+        r.warnings_.push_back("associations.txt:" + std::to_string(n) + ": skipped unreadable line");
+        continue;
+      }
+      // Lines are either "t rgb t depth" or (associate.py on depth first) "t depth t rgb".
+      if (a.rfind("depth", 0) == 0 && b.rfind("rgb", 0) == 0) {
+        std::swap(a, b);
+        std::swap(e.t_rgb, e.t_depth);
+      }
+      e.rgb = dir / a;
+      e.depth = dir / b;
+      all.push_back(e);
+    }
+  } else {
+    std::vector<Stamped> rgb, depth;
+    read_list(dir / "rgb.txt", &rgb, &r.warnings_);
+    if (!read_list(dir / "depth.txt", &depth, &r.warnings_))
+      return fail(dir.string() + ": no depth.txt (nor associations.txt)");
+    for (const auto& [i, j] : associate_lists(rgb, depth, o.max_dt_s))
+      all.push_back({rgb[i].t, depth[j].t, dir / rgb[i].file, dir / depth[j].file});
+  }
+  // Time must increase: a frame out of order is skipped (logged).
+  std::vector<TumEntry> ordered;
+  for (const auto& e : all) {
+    if (std::abs(e.t_rgb - e.t_depth) > o.max_dt_s)
+      r.warnings_.push_back("skipped " + e.rgb.filename().string() + ": depth is " +
+                            std::to_string(std::abs(e.t_rgb - e.t_depth) * 1e3) + " ms away");
+    else if (!ordered.empty() && e.t_rgb <= ordered.back().t_rgb)
+      r.warnings_.push_back("skipped " + e.rgb.filename().string() + ": timestamp out of order");
+    else
+      ordered.push_back(e);
+  }
+  const int stride = std::max(1, o.stride);
+  for (size_t i = 0; i < ordered.size(); i += static_cast<size_t>(stride)) {
+    if (o.max_frames > 0 && static_cast<int>(r.entries_.size()) >= o.max_frames) break;
+    r.entries_.push_back(ordered[i]);
+  }
+  if (r.entries_.empty()) return fail(dir.string() + ": no RGB frame with a depth frame within " +
+                                      std::to_string(o.max_dt_s * 1e3) + " ms");
+  if (fs::exists(dir / "groundtruth.txt", ec)) {
+    int bad = 0;
+    r.groundtruth_ = read_tum_trajectory(dir / "groundtruth.txt", &bad);
+    if (bad > 0) r.warnings_.push_back("groundtruth.txt: skipped " + std::to_string(bad) + " bad lines");
+  }
+  return r;
+}
+
+std::optional<slam::RgbdFrame> TumFolderReader::read(size_t i, std::string* why) const {
+  auto fail = [&](const std::string& m) -> std::optional<slam::RgbdFrame> {
+    if (why) *why = m;
+    return std::nullopt;
+  };
+  if (i >= entries_.size()) return fail("no frame " + std::to_string(i));
+  const TumEntry& e = entries_[i];
+  cv::Mat bgr, raw;
+  try {
+    bgr = cv::imread(e.rgb.string(), cv::IMREAD_COLOR);
+    raw = cv::imread(e.depth.string(), cv::IMREAD_ANYDEPTH);
+  } catch (const cv::Exception& ex) {
+    return fail(std::string("OpenCV could not read an image: ") + ex.what());
+  }
+  if (bgr.empty()) return fail(e.rgb.string() + ": missing or unreadable colour image");
+  if (raw.empty()) return fail(e.depth.string() + ": missing or unreadable depth image");
+  if (raw.type() != CV_16U) return fail(e.depth.string() + ": depth is not a 16-bit single-channel PNG");
+  if (raw.size() != bgr.size()) return fail(e.depth.string() + ": depth and colour sizes differ");
+  slam::RgbdFrame f;
+  f.timestamp = e.t_rgb;
+  f.depth_time_offset = e.t_depth - e.t_rgb;
+  f.index = i;
+  f.bgr = bgr;
+  raw.convertTo(f.depth, CV_32F, 1.0 / intrinsics_.depth_factor);
+  f.K = intrinsics_.K;
+  f.K.width = bgr.cols;
+  f.K.height = bgr.rows;
+  f.distortion = intrinsics_.distortion;
+  return f;
+}
+
+std::vector<slam::eval::StampedPose> read_tum_trajectory(const fs::path& file, int* bad_lines) {
+  std::vector<slam::eval::StampedPose> out;
+  std::ifstream in(file);
+  std::string line;
+  int bad = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream is(line);
+    double v[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    int n = 0;
+    while (n < 8 && is >> v[n]) ++n;
+    const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
+    if (n != 8 || !std::isfinite(v[0]) || q.norm() < 0.5) {
+      ++bad;
+      continue;
+    }
+    slam::eval::StampedPose p;
+    p.t = v[0];
+    p.T.linear() = q.normalized().toRotationMatrix();
+    p.T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    out.push_back(p);
+  }
+  if (bad_lines) *bad_lines = bad;
+  return out;
+}
+
+std::string tum_trajectory_text(const std::vector<slam::eval::StampedPose>& poses) {
+  std::ostringstream os;
+  os << "# timestamp tx ty tz qx qy qz qw (T_world_camera; m)\n" << std::fixed;
+  for (const auto& p : poses) {
+    const Eigen::Quaterniond q(p.T.rotation());
+    const Eigen::Vector3d t = p.T.translation();
+    os << std::setprecision(6) << p.t << ' ' << std::setprecision(6) << t.x() << ' ' << t.y() << ' ' << t.z() << ' '
+       << std::setprecision(7) << q.x() << ' ' << q.y() << ' ' << q.z() << ' ' << q.w() << '\n';
+  }
+  return os.str();
+}
+
+}  // namespace activemap::hw::replay

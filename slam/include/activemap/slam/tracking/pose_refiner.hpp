@@ -1,0 +1,38 @@
+#pragma once
+// Motion-only refinement of a camera pose (Ceres): reprojection (+ depth where measured)
+// residuals with a Huber loss, and the odometry prior when given; outliers by chi-square
+// are dropped between rounds.
+#include <Eigen/Core>
+#include <vector>
+
+#include "activemap/slam/frames/rgbd_frame.hpp"
+#include "activemap/slam/tracking/cost_functions.hpp"
+
+namespace activemap::slam::tracking {
+
+struct PoseCorrespondence {
+  Eigen::Vector3d p_world;  // m
+  Eigen::Vector2d uv;       // undistorted px
+  double depth = 0.0;       // measured at uv, m (0 = none)
+  double sigma_px = 1.0;    // keypoint scale: 1.2^octave
+};
+
+struct RefineOptions {
+  int rounds = 3;
+  int iterations = 8;          // per round
+  double chi2_2dof = 5.991;    // Huber and outlier threshold, reprojection only (px^2 in sigma units)
+  double chi2_3dof = 7.815;    // with depth
+  DepthNoise depth_noise;
+  bool use_depth = true;
+};
+
+struct RefineResult {
+  Isometry3 T_world_camera = Isometry3::Identity();
+  std::vector<bool> inlier;
+  int inliers = 0;
+};
+
+RefineResult refine_pose(const std::vector<PoseCorrespondence>& c, const PinholeCamera& K,
+                         const Isometry3& T_initial, const OdometryPrior* prior, const RefineOptions& options = {});
+
+}  // namespace activemap::slam::tracking

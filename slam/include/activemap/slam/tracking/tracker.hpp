@@ -1,0 +1,127 @@
+#pragma once
+// RGB-D camera tracking (SPEC 2.1): ORB + depth per frame, frame-to-local-map matching
+// (projection-guided, brute force as fallback), PnP-RANSAC for the initial pose, Ceres
+// pose refinement (reprojection + depth, Huber, the odometry prior weighted by its
+// covariance), keyframes, local bundle adjustment per keyframe under a time budget,
+// loss detection, relocalisation against keyframes and the prior as fallback.
+// Poses are T_world_camera. The first frame's pose is its prior when it has one (the arm
+// base frame), else the identity.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "activemap/slam/frames/feature_builder.hpp"
+#include "activemap/slam/frames/rgbd_frame.hpp"
+#include "activemap/slam/tracking/feature_matcher.hpp"
+#include "activemap/slam/tracking/keyframe_selector.hpp"
+#include "activemap/slam/tracking/local_bundle_adjustment.hpp"
+#include "activemap/slam/tracking/local_map.hpp"
+#include "activemap/slam/tracking/pnp_ransac.hpp"
+#include "activemap/slam/tracking/pose_refiner.hpp"
+#include "activemap/slam/tracking/relocaliser.hpp"
+
+namespace activemap::slam::tracking {
+
+enum class TrackingState {
+  kInitialised,   // first frame: the map starts here
+  kTracking,      // tracked against the local map
+  kRelocalised,   // lost before, found again against a keyframe
+  kLostPrior,     // too few inliers: the pose is the odometry prior
+  kLost,          // too few inliers and no prior: constant-velocity guess
+  kSkipped,       // unusable frame (no image or no depth): nothing done
+};
+const char* state_name(TrackingState s);
+
+struct TrackerOptions {
+  FeatureOptions features;
+  MatchOptions matching;
+  PnpOptions pnp;
+  RefineOptions refine;
+  KeyframeOptions keyframes;
+  LocalBaOptions ba;
+  RelocaliseOptions relocalise;
+  size_t local_window = 8;      // keyframes whose points form the local map
+  int min_inliers = 20;         // fewer after refinement: lost
+  int min_init_points = 50;     // points with depth needed to start the map
+  bool use_prior = true;        // priors weight the refinement and replace lost poses
+  bool local_ba = true;
+  int max_new_points = 400;     // per keyframe
+  // Constant-velocity motion prior in the refinement when a frame has no odometry prior:
+  // the predicted pose with these standard deviations (0 = off). Damps single blurred frames.
+  double motion_prior_sigma_m = 0.0;      // m
+  double motion_prior_sigma_rad = 0.0;    // rad
+  bool compensate_depth_time = true;  // move depth to the colour image's time (constant velocity)
+  // final_poses(): every tracked non-keyframe is refined again (motion only, same residuals)
+  // against its inlier points as the local BA has left them, starting from its pose
+  // relative to its reference keyframe. Off: that relative pose alone.
+  bool refine_final_poses = true;
+  uint64_t seed = 1;            // RANSAC seeds derive from this and the frame index
+};
+
+struct TrackResult {
+  TrackingState state = TrackingState::kSkipped;
+  Isometry3 T_world_camera = Isometry3::Identity();
+  int features = 0, matches = 0, inliers = 0;
+  bool keyframe = false;
+  double track_ms = 0.0;        // features + matching + pose (BA excluded), wall clock
+  double ba_ms = 0.0;           // local BA run after this frame (0 if none)
+  std::string note;             // why a frame was skipped or lost
+};
+
+// Every frame's pose as finally known: relative to its reference keyframe, so that later
+// bundle adjustment of that keyframe moves it too.
+struct FrameObservation {     // one inlier of a tracked frame: the map point and its measurement
+  uint64_t point_id = 0;
+  Eigen::Vector2d uv;          // undistorted px
+  double depth = 0.0;          // m, 0 = none
+  double sigma_px = 1.0;
+};
+
+struct FrameRecord {
+  double timestamp = 0.0;
+  uint64_t index = 0;
+  TrackingState state = TrackingState::kSkipped;
+  int64_t reference_keyframe = -1;            // index into map().keyframes(), -1: absolute
+  Isometry3 T_ref_camera = Isometry3::Identity();  // T_keyframe_camera, or T_world_camera when absolute
+  bool keyframe = false;
+  std::vector<FrameObservation> observations;      // inliers (tracked non-keyframes)
+  std::optional<OdometryPrior> prior;              // used in the refinement when use_prior
+};
+
+class Tracker {
+ public:
+  explicit Tracker(TrackerOptions options = {});
+  TrackResult track(const RgbdFrame& frame);
+
+  const LocalMap& map() const { return map_; }
+  const FrameFeatures& last_features() const { return last_features_; }  // lines included
+  const TrackerOptions& options() const { return options_; }
+  const std::vector<FrameRecord>& records() const { return records_; }
+  // T_world_camera of every record after the latest bundle adjustment.
+  std::vector<Isometry3> final_poses() const;
+
+ private:
+  void start_map(const RgbdFrame& frame, const FrameFeatures& f, const Isometry3& T, TrackResult* r);
+  Keyframe& insert_keyframe(const RgbdFrame& frame, const FrameFeatures& f, const Isometry3& T,
+                            const std::vector<Match>& inlier_matches);
+  std::vector<MatchCandidate> local_candidates() const;
+  Isometry3 predict(const RgbdFrame& frame) const;
+  double velocity_scale(double dt) const;  // dt / (t_last - t_prev), 1 without timing
+  void cull_points(uint64_t keyframe_id);
+  void record(const RgbdFrame& frame, const TrackResult& r, const FrameFeatures* f = nullptr,
+              const std::vector<Match>* inliers = nullptr);
+
+  TrackerOptions options_;
+  FeatureBuilder builder_;
+  LocalMap map_;
+  FrameFeatures last_features_;
+  bool have_last_ = false, have_prev_ = false, lost_ = false;
+  Isometry3 T_last_ = Isometry3::Identity(), T_prev_ = Isometry3::Identity();
+  double t_last_ = 0.0, t_prev_ = 0.0;  // s
+  std::optional<OdometryPrior> last_prior_;
+  int frames_since_keyframe_ = 0;
+  std::vector<FrameRecord> records_;
+};
+
+}  // namespace activemap::slam::tracking

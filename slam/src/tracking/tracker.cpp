@@ -1,0 +1,370 @@
+#include "activemap/slam/tracking/tracker.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+
+namespace activemap::slam::tracking {
+
+const char* state_name(TrackingState s) {
+  switch (s) {
+    case TrackingState::kInitialised: return "initialised";
+    case TrackingState::kTracking: return "tracking";
+    case TrackingState::kRelocalised: return "relocalised";
+    case TrackingState::kLostPrior: return "lost_prior";
+    case TrackingState::kLost: return "lost";
+    case TrackingState::kSkipped: return "skipped";
+  }
+  return "?";
+}
+
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+cv::Vec3b colour_at(const RgbdFrame& frame, const cv::KeyPoint& kp) {
+  const int x = std::clamp(static_cast<int>(std::lround(kp.pt.x)), 0, frame.bgr.cols - 1);
+  const int y = std::clamp(static_cast<int>(std::lround(kp.pt.y)), 0, frame.bgr.rows - 1);
+  if (frame.bgr.type() == CV_8UC3) return frame.bgr.at<cv::Vec3b>(y, x);
+  const uint8_t g = frame.bgr.at<uint8_t>(y, x);
+  return {g, g, g};
+}
+
+std::vector<PoseCorrespondence> correspondences(const FrameFeatures& f, const LocalMap& map,
+                                                const std::vector<Match>& m) {
+  std::vector<PoseCorrespondence> c;
+  c.reserve(m.size());
+  for (const auto& x : m) {
+    const size_t k = static_cast<size_t>(x.keypoint);
+    c.push_back({map.points().at(x.point_id).p_world, f.uv[k], f.depth[k], std::pow(1.2, f.keypoints[k].octave)});
+  }
+  return c;
+}
+
+std::vector<Match> inliers_of(const std::vector<Match>& m, const RefineResult& r) {
+  std::vector<Match> out;
+  for (size_t i = 0; i < m.size(); ++i)
+    if (r.inlier[i]) out.push_back(m[i]);
+  return out;
+}
+}  // namespace
+
+// The motion `step` scaled by s (rotation angle and translation, first order).
+namespace {
+Isometry3 scaled_motion(const Isometry3& step, double s) {
+  const Eigen::AngleAxisd aa(step.rotation());
+  Isometry3 T = Isometry3::Identity();
+  T.linear() = Eigen::AngleAxisd(aa.angle() * s, aa.axis()).toRotationMatrix();
+  T.translation() = step.translation() * s;
+  return T;
+}
+}  // namespace
+
+double Tracker::velocity_scale(double dt) const {
+  const double span = t_last_ - t_prev_;
+  if (!(span > 1e-6) || !(dt > 0.0)) return 1.0;
+  return std::clamp(dt / span, 0.0, 4.0);
+}
+
+// EXPERIMENT-HOOK (remove)
+static TrackerOptions exp_hook(TrackerOptions o) {
+  auto env = [](const char* n, double d) { const char* v = std::getenv(n); return v ? std::atof(v) : d; };
+  o.refine_final_poses = env("AM_REFINE_FINAL", o.refine_final_poses ? 1 : 0) != 0;
+  o.local_ba = env("AM_BA", o.local_ba ? 1 : 0) != 0;
+  o.ba.window = static_cast<size_t>(env("AM_BA_WIN", static_cast<double>(o.ba.window)));
+  o.local_window = static_cast<size_t>(env("AM_LOCAL_WIN", static_cast<double>(o.local_window)));
+  o.refine.depth_noise.a = env("AM_DN_A", o.refine.depth_noise.a);
+  o.refine.depth_noise.b = env("AM_DN_B", o.refine.depth_noise.b);
+  o.ba.depth_noise = o.refine.depth_noise;
+  o.compensate_depth_time = env("AM_COMP", o.compensate_depth_time ? 1 : 0) != 0;
+  return o;
+}
+Tracker::Tracker(TrackerOptions options) : options_(exp_hook(options)), builder_(options_.features) {}
+
+Isometry3 Tracker::predict(const RgbdFrame& frame) const {
+  if (options_.use_prior && frame.prior && last_prior_)
+    return T_last_ * (last_prior_->T_world_camera.inverse() * frame.prior->T_world_camera);
+  if (have_prev_) return T_last_ * scaled_motion(T_prev_.inverse() * T_last_, velocity_scale(frame.timestamp - t_last_));
+  return T_last_;
+}
+
+std::vector<MatchCandidate> Tracker::local_candidates() const {
+  std::vector<MatchCandidate> c;
+  for (uint64_t id : map_.points_seen_by(map_.window(options_.local_window))) {
+    const MapPoint& p = map_.points().at(id);
+    c.push_back({id, p.p_world, p.descriptor});
+  }
+  return c;
+}
+
+void Tracker::start_map(const RgbdFrame& frame, const FrameFeatures& f, const Isometry3& T, TrackResult* r) {
+  insert_keyframe(frame, f, T, {});
+  r->state = TrackingState::kInitialised;
+  r->keyframe = true;
+  r->inliers = static_cast<int>(map_.keyframes().back().observations.size());
+}
+
+Keyframe& Tracker::insert_keyframe(const RgbdFrame& frame, const FrameFeatures& f, const Isometry3& T,
+                                   const std::vector<Match>& inlier_matches) {
+  Keyframe kf;
+  kf.frame_index = frame.index;
+  kf.timestamp = frame.timestamp;
+  kf.T_world_camera = T;
+  kf.K = frame.K;
+  if (options_.use_prior) kf.prior = frame.prior;
+  kf.features = f;
+  Keyframe& k = map_.add_keyframe(std::move(kf));
+  for (const auto& m : inlier_matches) {
+    map_.add_observation(k, m.point_id, m.keypoint);
+    if (MapPoint* p = map_.point(m.point_id)) p->descriptor = f.descriptors.row(m.keypoint).clone();
+  }
+  // New points from the unmatched keypoints with depth, nearest first (best depth).
+  std::vector<int> fresh;
+  for (size_t i = 0; i < f.size(); ++i)
+    if (f.has_depth(i) && k.point_of_keypoint[i] < 0) fresh.push_back(static_cast<int>(i));
+  std::stable_sort(fresh.begin(), fresh.end(), [&](int a, int b) {
+    return f.depth[static_cast<size_t>(a)] < f.depth[static_cast<size_t>(b)];
+  });
+  const size_t limit = map_.keyframes().size() == 1 ? fresh.size() : static_cast<size_t>(options_.max_new_points);
+  if (fresh.size() > limit) fresh.resize(limit);
+  for (int i : fresh) {
+    const auto& kp = f.keypoints[static_cast<size_t>(i)];
+    const uint64_t id = map_.add_point(T * f.p_camera[static_cast<size_t>(i)], f.descriptors.row(i),
+                                       colour_at(frame, kp), k.id);
+    map_.add_observation(k, id, i);
+  }
+  frames_since_keyframe_ = 0;
+  return k;
+}
+
+void Tracker::cull_points(uint64_t keyframe_id) {
+  std::vector<uint64_t> bad;
+  for (const auto& [id, p] : map_.points())
+    if (p.first_keyframe + 2 <= keyframe_id && p.visible >= 8 && p.found < 0.25 * p.visible) bad.push_back(id);
+  for (uint64_t id : bad) map_.remove_point(id);
+}
+
+void Tracker::record(const RgbdFrame& frame, const TrackResult& r, const FrameFeatures* f,
+                     const std::vector<Match>* inliers) {
+  FrameRecord rec;
+  rec.timestamp = frame.timestamp;
+  rec.index = frame.index;
+  rec.state = r.state;
+  rec.keyframe = r.keyframe;
+  if (options_.use_prior) rec.prior = frame.prior;
+  if (f && inliers && !r.keyframe && r.state == TrackingState::kTracking)
+    for (const auto& m : *inliers) {
+      const size_t k = static_cast<size_t>(m.keypoint);
+      rec.observations.push_back({m.point_id, f->uv[k], f->depth[k], std::pow(1.2, f->keypoints[k].octave)});
+    }
+  const bool relative = !map_.empty() && (r.state == TrackingState::kTracking ||
+                                          r.state == TrackingState::kRelocalised ||
+                                          r.state == TrackingState::kInitialised);
+  if (relative) {
+    rec.reference_keyframe = static_cast<int64_t>(map_.keyframes().size()) - 1;
+    rec.T_ref_camera = map_.keyframes().back().T_world_camera.inverse() * r.T_world_camera;
+  } else {
+    rec.T_ref_camera = r.T_world_camera;
+  }
+  records_.push_back(rec);
+}
+
+std::vector<Isometry3> Tracker::final_poses() const {
+  std::vector<Isometry3> out;
+  out.reserve(records_.size());
+  for (const auto& r : records_) {
+    if (r.reference_keyframe < 0) {
+      out.push_back(r.T_ref_camera);
+      continue;
+    }
+    const Keyframe& kf = map_.keyframes()[static_cast<size_t>(r.reference_keyframe)];
+    Isometry3 T = kf.T_world_camera * r.T_ref_camera;
+    if (options_.refine_final_poses && !r.keyframe && !r.observations.empty()) {
+      std::vector<PoseCorrespondence> c;
+      c.reserve(r.observations.size());
+      for (const auto& o : r.observations) {
+        auto it = map_.points().find(o.point_id);
+        if (it != map_.points().end()) c.push_back({it->second.p_world, o.uv, o.depth, o.sigma_px});
+      }
+      if (static_cast<int>(c.size()) >= options_.min_inliers) {
+        const RefineResult ref = refine_pose(c, kf.K, T, r.prior ? &*r.prior : nullptr, options_.refine);
+        if (ref.inliers >= options_.min_inliers) T = ref.T_world_camera;
+      }
+    }
+    out.push_back(T);
+  }
+  return out;
+}
+
+TrackResult Tracker::track(const RgbdFrame& frame) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TrackResult r;
+  r.T_world_camera = frame.prior ? frame.prior->T_world_camera : T_last_;
+  if (frame.bgr.empty() || frame.depth.empty() || frame.depth.size() != frame.bgr.size() ||
+      frame.depth.type() != CV_32F) {
+    r.note = "frame without a usable colour or depth image";
+    r.track_ms = ms_since(t0);
+    record(frame, r);
+    return r;
+  }
+  FrameFeatures f = builder_.build(frame);
+  if (options_.compensate_depth_time && frame.depth_time_offset != 0.0 && have_prev_ && t_last_ > t_prev_) {
+    // Constant velocity: the camera moves by T_prev^-1 T_last every (t_last - t_prev).
+    const Isometry3 T_rgb_depth =
+        scaled_motion(T_prev_.inverse() * T_last_, frame.depth_time_offset / (t_last_ - t_prev_));
+    compensate_depth_time(&f, frame.K, T_rgb_depth);
+  }
+  r.features = static_cast<int>(f.size());
+  const OdometryPrior* prior = options_.use_prior && frame.prior ? &*frame.prior : nullptr;
+  OdometryPrior motion_prior;
+
+  if (map_.empty()) {
+    const Isometry3 T = frame.prior ? frame.prior->T_world_camera : Isometry3::Identity();
+    r.T_world_camera = T;
+    if (f.valid_depth_count < options_.min_init_points) {
+      r.note = "too few features with depth to start the map (" + std::to_string(f.valid_depth_count) + ")";
+      r.track_ms = ms_since(t0);
+      record(frame, r);
+      return r;
+    }
+    start_map(frame, f, T, &r);
+    T_last_ = T;
+    t_last_ = frame.timestamp;
+    have_last_ = true;
+    last_prior_ = frame.prior;
+    last_features_ = f;
+    r.track_ms = ms_since(t0);
+    record(frame, r);
+    return r;
+  }
+
+  // 1. Predicted pose, local map, guided matching (wider, then brute force, when poor).
+  const Isometry3 T_pred = predict(frame);
+  if (!prior && have_prev_ && options_.motion_prior_sigma_m > 0.0 && options_.motion_prior_sigma_rad > 0.0) {
+    motion_prior.T_world_camera = T_pred;
+    motion_prior.covariance.setZero();
+    motion_prior.covariance.diagonal().head<3>().setConstant(std::pow(options_.motion_prior_sigma_rad, 2));
+    motion_prior.covariance.diagonal().tail<3>().setConstant(std::pow(options_.motion_prior_sigma_m, 2));
+    prior = &motion_prior;
+  }
+  const std::vector<MatchCandidate> cand = local_candidates();
+  std::vector<Match> matches = match_by_projection(f, frame.K, T_pred, cand, options_.matching);
+  constexpr size_t kFew = 60;
+  if (matches.size() < kFew || lost_) {
+    MatchOptions wide = options_.matching;
+    wide.radius_px *= 3.0;
+    auto m2 = match_by_projection(f, frame.K, T_pred, cand, wide);
+    if (m2.size() > matches.size()) matches = std::move(m2);
+  }
+  if (matches.size() < kFew) {
+    auto m3 = match_by_descriptor(f, cand, options_.matching);
+    if (m3.size() > matches.size()) matches = std::move(m3);
+  }
+  r.matches = static_cast<int>(matches.size());
+
+  // 2. PnP-RANSAC for the initial pose, then refinement; 3. a second, tight guided search.
+  Isometry3 T = T_pred;
+  int inliers = 0;
+  std::vector<Match> inlier_matches;
+  if (matches.size() >= 6) {
+    std::vector<Eigen::Vector3d> P;
+    std::vector<Eigen::Vector2d> uv;
+    for (const auto& m : matches) {
+      P.push_back(map_.points().at(m.point_id).p_world);
+      uv.push_back(f.uv[static_cast<size_t>(m.keypoint)]);
+    }
+    PnpOptions po = options_.pnp;
+    po.seed = options_.seed * 1000003ULL + frame.index + 1;
+    const PnpResult pnp = solve_pnp_ransac(P, uv, frame.K, po);
+    if (pnp.ok) T = pnp.T_world_camera;
+    RefineResult ref = refine_pose(correspondences(f, map_, matches), frame.K, T, prior, options_.refine);
+    MatchOptions tight = options_.matching;
+    tight.radius_px = 5.0;
+    std::vector<uint64_t> visible;
+    std::vector<Match> m2 = match_by_projection(f, frame.K, ref.T_world_camera, cand, tight, &visible);
+    if (m2.size() >= matches.size() / 2) {
+      RefineResult ref2 = refine_pose(correspondences(f, map_, m2), frame.K, ref.T_world_camera, prior, options_.refine);
+      if (ref2.inliers >= ref.inliers) {
+        ref = std::move(ref2);
+        matches = std::move(m2);
+      }
+    }
+    T = ref.T_world_camera;
+    inliers = ref.inliers;
+    inlier_matches = inliers_of(matches, ref);
+    for (uint64_t id : visible)
+      if (MapPoint* p = map_.point(id)) ++p->visible;
+    for (const auto& m : inlier_matches)
+      if (MapPoint* p = map_.point(m.point_id)) ++p->found;
+  }
+
+  // 4. Loss: relocalise against keyframes, else the prior, else the prediction.
+  if (inliers < options_.min_inliers) {
+    const auto reloc = relocalise(f, frame.K, map_, options_.relocalise);
+    bool found = false;
+    if (reloc) {
+      std::vector<Match> m = match_by_projection(f, frame.K, reloc->T_world_camera, cand, options_.matching);
+      RefineResult ref = refine_pose(correspondences(f, map_, m), frame.K, reloc->T_world_camera, prior, options_.refine);
+      if (ref.inliers >= options_.min_inliers) {
+        T = ref.T_world_camera;
+        inliers = ref.inliers;
+        inlier_matches = inliers_of(m, ref);
+        r.state = TrackingState::kRelocalised;
+        r.note = "relocalised against keyframe " + std::to_string(reloc->keyframe_id);
+        found = true;
+      }
+    }
+    if (!found) {
+      r.note = "lost: " + std::to_string(inliers) + " inliers";
+      if (frame.prior && options_.use_prior) {
+        T = frame.prior->T_world_camera;
+        r.state = TrackingState::kLostPrior;
+      } else {
+        T = T_pred;
+        r.state = TrackingState::kLost;
+      }
+      inlier_matches.clear();
+    }
+  } else {
+    r.state = TrackingState::kTracking;
+  }
+  lost_ = r.state == TrackingState::kLostPrior || r.state == TrackingState::kLost;
+  r.T_world_camera = T;
+  r.inliers = inliers;
+  ++frames_since_keyframe_;
+
+  // 5. Keyframe and local bundle adjustment (after the tracking time is taken).
+  bool make_keyframe = false;
+  if (!lost_) {
+    const Keyframe& last = map_.keyframes().back();
+    KeyframeQuery q{T, last.T_world_camera, inliers, static_cast<int>(last.observations.size()),
+                    frames_since_keyframe_};
+    make_keyframe = need_keyframe(q, options_.keyframes) || r.state == TrackingState::kRelocalised;
+    if (make_keyframe) insert_keyframe(frame, f, T, inlier_matches);
+  }
+  r.keyframe = make_keyframe;
+  last_features_ = f;
+  r.track_ms = ms_since(t0);
+  record(frame, r, &f, &inlier_matches);  // before BA: a keyframe's record is relative to itself
+  if (make_keyframe) {
+    const auto tb = std::chrono::steady_clock::now();
+    cull_points(map_.keyframes().back().id);
+    if (options_.local_ba) {
+      run_local_ba(map_, options_.ba);
+      T = map_.keyframes().back().T_world_camera;
+    }
+    r.ba_ms = ms_since(tb);
+  }
+  T_prev_ = T_last_;
+  t_prev_ = t_last_;
+  have_prev_ = have_last_;
+  T_last_ = T;
+  t_last_ = frame.timestamp;
+  have_last_ = true;
+  last_prior_ = frame.prior;
+  return r;
+}
+
+}  // namespace activemap::slam::tracking

@@ -1,0 +1,122 @@
+// Camera tracking accuracy and speed: the TUM excerpts (fr1_xyz every 1st, 3rd, 6th frame;
+// fr1_desk) and the simulated orbit with and without the arm prior. One iteration = one
+// whole sequence; counters: ATE RMSE (cm, SE(3)-aligned; sim also unaligned), median
+// tracking ms/frame (features + matching + pose, local BA excluded, one thread) and the
+// local BA's median ms per keyframe. The Open3D peer runs in scripts/bench.sh.
+#include <benchmark/benchmark.h>
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "activemap/hw/replay/sim_sequence.hpp"
+#include "activemap/hw/replay/tum_folder_reader.hpp"
+#include "activemap/hw/sim/scene_loader.hpp"
+#include "activemap/slam/tracking/tracker.hpp"
+
+using namespace activemap;
+
+namespace {
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+struct Run {
+  std::vector<slam::eval::StampedPose> est;
+  std::vector<double> track_ms, ba_ms;
+  int tracked = 0;
+};
+
+void add(Run* run, const slam::RgbdFrame& f, const slam::tracking::TrackResult& r) {
+  run->track_ms.push_back(r.track_ms);
+  if (r.ba_ms > 0) run->ba_ms.push_back(r.ba_ms);
+  if (r.state == slam::tracking::TrackingState::kTracking || r.state == slam::tracking::TrackingState::kInitialised ||
+      r.state == slam::tracking::TrackingState::kRelocalised)
+    ++run->tracked;
+  (void)f;
+}
+
+void finish(benchmark::State& state, Run& run, const slam::tracking::Tracker& tracker,
+            const std::vector<slam::eval::StampedPose>& truth) {
+  const auto poses = tracker.final_poses();
+  run.est.clear();
+  for (size_t i = 0; i < poses.size(); ++i) run.est.push_back({tracker.records()[i].timestamp, poses[i]});
+  const auto e = slam::eval::trajectory_errors(slam::eval::associate(run.est, truth));
+  state.counters["ate_cm"] = e.ate_rmse_m * 100;
+  state.counters["ate_unaligned_cm"] = e.ate_unaligned_rmse_m * 100;
+  state.counters["rpe_cm"] = e.rpe_trans_rmse_m * 100;
+  state.counters["track_ms"] = median(run.track_ms);
+  state.counters["ba_ms"] = median(run.ba_ms);
+  state.counters["frames"] = static_cast<double>(run.track_ms.size());
+  state.counters["tracked"] = run.tracked;
+}
+
+void BM_TrackTum(benchmark::State& state, const std::string& name, int stride) {
+  cv::setNumThreads(1);
+  const auto dir = std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / ".." / "shared" / "data" / "rgbd" / name;
+  hw::replay::TumReaderOptions o;
+  o.intrinsics = hw::replay::intrinsics_from_option("fr1", nullptr);
+  o.stride = stride;
+  std::string err;
+  auto reader = hw::replay::TumFolderReader::open(dir, o, &err);
+  if (!reader) {
+    state.SkipWithError(err.c_str());
+    return;
+  }
+  std::vector<slam::RgbdFrame> frames;
+  for (size_t i = 0; i < reader->size(); ++i)
+    if (auto f = reader->read(i, &err)) frames.push_back(*f);
+  for (auto _ : state) {
+    slam::tracking::Tracker tracker;
+    Run run;
+    for (const auto& f : frames) add(&run, f, tracker.track(f));
+    state.PauseTiming();
+    finish(state, run, tracker, reader->groundtruth());
+    state.ResumeTiming();
+  }
+  state.SetLabel(name + " every " + std::to_string(stride));
+}
+
+void BM_TrackSimOrbit(benchmark::State& state, bool prior) {
+  cv::setNumThreads(1);
+  const auto scene = hw::sim::load_scene_or_throw(std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / "assets/scenes/default.yaml");
+  hw::replay::SimSequenceOptions o;
+  o.path = "orbit";
+  hw::replay::SimSequence seq(scene, o);
+  std::vector<hw::replay::SimSequenceFrame> frames;
+  std::vector<slam::eval::StampedPose> truth;
+  for (size_t i = 0; i < seq.size(); ++i) {
+    frames.push_back(seq.frame(i));
+    truth.push_back({frames.back().frame.timestamp, frames.back().T_world_camera_true});
+  }
+  for (auto _ : state) {
+    slam::tracking::TrackerOptions to;
+    to.use_prior = prior;  // without: the first frame's prior anchors the world only
+    slam::tracking::Tracker tracker(to);
+    Run run;
+    for (const auto& f : frames) add(&run, f.frame, tracker.track(f.frame));
+    state.PauseTiming();
+    finish(state, run, tracker, truth);
+    state.ResumeTiming();
+  }
+  state.SetLabel(std::string("default scene, orbit, sensor noise, ") + (prior ? "arm prior" : "no prior"));
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int stride : {1, 3, 6})
+    benchmark::RegisterBenchmark(("BM_TrackTum/fr1_xyz/" + std::to_string(stride)).c_str(), BM_TrackTum,
+                                 "tum_fr1_xyz_37f", stride)
+        ->Unit(benchmark::kMillisecond)->Iterations(3);
+  benchmark::RegisterBenchmark("BM_TrackTum/fr1_desk/1", BM_TrackTum, "tum_fr1_desk_9f", 1)
+      ->Unit(benchmark::kMillisecond)->Iterations(3);
+  benchmark::RegisterBenchmark("BM_TrackSimOrbit/prior", BM_TrackSimOrbit, true)->Unit(benchmark::kMillisecond)->Iterations(1);
+  benchmark::RegisterBenchmark("BM_TrackSimOrbit/no_prior", BM_TrackSimOrbit, false)
+      ->Unit(benchmark::kMillisecond)->Iterations(1);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,6 @@
+# Replay input: TUM RGB-D folders (good and bad), real TUM frames through the tracker
+# (skipped without ../shared/data), the simulated sequence with the arm prior.
+activemap_add_test(hw_replay_tests
+  SOURCES test_tum_folder_reader.cpp test_tum_tracking.cpp test_sim_sequence.cpp
+  LIBS activemap_hw opencv_imgcodecs)
+target_include_directories(hw_replay_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)

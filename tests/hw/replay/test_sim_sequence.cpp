@@ -1,0 +1,73 @@
+// The simulated sequence: the scripted paths, the arm prior near the truth with a
+// consistent covariance, and tracking of a short orbit in the arm base frame.
+#include <gtest/gtest.h>
+
+#include "activemap/hw/arm/scene_arm.hpp"
+#include "activemap/hw/replay/sim_sequence.hpp"
+#include "activemap/hw/sim/camera_path.hpp"
+#include "activemap/hw/sim/scene_loader.hpp"
+#include "activemap/slam/tracking/tracker.hpp"
+
+using namespace activemap;
+
+namespace {
+hw::sim::Scene default_scene() {
+  return hw::sim::load_scene_or_throw(std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / "assets/scenes/default.yaml");
+}
+}  // namespace
+
+TEST(CameraPath, OrbitLooksAtTheDeskCentreAndInitVisitsTheFourViews) {
+  const auto scene = default_scene();
+  const auto orbit = hw::sim::camera_path(scene, "orbit");
+  ASSERT_TRUE(orbit);
+  EXPECT_EQ(orbit->size(), 90u);
+  const Eigen::Vector3d target(scene.desk.centre.x(), scene.desk.centre.y(), scene.desk.height);
+  for (const auto& T : *orbit) {
+    const Eigen::Vector3d to = (target - T.translation()).normalized();
+    EXPECT_GT(to.dot(T.rotation().col(2)), 0.9999);
+  }
+  const auto init = hw::sim::camera_path(scene, "init", {.frames = 31});
+  ASSERT_TRUE(init);
+  EXPECT_EQ(init->size(), 31u);
+  EXPECT_FALSE(hw::sim::camera_path(scene, "spiral"));
+}
+
+TEST(SimSequence, PriorIsNearTheTruthAndItsCovarianceIsConsistent) {
+  const auto scene = default_scene();
+  hw::replay::SimSequenceOptions o;
+  o.frames = 90;
+  hw::replay::SimSequence seq(scene, o);
+  auto f0 = seq.frame(0);
+  ASSERT_TRUE(f0.frame.prior);
+  const auto& C = f0.frame.prior->covariance;
+  const double sigma_pos = std::sqrt(C.diagonal().tail<3>().sum());
+  const double err = (f0.frame.prior->T_world_camera.translation() - f0.T_world_camera_true.translation()).norm();
+  EXPECT_GT(sigma_pos, 1e-5);
+  EXPECT_LT(sigma_pos, 0.01);
+  EXPECT_LT(err, 5 * sigma_pos + 1e-4);
+  EXPECT_EQ(C, C.transpose());
+  EXPECT_FALSE(f0.frame.bgr.empty());
+  EXPECT_EQ(f0.frame.depth.type(), CV_32F);
+}
+
+TEST(SimSequence, ShortOrbitIsTrackedInTheArmBaseFrame) {
+  const auto scene = default_scene();
+  hw::replay::SimSequenceOptions o;
+  o.frames = 90;  // 4 deg per frame
+  hw::replay::SimSequence seq(scene, o);
+  slam::tracking::TrackerOptions to;
+  to.use_prior = false;  // the first frame's prior anchors the world
+  slam::tracking::Tracker tracker(to);
+  double worst = 0.0;
+  std::vector<slam::Isometry3> truth;
+  for (size_t i = 0; i < 10; ++i) {
+    auto f = seq.frame(i);
+    truth.push_back(f.T_world_camera_true);
+    const auto r = tracker.track(f.frame);
+    EXPECT_NE(r.state, slam::tracking::TrackingState::kLost) << i;
+  }
+  const auto poses = tracker.final_poses();
+  for (size_t i = 0; i < poses.size(); ++i)
+    worst = std::max(worst, (poses[i].translation() - truth[i].translation()).norm());
+  EXPECT_LT(worst, 0.01);
+}

@@ -1,0 +1,117 @@
+// Each Ceres cost functor: its auto-differentiated Jacobian against central numeric
+// differentiation, and its residual at a known answer.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "activemap/slam/tracking/cost_functions.hpp"
+
+using namespace activemap::slam;
+using namespace activemap::slam::tracking;
+
+namespace {
+// Compares the Jacobians of `cost` at `params` with numeric ones (central differences).
+void expect_jacobians_match(const ceres::CostFunction& cost, std::vector<std::vector<double>> params, double tol) {
+  const int m = cost.num_residuals();
+  const auto& sizes = cost.parameter_block_sizes();
+  std::vector<double*> p;
+  for (auto& v : params) p.push_back(v.data());
+  std::vector<std::vector<double>> J(sizes.size());
+  std::vector<double*> Jp;
+  for (size_t b = 0; b < sizes.size(); ++b) {
+    J[b].resize(static_cast<size_t>(m * sizes[b]));
+    Jp.push_back(J[b].data());
+  }
+  std::vector<double> r(static_cast<size_t>(m)), rp(r), rm(r);
+  ASSERT_TRUE(cost.Evaluate(p.data(), r.data(), Jp.data()));
+  for (size_t b = 0; b < sizes.size(); ++b)
+    for (int k = 0; k < sizes[b]; ++k) {
+      const double h = 1e-6, keep = params[b][static_cast<size_t>(k)];
+      params[b][static_cast<size_t>(k)] = keep + h;
+      cost.Evaluate(p.data(), rp.data(), nullptr);
+      params[b][static_cast<size_t>(k)] = keep - h;
+      cost.Evaluate(p.data(), rm.data(), nullptr);
+      params[b][static_cast<size_t>(k)] = keep;
+      for (int i = 0; i < m; ++i) {
+        const double numeric = (rp[static_cast<size_t>(i)] - rm[static_cast<size_t>(i)]) / (2 * h);
+        EXPECT_NEAR(J[b][static_cast<size_t>(i * sizes[b] + k)], numeric, tol * std::max(1.0, std::abs(numeric)))
+            << "block " << b << " param " << k << " residual " << i;
+      }
+    }
+}
+
+Isometry3 some_pose() {
+  return pose_from_xyz_rpy({0.3, -0.2, 0.5}, {0.4, -0.3, 1.1});
+}
+}  // namespace
+
+TEST(CostFunctions, PoseParamsRoundTrip) {
+  const Isometry3 T = some_pose();
+  EXPECT_TRUE(params_to_pose(pose_to_params(T)).isApprox(T, 1e-12));
+  EXPECT_TRUE(params_to_pose(pose_to_params(Isometry3::Identity())).isApprox(Isometry3::Identity()));
+}
+
+TEST(CostFunctions, ReprojectionZeroAtTruthAndJacobian) {
+  const PinholeCamera K;
+  const Isometry3 T = some_pose();
+  const Eigen::Vector3d X_c(0.1, -0.05, 0.8);
+  const Eigen::Vector3d X_w = T * X_c;
+  const Eigen::Vector2d uv = *K.project(X_c);
+  std::unique_ptr<ceres::CostFunction> c(ReprojectionCost::create(K, uv.x(), uv.y(), 1.5));
+  const PoseParams p = pose_to_params(T);
+  std::vector<double> pose(p.data(), p.data() + 6), X(X_w.data(), X_w.data() + 3);
+  double r[2];
+  const double* blocks[] = {pose.data(), X.data()};
+  ASSERT_TRUE(c->Evaluate(blocks, r, nullptr));
+  EXPECT_NEAR(r[0], 0.0, 1e-9);
+  EXPECT_NEAR(r[1], 0.0, 1e-9);
+  X[0] += 0.01;  // away from the answer for the Jacobian test
+  expect_jacobians_match(*c, {pose, X}, 1e-5);
+}
+
+TEST(CostFunctions, ReprojectionDepthResidualAndJacobian) {
+  const PinholeCamera K;
+  const Isometry3 T = some_pose();
+  const Eigen::Vector3d X_c(-0.2, 0.1, 1.2);
+  const Eigen::Vector2d uv = *K.project(X_c);
+  // Depth measured 2 cm short: the third residual is (1.2 - 1.18) / sigma_z.
+  std::unique_ptr<ceres::CostFunction> c(ReprojectionDepthCost::create(K, uv.x(), uv.y(), 1.18, 1.0, 0.01));
+  const PoseParams p = pose_to_params(T);
+  const Eigen::Vector3d X_w = T * X_c;
+  std::vector<double> pose(p.data(), p.data() + 6), X(X_w.data(), X_w.data() + 3);
+  double r[3];
+  const double* blocks[] = {pose.data(), X.data()};
+  ASSERT_TRUE(c->Evaluate(blocks, r, nullptr));
+  EXPECT_NEAR(r[0], 0.0, 1e-9);
+  EXPECT_NEAR(r[1], 0.0, 1e-9);
+  EXPECT_NEAR(r[2], 2.0, 1e-9);
+  pose[4] += 0.02;
+  expect_jacobians_match(*c, {pose, X}, 1e-5);
+}
+
+TEST(CostFunctions, PosePriorResidualAndJacobian) {
+  const Isometry3 T_prior = some_pose();
+  Eigen::Matrix<double, 6, 6> cov = Eigen::Matrix<double, 6, 6>::Zero();
+  cov.diagonal() << 1e-4, 1e-4, 1e-4, 1e-6, 1e-6, 1e-6;  // 0.01 rad, 1 mm
+  std::unique_ptr<ceres::CostFunction> c(PosePriorCost::create(T_prior, cov));
+  // 2 mm off along world x: r = [0 0 0 2 0 0].
+  Isometry3 T = T_prior;
+  T.translation().x() += 0.002;
+  PoseParams p = pose_to_params(T);
+  std::vector<double> pose(p.data(), p.data() + 6);
+  double r[6];
+  const double* blocks[] = {pose.data()};
+  ASSERT_TRUE(c->Evaluate(blocks, r, nullptr));
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(r[i], i == 3 ? 2.0 : 0.0, 1e-7) << i;
+  // Rotated by 0.02 rad about the camera z: rotation residual 2 along z.
+  T = T_prior;
+  T.linear() = T_prior.rotation() * Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  p = pose_to_params(T);
+  pose.assign(p.data(), p.data() + 6);
+  ASSERT_TRUE(c->Evaluate(blocks, r, nullptr));
+  EXPECT_NEAR(r[2], 2.0, 1e-6);
+  EXPECT_NEAR(r[0], 0.0, 1e-6);
+  pose[0] += 0.05;
+  pose[5] -= 0.01;
+  expect_jacobians_match(*c, {pose}, 1e-5);
+}

@@ -1,0 +1,113 @@
+// The tracker on a synthetic textured room with a known camera path: accuracy in the world
+// frame of the first frame's prior, with and without priors, tracking loss and
+// relocalisation, and bad frames.
+#include <gtest/gtest.h>
+
+#include "activemap/slam/eval/trajectory_metrics.hpp"
+#include "activemap/slam/tracking/tracker.hpp"
+#include "synthetic_scene.hpp"
+
+using namespace activemap::slam;
+using namespace activemap::slam::tracking;
+
+namespace {
+constexpr int kFrames = 14;
+const PinholeCamera kK{320, 240, 262.5, 262.5, 159.5, 119.5};
+
+RgbdFrame frame_at(const activemap::testing::SyntheticRoom& room, int i, bool prior) {
+  const Isometry3 T = activemap::testing::room_path(0.05 * i);
+  RgbdFrame f = room.render(T, i / 30.0, static_cast<uint64_t>(i), kK);
+  if (prior || i == 0) {
+    f.prior = OdometryPrior{};
+    f.prior->T_world_camera = T;
+    f.prior->covariance.setZero();
+    f.prior->covariance.diagonal() << 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6;  // 1 mrad, 1 mm
+  }
+  return f;
+}
+
+double max_error(const Tracker& t) {
+  const auto poses = t.final_poses();
+  double worst = 0.0;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Isometry3 T = activemap::testing::room_path(0.05 * static_cast<double>(t.records()[i].index));
+    worst = std::max(worst, (poses[i].translation() - T.translation()).norm());
+  }
+  return worst;
+}
+}  // namespace
+
+// The synthetic depth is exact: tell the tracker so (the default is looser, for Kinects).
+TrackerOptions exact_depth() {
+  TrackerOptions o;
+  o.refine.depth_noise = {0.001, 0.001};
+  o.ba.depth_noise = {0.001, 0.001};
+  return o;
+}
+
+TEST(Tracker, TracksASyntheticPathInTheFirstFramesWorld) {
+  const activemap::testing::SyntheticRoom room;
+  Tracker tracker(exact_depth());
+  for (int i = 0; i < kFrames; ++i) {
+    const TrackResult r = tracker.track(frame_at(room, i, false));
+    EXPECT_TRUE(r.state == TrackingState::kTracking || r.state == TrackingState::kInitialised)
+        << i << " " << state_name(r.state) << " " << r.note;
+    EXPECT_FALSE(r.note.empty() && r.state == TrackingState::kSkipped);
+  }
+  EXPECT_LT(max_error(tracker), 0.005);
+  EXPECT_GE(tracker.map().keyframes().size(), 2u);
+  EXPECT_FALSE(tracker.last_features().lines.empty());
+}
+
+TEST(Tracker, PriorKeepsTheErrorSmall) {
+  const activemap::testing::SyntheticRoom room;
+  Tracker tracker;
+  for (int i = 0; i < kFrames; ++i) tracker.track(frame_at(room, i, true));
+  EXPECT_LT(max_error(tracker), 0.002);
+}
+
+TEST(Tracker, LossFallsBackToThePriorThenRelocalises) {
+  const activemap::testing::SyntheticRoom room;
+  Tracker tracker;
+  for (int i = 0; i < 6; ++i) tracker.track(frame_at(room, i, false));
+  // A frame of a blank wall: no features. With a prior: lost, the pose is the prior.
+  RgbdFrame blank = frame_at(room, 6, true);
+  blank.bgr.setTo(cv::Scalar(128, 128, 128));
+  const TrackResult lost = tracker.track(blank);
+  EXPECT_EQ(lost.state, TrackingState::kLostPrior);
+  EXPECT_TRUE(lost.T_world_camera.isApprox(blank.prior->T_world_camera));
+  // The same without a prior: lost, constant-velocity guess.
+  blank.prior.reset();
+  blank.index = 7;
+  EXPECT_EQ(tracker.track(blank).state, TrackingState::kLost);
+  // Back to a textured view: found again against the keyframes.
+  const TrackResult back = tracker.track(frame_at(room, 8, false));
+  EXPECT_TRUE(back.state == TrackingState::kRelocalised || back.state == TrackingState::kTracking)
+      << state_name(back.state);
+  EXPECT_LT((back.T_world_camera.translation() - activemap::testing::room_path(0.4).translation()).norm(), 0.01);
+}
+
+TEST(Tracker, BadFramesAreSkippedNotFatal) {
+  const activemap::testing::SyntheticRoom room;
+  Tracker tracker;
+  RgbdFrame none;
+  EXPECT_EQ(tracker.track(none).state, TrackingState::kSkipped);
+  // Depth of zeros before the map exists: nothing to start from.
+  RgbdFrame zeros = frame_at(room, 0, false);
+  zeros.depth.setTo(0.0f);
+  const TrackResult z = tracker.track(zeros);
+  EXPECT_EQ(z.state, TrackingState::kSkipped);
+  EXPECT_FALSE(z.note.empty());
+  tracker.track(frame_at(room, 1, false));  // the map starts here
+  // Zero depth while tracking: tracked from the map by reprojection alone.
+  RgbdFrame zeros2 = frame_at(room, 2, false);
+  zeros2.depth.setTo(0.0f);
+  EXPECT_NE(tracker.track(zeros2).state, TrackingState::kSkipped);
+  // Depth of another size or type: skipped with a reason.
+  RgbdFrame odd = frame_at(room, 3, false);
+  odd.depth = cv::Mat(10, 10, CV_32F, cv::Scalar(1));
+  EXPECT_EQ(tracker.track(odd).state, TrackingState::kSkipped);
+  odd.depth = cv::Mat(kK.height, kK.width, CV_16U, cv::Scalar(5000));
+  EXPECT_EQ(tracker.track(odd).state, TrackingState::kSkipped);
+  EXPECT_EQ(tracker.records().size(), 6u);
+}
