@@ -5,9 +5,13 @@ add_executable(activemap
   scene_check_command.cpp
   render_command.cpp
   arm_command.cpp
+  track_command.cpp
+  track_outputs.cpp
   number_list.cpp
   run_info.cpp
   scene_input.cpp
+  map_command.cpp
+  map_outputs.cpp
 )
 target_link_libraries(activemap PRIVATE activemap_hw activemap_render activemap_physics activemap_slam
                                         CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json

@@ -63,6 +63,53 @@ int run_cli(int argc, char** argv) {
                                    "the joint solution or why there is none");
   report->excludes(view);
 
+  // track
+  TrackOptions track;
+  auto* track_cmd = cli.add_subcommand(
+      "track",
+      "Track the camera on a TUM RGB-D folder or on the simulator along a scripted path: writes\n"
+      "trajectory.tum, keyframes.tum, cloud.ply, tracking.txt and, with ground truth, ate.json and\n"
+      "trajectory.png");
+  auto* tum = track_cmd->add_option("--tum", track.tum, "TUM RGB-D folder (rgb.txt + depth.txt or associations.txt)")
+                  ->check(CLI::ExistingDirectory);
+  track_cmd->add_option("--intrinsics", track.intrinsics,
+                        "TUM intrinsics: fr1, fr2, fr3 or \"fx,fy,cx,cy\" (px); default: intrinsics.yaml in the "
+                        "folder, else guessed from the folder name")
+      ->needs(tum);
+  track_cmd->add_option("--stride", track.stride, "Use every n-th frame of the TUM folder")->check(CLI::PositiveNumber)
+      ->needs(tum);
+  track_cmd->add_option("--max-frames", track.max_frames, "Stop after this many frames (0 = all)")
+      ->check(CLI::NonNegativeNumber);
+  auto* tscene = track_cmd->add_option("--scene", track.scene, "Scene YAML file (simulator)")->check(CLI::ExistingFile);
+  auto* tpath = track_cmd->add_option("--path", track.path,
+                                      "Scripted camera path: init (the four top views in turn) or orbit (a circle "
+                                      "looking at the desk centre)")
+                    ->check(CLI::IsMember({"init", "orbit"}))
+                    ->needs(tscene);
+  track_cmd->add_option("--frames", track.frames, "Simulator frames (default: the path's own)")
+      ->check(CLI::PositiveNumber)->needs(tscene);
+  track_cmd->add_flag("--no-noise", track.no_noise, "Simulator: turn the sensor and detector noise off")->needs(tscene);
+  track_cmd->add_flag("--no-prior", track.no_prior,
+                      "Simulator: use the arm's FK prior for the first frame only (the world anchor)")->needs(tscene);
+  track_cmd->add_flag("--no-ba", track.no_ba, "Turn the local bundle adjustment off");
+  track_cmd->add_option("--seed", track.seed, "Seed of RANSAC and of the simulator's noise");
+  track_cmd->add_option("--out", track.out, "Output folder (created)")->required();
+  tum->excludes(tscene);
+  tscene->needs(tpath);
+
+  // map
+  MapOptions map;
+  auto* map_cmd = cli.add_subcommand(
+      "map",
+      "Build the object map (cuboids and cylinders) from the simulated desk's views with ground-truth\n"
+      "camera poses: writes map.json, map.glb, overlay.png, metrics.json, metrics.md");
+  map_cmd->add_option("--scene", map.scene, "Scene YAML file")->required()->check(CLI::ExistingFile);
+  map_cmd->add_option("--views", map.views, "View set: init = the four top views over the desk corners")
+      ->check(CLI::IsMember({"init"}));
+  map_cmd->add_flag("--no-noise", map.no_noise, "Turn the sensor and detector noise off");
+  map_cmd->add_option("--seed", map.seed, "Seed of the noise and of the mapper (default: the scene's)");
+  map_cmd->add_option("--out", map.out, "Output folder (created)")->required();
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -90,6 +137,14 @@ int run_cli(int argc, char** argv) {
     }
     return run_arm(arm);
   }
+  if (*track_cmd) {
+    if (track.tum.empty() && track.scene.empty()) {
+      std::fprintf(stderr, "activemap track: give --tum DIR or --scene FILE --path init|orbit\n");
+      return kExitBadInput;
+    }
+    return run_track(track);
+  }
+  if (*map_cmd) return run_map(map);
   return kExitBadInput;
 }
 

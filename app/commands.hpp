@@ -42,4 +42,31 @@ struct ArmOptions {
 };
 int run_arm(const ArmOptions& o);
 
+// activemap track (--tum DIR | --scene FILE --path init|orbit) --out DIR
+struct TrackOptions {
+  std::filesystem::path tum;        // TUM RGB-D folder
+  std::string intrinsics;           // fr1|fr2|fr3|"fx,fy,cx,cy"; empty: intrinsics.yaml or the folder name
+  int stride = 1;                   // every stride-th frame
+  int max_frames = 0;               // 0 = all
+  std::filesystem::path scene;      // simulator
+  std::string path;                 // init | orbit
+  int frames = 0;                   // simulator frames (0: the path's default)
+  bool no_noise = false;
+  bool no_prior = false;            // the arm prior anchors the first frame only
+  bool no_ba = false;
+  std::filesystem::path out;
+  std::optional<uint64_t> seed;
+};
+int run_track(const TrackOptions& o);
+
+// activemap map --scene FILE --views init --out DIR
+struct MapOptions {
+  std::filesystem::path scene;   // the simulated desk
+  std::string views = "init";    // the view set
+  bool no_noise = false;
+  std::optional<uint64_t> seed;  // sensor, detector and mapper seeds
+  std::filesystem::path out;
+};
+int run_map(const MapOptions& o);
+
 }  // namespace activemap::app

@@ -39,10 +39,50 @@ def table(data):
     return "\n".join(lines) + "\n"
 
 
+def peer_table(ours, peers):
+    """Side-by-side tracking table: bench_tracking's BM_TrackTum runs against peer_*.json."""
+    by_key = {}
+    for b in ours.get("benchmarks", []):
+        m = re.match(r"BM_TrackTum/(\w+)/(\d+)", b.get("name", ""))
+        if m and b.get("run_type") != "aggregate":
+            by_key[("tum_%s" % m.group(1), int(m.group(2)))] = b
+    lines = [
+        "Same frames, same reader, intrinsics (fr1) and ATE code (SE(3) alignment); ms/frame is the",
+        "median per-frame time on one thread (ours: tracking without the local BA, reported apart).",
+        "",
+        "| sequence | frames | ours ATE (cm) | Open3D ATE (cm) | ours ms/frame | Open3D ms/frame | our local BA ms/keyframe |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for p in sorted(peers, key=lambda p: (p["sequence"], p["stride"])):
+        seq = os.path.basename(p["sequence"].rstrip("/"))
+        key = (seq.replace("_37f", "").replace("_9f", ""), p["stride"])
+        b = by_key.get(key, {})
+        fmt = lambda v, f="%.3f": (f % v) if isinstance(v, (int, float)) else "-"
+        lines.append("| %s every %d | %d | %s | %s | %s | %s | %s |" % (
+            seq, p["stride"], p["frames"], fmt(b.get("ate_cm")), fmt(p["ate_rmse_m"] * 100),
+            fmt(b.get("track_ms"), "%.1f"), fmt(p["ms_per_frame_median"], "%.1f"), fmt(b.get("ba_ms"), "%.1f")))
+    return "\n".join(lines) + "\n"
+
+
+def replace_section(text, name, body):
+    begin, end = "<!-- bench:%s -->" % name, "<!-- /bench:%s -->" % name
+    block = begin + "\n" + body + end
+    pattern = re.compile(re.escape(begin) + ".*?" + re.escape(end), re.S)
+    if pattern.search(text):
+        return pattern.sub(lambda _m: block, text)
+    return text + "\n## Benchmark: %s\n\n%s\n" % (name, block)
+
+
 def main():
     results_md = sys.argv[1]
     text = open(results_md).read() if os.path.exists(results_md) else "# Results\n"
+    peers = [json.load(open(p)) for p in sys.argv[2:] if os.path.basename(p).startswith("peer_")]
+    tracking = [p for p in sys.argv[2:] if os.path.basename(p) == "bench_tracking.json"]
+    if peers and tracking:
+        text = replace_section(text, "tracking_peer", peer_table(json.load(open(tracking[0])), peers))
     for path in sys.argv[2:]:
+        if os.path.basename(path).startswith("peer_"):
+            continue
         name = os.path.basename(path)[:-len(".json")]
         name = name[len("bench_"):] if name.startswith("bench_") else name
         with open(path) as f:

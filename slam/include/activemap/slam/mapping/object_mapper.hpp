@@ -1,0 +1,76 @@
+#pragma once
+// The object mapper (SPEC 2.2-2.6): keyframes with camera poses, detections and line
+// segments in; an object map out. Per keyframe:
+//   1. the points of each detection (detection_points: depth in the box or mask,
+//      box-plot depth rule, 1 cm above the table plane);
+//   2. data association, same class only: projected IoU >= 0.25 AND (motion IoU OR
+//      Mann-Whitney U per axis OR the centroid t test); the best projected IoU wins;
+//      otherwise a new object, unless the box is within 10 px of the image border;
+//      an associated detection adds its points within R_max of the object's centroid
+//      (0.9 R_max after 5 observations; R_max = centroid-to-corner distance);
+//   3. every object seen is re-estimated: isolation forest on its points, the shape from
+//      the class table (geometric choice for unknown classes), cuboids: line-aligned
+//      tight box (initial_cuboid) extended down to the table plane, slice-sparsity
+//      refinement, joint optimisation in Ceres; cylinders: circle fit on the top view,
+//      height from the table to the highest points;
+//   4. duplicates are merged: same class, never seen in the same keyframe, 3D IoU >= 0.3
+//      or the two-sample (Welch) t test on their points passing.
+// Deterministic: every random choice is seeded from options.seed and the object id.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "activemap/slam/eval/object_solid.hpp"
+#include "activemap/slam/frames/line_segment.hpp"
+#include "activemap/slam/frames/rgbd_frame.hpp"
+#include "activemap/slam/map/object_map.hpp"
+#include "activemap/slam/objects/shape_table.hpp"
+
+namespace activemap::slam {
+
+struct ObjectMapperOptions {
+  double min_projected_iou = 0.25;
+  double border_px = 10.0;          // no new object from a box this close to the border
+  int min_points = 30;              // points a detection needs to count
+  double voxel_m = 0.004;           // object points are kept on a voxel grid of this size
+  double min_score = 0.0;           // detections below are ignored
+  bool isolation_forest = true;
+  bool slice_refinement = true;
+  bool optimise = true;
+  int max_line_views = 12;          // most recent views kept per object for yaw and Ceres
+  uint64_t seed = 1;
+};
+
+struct MapperFrameReport {
+  int detections = 0;
+  int associated = 0;
+  int created = 0;
+  int skipped = 0;    // no points, low score, border, ...
+  int merged = 0;
+  std::vector<std::string> notes;  // why detections were skipped
+};
+
+class ObjectMapper {
+ public:
+  ObjectMapper(objects::ShapeTable shapes, ObjectMapperOptions options = {});
+  ~ObjectMapper();
+  ObjectMapper(ObjectMapper&&) noexcept;
+  ObjectMapper& operator=(ObjectMapper&&) noexcept;
+
+  void set_table_plane(const TablePlane& plane);
+  const TablePlane& table_plane() const;
+
+  // One keyframe; frame.detections are its detections, `lines` its line segments.
+  MapperFrameReport add_keyframe(const RgbdFrame& frame, const Isometry3& T_world_camera,
+                                 const std::vector<LineSegment2>& lines);
+
+  ObjectMap map() const;  // valid objects only
+  std::vector<eval::ObjectSolid> solids() const;
+  size_t object_count() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace activemap::slam

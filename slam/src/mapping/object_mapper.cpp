@@ -1,0 +1,338 @@
+#include "activemap/slam/mapping/object_mapper.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
+#include <unordered_map>
+
+#include "activemap/slam/eval/iou_solid.hpp"
+#include "activemap/slam/mapping/detection_points.hpp"
+#include "activemap/slam/objects/centroid_t_test.hpp"
+#include "activemap/slam/objects/circle_fit.hpp"
+#include "activemap/slam/objects/image_box.hpp"
+#include "activemap/slam/objects/initial_pose.hpp"
+#include "activemap/slam/objects/isolation_forest.hpp"
+#include "activemap/slam/objects/mann_whitney.hpp"
+#include "activemap/slam/objects/motion_iou.hpp"
+#include "activemap/slam/objects/optimise_object.hpp"
+#include "activemap/slam/objects/projected_iou.hpp"
+#include "activemap/slam/objects/slice_refinement.hpp"
+#include "activemap/slam/objects/tight_box.hpp"
+#include "activemap/slam/objects/welch_t_test.hpp"
+#include "activemap/slam/objects/yaw_line_score.hpp"
+
+namespace activemap::slam {
+
+namespace {
+using objects::ImageBox;
+using objects::OrientedBox;
+
+struct VoxelKey {
+  int64_t x, y, z;
+  bool operator==(const VoxelKey& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+struct VoxelHash {
+  size_t operator()(const VoxelKey& k) const {
+    return static_cast<size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+  }
+};
+
+struct Track {
+  int id = 0;
+  std::string class_name;
+  ObjectShape shape = ObjectShape::unknown;
+  std::unordered_map<VoxelKey, Eigen::Vector3d, VoxelHash> voxels;  // one point per voxel
+  std::vector<Eigen::Vector3d> centroid_history;
+  std::vector<objects::ObjectObservation> observations;
+  std::vector<objects::LineView> line_views;
+  std::set<uint64_t> keyframes;  // keyframe numbers it was seen in
+  std::optional<ImageBox> box_t1, box_t2;  // its boxes in the previous two keyframes
+  uint64_t last_keyframe = 0;
+  OrientedBox box;
+  bool box_valid = false;
+
+  std::vector<Eigen::Vector3d> points() const {
+    std::vector<Eigen::Vector3d> p;
+    p.reserve(voxels.size());
+    for (const auto& [k, v] : voxels) p.push_back(v);
+    std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) {  // deterministic order
+      return a.x() < b.x() || (a.x() == b.x() && (a.y() < b.y() || (a.y() == b.y() && a.z() < b.z())));
+    });
+    return p;
+  }
+  Eigen::Vector3d centroid() const {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto& [k, v] : voxels) c += v;
+    return voxels.empty() ? c : Eigen::Vector3d(c / static_cast<double>(voxels.size()));
+  }
+};
+
+Eigen::Vector3d mean_of(const std::vector<Eigen::Vector3d>& pts) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) c += p;
+  return pts.empty() ? c : Eigen::Vector3d(c / static_cast<double>(pts.size()));
+}
+
+eval::ObjectSolid solid_of(const Track& t) {
+  eval::ObjectSolid s;
+  s.name = t.class_name + "_" + std::to_string(t.id);
+  s.class_name = t.class_name;
+  s.shape = t.shape == ObjectShape::cylinder ? ObjectShape::cylinder : ObjectShape::cuboid;
+  s.centre = t.box.centre;
+  s.R_world_object = t.box.R_world_object;
+  s.half_extents = t.box.half_extents;
+  return s;
+}
+}  // namespace
+
+struct ObjectMapper::Impl {
+  objects::ShapeTable shapes;
+  ObjectMapperOptions options;
+  TablePlane table;
+  std::vector<Track> tracks;
+  int next_id = 1;
+  uint64_t keyframe_count = 0;
+
+  void add_points(Track& t, const std::vector<Eigen::Vector3d>& pts) const {
+    const double inv = 1.0 / options.voxel_m;
+    for (const auto& p : pts) {
+      const VoxelKey k{static_cast<int64_t>(std::floor(p.x() * inv)), static_cast<int64_t>(std::floor(p.y() * inv)),
+                       static_cast<int64_t>(std::floor(p.z() * inv))};
+      t.voxels.try_emplace(k, p);
+    }
+  }
+
+  // Extends a table-aligned box down to the table plane (objects stand on the table).
+  void extend_to_table(OrientedBox& b) const {
+    const Eigen::Vector3d up = b.R_world_object.col(2);
+    const double top = table.height_at(b.centre) + b.half_extents.z();
+    const double bottom = table.height_at(b.centre) - b.half_extents.z();
+    if (bottom <= 0.0 || top <= 0.0) return;
+    const double half = 0.5 * top;
+    b.centre += (half - table.height_at(b.centre)) * up / std::max(1e-9, up.dot(table.normal));
+    b.half_extents.z() = half;
+  }
+
+  void refit(Track& t) {
+    std::vector<Eigen::Vector3d> pts = t.points();
+    if (options.isolation_forest && static_cast<int>(pts.size()) >= 30) {
+      objects::IsolationForestOptions io;
+      io.seed = objects::isolation_seed(options.seed, static_cast<uint64_t>(t.id));
+      pts = objects::remove_isolation_outliers(pts, io);
+    }
+    if (static_cast<int>(pts.size()) < std::min(options.min_points, 10)) return;
+    if (t.shape == ObjectShape::unknown) t.shape = objects::resolve_shape(shapes, t.class_name, pts, table.normal);
+    if (t.shape == ObjectShape::unknown) t.shape = ObjectShape::cuboid;
+    const Eigen::Hyperplane<double, 3> plane(table.normal, table.d);
+    if (t.shape == ObjectShape::cylinder) {
+      const objects::CylinderFit c = objects::fit_upright_cylinder(pts, &plane);
+      if (c.status != objects::Status::ok || !(c.radius > 0.0) || !(c.half_height > 0.0)) return;
+      t.box.centre = c.centre;
+      t.box.R_world_object = objects::table_aligned_rotation(table.normal, 0.0);
+      t.box.half_extents = {c.radius, c.radius, c.half_height};
+      t.box_valid = true;
+      return;
+    }
+    const objects::InitialCuboid init = objects::initial_cuboid(pts, table.normal, t.line_views);
+    if (init.status != objects::Status::ok) return;
+    OrientedBox b = init.box;
+    extend_to_table(b);
+    if (options.slice_refinement) {
+      std::vector<Eigen::Vector3d> local;
+      local.reserve(pts.size());
+      for (const auto& p : pts) local.push_back(b.R_world_object.transpose() * (p - b.centre));
+      const objects::SliceRefinementResult r = objects::refine_by_slice_sparsity(local, b.half_extents);
+      if (r.status == objects::Status::ok && r.half_extents.minCoeff() > 0.0) {
+        b.centre += b.R_world_object * r.centre;
+        b.half_extents = r.half_extents;
+      }
+    }
+    if (options.optimise && !t.observations.empty()) {
+      std::vector<double> line_yaws;
+      for (const auto& v : t.line_views) {
+        const auto y = objects::supporting_line_yaws(b, v);
+        line_yaws.insert(line_yaws.end(), y.begin(), y.end());
+      }
+      objects::OptimiseObjectOptions oo;
+      oo.seed = objects::isolation_seed(options.seed + 1, static_cast<uint64_t>(t.id));
+      const objects::OptimiseObjectResult r =
+          objects::optimise_object(b, t.observations, pts, line_yaws, table.normal, oo);
+      if (r.status == objects::Status::ok && r.box.half_extents.allFinite() && r.box.half_extents.minCoeff() > 0.0 &&
+          r.box.centre.allFinite())
+        b = r.box;
+    }
+    if (b.half_extents.minCoeff() > 0.0 && b.centre.allFinite()) {
+      t.box = b;
+      t.box_valid = true;
+    }
+  }
+
+  bool associates(const Track& t, const ImageBox& det_box, const std::vector<Eigen::Vector3d>& pts,
+                  const Isometry3& T_wc, const PinholeCamera& K, double* iou) const {
+    if (!t.box_valid) return false;
+    const auto projected = objects::project_box_corners(t.box, T_wc, K);
+    const objects::ProjectedIouResult p = objects::projected_iou_test(projected, det_box, options.min_projected_iou);
+    *iou = p.iou;
+    if (!p.pass) return false;
+    const bool previous = t.last_keyframe + 1 == keyframe_count;
+    const auto b1 = previous ? t.box_t1 : std::nullopt;
+    const auto b2 = previous ? t.box_t2 : std::nullopt;
+    if (objects::motion_iou_test(det_box, b1, b2).pass) return true;
+    objects::MannWhitneyOptions mw;
+    mw.seed = objects::isolation_seed(options.seed + 2, static_cast<uint64_t>(t.id));
+    if (objects::mann_whitney_test(pts, t.points(), mw).pass) return true;
+    return objects::centroid_t_test(mean_of(pts), t.centroid_history).pass;
+  }
+
+  int merge_duplicates() {
+    int merged = 0;
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      for (size_t j = i + 1; j < tracks.size();) {
+        Track& a = tracks[i];
+        Track& b = tracks[j];
+        bool co_visible = false;
+        for (uint64_t k : b.keyframes)
+          if (a.keyframes.count(k)) co_visible = true;
+        bool same = false;
+        if (a.class_name == b.class_name && !co_visible && a.box_valid && b.box_valid) {
+          same = eval::iou_3d(solid_of(a), solid_of(b)) >= 0.3 || objects::welch_t_test(a.points(), b.points()).pass;
+        }
+        if (!same) {
+          ++j;
+          continue;
+        }
+        for (const auto& [k, v] : b.voxels) a.voxels.try_emplace(k, v);
+        a.centroid_history.insert(a.centroid_history.end(), b.centroid_history.begin(), b.centroid_history.end());
+        a.observations.insert(a.observations.end(), b.observations.begin(), b.observations.end());
+        a.line_views.insert(a.line_views.end(), b.line_views.begin(), b.line_views.end());
+        a.keyframes.insert(b.keyframes.begin(), b.keyframes.end());
+        tracks.erase(tracks.begin() + static_cast<std::ptrdiff_t>(j));
+        refit(tracks[i]);
+        ++merged;
+      }
+    }
+    return merged;
+  }
+};
+
+ObjectMapper::ObjectMapper(objects::ShapeTable shapes, ObjectMapperOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->shapes = std::move(shapes);
+  impl_->options = options;
+}
+ObjectMapper::~ObjectMapper() = default;
+ObjectMapper::ObjectMapper(ObjectMapper&&) noexcept = default;
+ObjectMapper& ObjectMapper::operator=(ObjectMapper&&) noexcept = default;
+
+void ObjectMapper::set_table_plane(const TablePlane& plane) { impl_->table = plane; }
+const TablePlane& ObjectMapper::table_plane() const { return impl_->table; }
+size_t ObjectMapper::object_count() const { return impl_->tracks.size(); }
+
+MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isometry3& T_wc,
+                                             const std::vector<LineSegment2>& lines) {
+  Impl& s = *impl_;
+  MapperFrameReport rep;
+  const uint64_t kf = s.keyframe_count;
+  rep.detections = static_cast<int>(frame.detections.size());
+  std::vector<size_t> seen;
+  std::vector<char> used(s.tracks.size(), 0);
+  for (const Detection& det : frame.detections) {
+    const ImageBox box = ImageBox::from_detection(det);
+    if (!box.valid() || box.area() <= 0.0) {
+      ++rep.skipped;
+      rep.notes.push_back(det.class_name + ": invalid box");
+      continue;
+    }
+    if (det.score < s.options.min_score) {
+      ++rep.skipped;
+      continue;
+    }
+    const DetectionPoints dp = detection_points(frame, T_wc, det, s.table);
+    if (static_cast<int>(dp.points_world.size()) < s.options.min_points) {
+      ++rep.skipped;
+      rep.notes.push_back(det.class_name + ": " + (dp.why_empty.empty() ? "too few points" : dp.why_empty));
+      continue;
+    }
+    int best = -1;
+    double best_iou = 0.0;
+    for (size_t i = 0; i < s.tracks.size(); ++i) {
+      if (used[i] || s.tracks[i].class_name != det.class_name) continue;
+      double iou = 0.0;
+      if (s.associates(s.tracks[i], box, dp.points_world, T_wc, frame.K, &iou) && iou > best_iou) {
+        best = static_cast<int>(i);
+        best_iou = iou;
+      }
+    }
+    const double W = frame.K.width, H = frame.K.height, m = s.options.border_px;
+    if (best < 0) {
+      if (det.x1 < m || det.y1 < m || det.x2 > W - 1 - m || det.y2 > H - 1 - m) {
+        ++rep.skipped;
+        rep.notes.push_back(det.class_name + ": new object too close to the image border");
+        continue;
+      }
+      Track t;
+      t.id = s.next_id++;
+      t.class_name = det.class_name;
+      s.add_points(t, dp.points_world);
+      s.tracks.push_back(std::move(t));
+      used.push_back(0);
+      best = static_cast<int>(s.tracks.size()) - 1;
+      ++rep.created;
+    } else {
+      Track& t = s.tracks[static_cast<size_t>(best)];
+      const double r_max = t.box.half_extents.norm() * (t.observations.size() >= 5 ? 0.9 : 1.0);
+      const Eigen::Vector3d c = t.box.centre;
+      std::vector<Eigen::Vector3d> near;
+      for (const auto& p : dp.points_world)
+        if ((p - c).norm() <= r_max) near.push_back(p);
+      s.add_points(t, near);
+      ++rep.associated;
+    }
+    used[static_cast<size_t>(best)] = 1;
+    Track& t = s.tracks[static_cast<size_t>(best)];
+    t.centroid_history.push_back(mean_of(dp.points_world));
+    t.observations.push_back({T_wc, frame.K, box});
+    t.line_views.push_back({T_wc, frame.K, box, objects::select_object_lines(lines, box)});
+    if (static_cast<int>(t.line_views.size()) > s.options.max_line_views) t.line_views.erase(t.line_views.begin());
+    if (static_cast<int>(t.observations.size()) > 3 * s.options.max_line_views)
+      t.observations.erase(t.observations.begin());
+    t.box_t2 = (t.last_keyframe + 1 == kf) ? t.box_t1 : std::nullopt;
+    t.box_t1 = box;
+    t.last_keyframe = kf;
+    t.keyframes.insert(kf);
+    seen.push_back(static_cast<size_t>(best));
+  }
+  for (size_t i : seen) s.refit(s.tracks[i]);
+  rep.merged = s.merge_duplicates();
+  ++s.keyframe_count;
+  return rep;
+}
+
+ObjectMap ObjectMapper::map() const {
+  ObjectMap m;
+  m.table = impl_->table;
+  for (const Track& t : impl_->tracks) {
+    if (!t.box_valid) continue;
+    MapObject o;
+    o.id = t.id;
+    o.class_name = t.class_name;
+    o.shape = t.shape == ObjectShape::cylinder ? ObjectShape::cylinder : ObjectShape::cuboid;
+    o.centre = t.box.centre;
+    o.rpy = rpy_from_rotation(t.box.R_world_object);
+    o.half_extents = t.box.half_extents;
+    if (o.shape == ObjectShape::cylinder) o.half_extents.y() = o.half_extents.x();
+    o.observations = static_cast<int>(t.centroid_history.size());
+    if (valid_object(o)) m.objects.push_back(o);
+  }
+  return m;
+}
+
+std::vector<eval::ObjectSolid> ObjectMapper::solids() const {
+  std::vector<eval::ObjectSolid> out;
+  for (const Track& t : impl_->tracks)
+    if (t.box_valid) out.push_back(solid_of(t));
+  return out;
+}
+
+}  // namespace activemap::slam

@@ -1,0 +1,3 @@
+activemap_add_test(test_slam_mapping
+  SOURCES test_detection_points.cpp
+  LIBS activemap_slam)
