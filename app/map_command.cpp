@@ -24,6 +24,10 @@
 namespace activemap::app {
 
 namespace {
+// An estimate whose centre is farther than this from a true object of its class is not
+// that object: the true one counts as missed and the estimate as a false positive.
+constexpr double kMatchGate_m = 0.10;
+
 slam::RgbdFrame to_rgbd(const hw::sim::SimFrame& f) {
   slam::RgbdFrame r;
   r.timestamp = f.timestamp;
@@ -110,7 +114,9 @@ int run_map(const MapOptions& o) {
   slam::write_object_map(o.out / "map.json", map);
   slam::write_object_map_glb(o.out / "map.glb", map);
   write_png_atomic(o.out / "overlay.png", draw_map_overlay(last.bgr, map, last.T_world_camera, last.K));
-  const auto metrics = slam::eval::evaluate_objects(map_solids(map), scene_truth_solids(scene));
+  slam::eval::ObjectMetricOptions metric_options;
+  metric_options.max_match_distance = kMatchGate_m;
+  const auto metrics = slam::eval::evaluate_objects(map_solids(map), scene_truth_solids(scene), metric_options);
   slam::io::write_file_atomic(o.out / "metrics.json", metrics_json(metrics));
   slam::io::write_file_atomic(o.out / "metrics.md",
                               metrics_markdown(metrics, "Object map of " + scene.file.filename().string() +

@@ -162,6 +162,9 @@ struct ObjectMapper::Impl {
           r.box.centre.allFinite())
         b = r.box;
     }
+    // The refinement and the optimisation may lift the bottom face off the table (no
+    // points within 1 cm of it survive the background filter): objects stand on it.
+    extend_to_table(b);
     if (b.half_extents.minCoeff() > 0.0 && b.centre.allFinite()) {
       t.box = b;
       t.box_valid = true;
@@ -195,12 +198,26 @@ struct ObjectMapper::Impl {
         for (uint64_t k : b.keyframes)
           if (a.keyframes.count(k)) co_visible = true;
         bool same = false;
+        bool confused = false;
         if (a.class_name == b.class_name && !co_visible && a.box_valid && b.box_valid) {
           same = eval::iou_3d(solid_of(a), solid_of(b)) >= 0.3 || objects::welch_t_test(a.points(), b.points()).pass;
+        } else if (a.class_name != b.class_name && a.box_valid && b.box_valid) {
+          // Beyond SPEC 2.2: a detector that confuses classes now and then makes a second
+          // object of another class in the same place. Two solid objects cannot share
+          // space, so when most of the smaller one lies inside the other they are one:
+          // the class seen more often wins (the older object on a tie).
+          const eval::ObjectSolid sa = solid_of(a), sb = solid_of(b);
+          const double smaller = std::min(sa.volume(), sb.volume());
+          confused = smaller > 0.0 && eval::intersection_volume(sa, sb) >= options.confusion_overlap * smaller;
+          same = confused;
         }
         if (!same) {
           ++j;
           continue;
+        }
+        if (confused && b.centroid_history.size() > a.centroid_history.size()) {
+          a.class_name = b.class_name;
+          a.shape = b.shape;
         }
         for (const auto& [k, v] : b.voxels) a.voxels.try_emplace(k, v);
         a.centroid_history.insert(a.centroid_history.end(), b.centroid_history.begin(), b.centroid_history.end());

@@ -9,8 +9,8 @@ std::vector<Isometry3> init_views(const Eigen::Vector2d& desk_min, const Eigen::
                                       {desk_max.x(), desk_max.y()}, {desk_min.x(), desk_max.y()}};
   std::vector<Isometry3> views;
   for (const auto& c : corners) {
-    const Eigen::Vector2d target = centre + 0.5 * (c - centre);
-    const Eigen::Vector2d eye = target + 0.3 * (base_xy - target);
+    const Eigen::Vector2d target = centre + 0.4 * (c - centre);
+    const Eigen::Vector2d eye = target + 0.5 * (base_xy - target);
     Isometry3 T;
     camera_look_at({eye.x(), eye.y(), desk_z + height_m}, {target.x(), target.y(), desk_z}, &T);
     views.push_back(T);

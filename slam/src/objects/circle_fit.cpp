@@ -131,6 +131,24 @@ CircleFit fit_circle(const std::vector<Eigen::Vector2d>& input, int max_iteratio
   return f;
 }
 
+CircleFit fit_circle_boundary(const std::vector<Eigen::Vector2d>& input, double inside_margin_m, int rounds,
+                              int min_kept) {
+  CircleFit f = fit_circle(input);
+  if (f.status != Status::ok) return f;
+  size_t kept_before = input.size();
+  for (int round = 0; round < rounds; ++round) {
+    std::vector<Eigen::Vector2d> outer;
+    for (const auto& p : input)
+      if ((p - f.centre).norm() >= f.radius - inside_margin_m) outer.push_back(p);
+    if (outer.size() == kept_before || static_cast<int>(outer.size()) < min_kept) break;
+    const CircleFit g = fit_circle(outer);
+    if (g.status != Status::ok) break;
+    f = g;
+    kept_before = outer.size();
+  }
+  return f;
+}
+
 CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
                                  const Eigen::Hyperplane<double, 3>* table) {
   CylinderFit out;
@@ -158,7 +176,7 @@ CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_worl
     zmin = std::min(zmin, q.z());
     zmax = std::max(zmax, q.z());
   }
-  const CircleFit c = fit_circle(top);
+  const CircleFit c = fit_circle_boundary(top);
   out.status = c.status;
   if (c.status != Status::ok) return out;
   const double z0 = table ? bottom_plane : zmin;

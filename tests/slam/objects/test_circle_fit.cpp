@@ -61,3 +61,38 @@ TEST(CylinderFit, UprightCylinderFromSidePoints) {
   const auto free = fit_upright_cylinder(pts);  // no table: from the lowest point
   EXPECT_NEAR(free.half_height, 0.054, 0.001);
 }
+
+// A camera above a closed cup sees its top disc (points inside the circle) and a third
+// of its wall: the plain fit shrinks the radius, the boundary fit recovers it.
+TEST(CylinderFit, TopDiscAndPartOfTheWallGiveTheTrueRadius) {
+  std::mt19937_64 rng(21);
+  std::normal_distribution<double> n(0.0, 0.0012);
+  std::uniform_real_distribution<double> u(0.0, 1.0), wall(-1.0, 1.0), z(0.012, 0.10);
+  const double r = 0.04, cx = 0.5, cy = -0.1;
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 800; ++i) {  // the top disc, uniform over its area
+    const double rr = r * std::sqrt(u(rng)), t = 2.0 * M_PI * u(rng);
+    pts.emplace_back(cx + rr * std::cos(t) + n(rng), cy + rr * std::sin(t) + n(rng), 0.10 + n(rng));
+  }
+  for (int i = 0; i < 400; ++i) {  // 2 rad of the wall
+    const double t = wall(rng);
+    pts.emplace_back(cx + r * std::cos(t) + n(rng), cy + r * std::sin(t) + n(rng), z(rng));
+  }
+  std::vector<Eigen::Vector2d> top;
+  for (const auto& p : pts) top.push_back(p.head<2>());
+  const auto plain = fit_circle(top);
+  ASSERT_EQ(plain.status, Status::ok);
+  EXPECT_LT(plain.radius, 0.9 * r);  // the bias this fit exists for
+  const Eigen::Hyperplane<double, 3> table(Eigen::Vector3d::UnitZ(), 0.0);
+  const auto c = fit_upright_cylinder(pts, &table);
+  ASSERT_EQ(c.status, Status::ok);
+  EXPECT_NEAR(c.radius, r, 0.002);
+  EXPECT_NEAR(c.centre.x(), cx, 0.002);
+  EXPECT_NEAR(c.centre.y(), cy, 0.002);
+  // Points exactly on a circle: the boundary fit is the plain fit.
+  std::vector<Eigen::Vector2d> ring;
+  for (int i = 0; i < 40; ++i) ring.emplace_back(0.1 * std::cos(0.1 * i), 0.1 * std::sin(0.1 * i));
+  const auto b = fit_circle_boundary(ring);
+  ASSERT_EQ(b.status, Status::ok);
+  EXPECT_NEAR(b.radius, 0.1, 1e-9);
+}

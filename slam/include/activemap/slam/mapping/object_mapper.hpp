@@ -14,7 +14,9 @@
 //      refinement, joint optimisation in Ceres; cylinders: circle fit on the top view,
 //      height from the table to the highest points;
 //   4. duplicates are merged: same class, never seen in the same keyframe, 3D IoU >= 0.3
-//      or the two-sample (Welch) t test on their points passing.
+//      or the two-sample (Welch) t test on their points passing; objects of different
+//      classes merge when most of the smaller lies inside the other (class confusion),
+//      keeping the class seen more often.
 // Deterministic: every random choice is seeded from options.seed and the object id.
 #include <memory>
 #include <string>
@@ -37,6 +39,9 @@ struct ObjectMapperOptions {
   bool isolation_forest = true;
   bool slice_refinement = true;
   bool optimise = true;
+  // Objects of different classes merge when this fraction of the smaller one's volume
+  // lies inside the other (a detector's class confusion; beyond SPEC 2.2).
+  double confusion_overlap = 0.5;
   int max_line_views = 12;          // most recent views kept per object for yaw and Ceres
   uint64_t seed = 1;
 };

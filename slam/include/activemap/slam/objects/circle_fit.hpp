@@ -22,6 +22,15 @@ CircleFit fit_circle_kasa(const std::vector<Eigen::Vector2d>& points);
 // sum (|p - c| - r)^2). Needs 3 finite, non-collinear points.
 CircleFit fit_circle(const std::vector<Eigen::Vector2d>& points, int max_iterations = 50);
 
+// The circle of a point set's outer boundary: a camera above a closed cylinder sees its
+// top disc (points inside the circle) and part of its wall (points on it), so a plain
+// fit to all points gives too small a radius. Starting from fit_circle, repeatedly
+// drops the points more than `inside_margin_m` inside the current circle and refits
+// (at most `rounds` times; stops when the kept set no longer changes or fewer than
+// `min_kept` points would stay). On points that all lie on a circle it equals fit_circle.
+CircleFit fit_circle_boundary(const std::vector<Eigen::Vector2d>& points, double inside_margin_m = 0.002,
+                              int rounds = 20, int min_kept = 12);
+
 struct CylinderFit {
   Status status = Status::ok;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // world, m
@@ -30,8 +39,8 @@ struct CylinderFit {
   double rms = 0.0;                                  // circle fit rms, m
 };
 
-// Upright cylinder (axis = the table normal, or world z when `table` is null): circle fit
-// on the points' top view; height from the points: from the table plane (when given) or
+// Upright cylinder (axis = the table normal, or world z when `table` is null): boundary
+// circle fit (fit_circle_boundary) on the points' top view; height from the points: from the table plane (when given) or
 // the lowest point up to the highest.
 CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
                                  const Eigen::Hyperplane<double, 3>* table = nullptr);
