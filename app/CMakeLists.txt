@@ -12,6 +12,7 @@ add_executable(activemap
   scene_input.cpp
   map_command.cpp
   map_outputs.cpp
+  fit_clouds_command.cpp
 )
 target_link_libraries(activemap PRIVATE activemap_hw activemap_render activemap_physics activemap_slam
                                         CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json

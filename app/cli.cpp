@@ -110,6 +110,21 @@ int run_cli(int argc, char** argv) {
   map_cmd->add_option("--seed", map.seed, "Seed of the noise and of the mapper (default: the scene's)");
   map_cmd->add_option("--out", map.out, "Output folder (created)")->required();
 
+  // fit-clouds
+  FitCloudsOptions fitc;
+  auto* fitc_cmd = cli.add_subcommand(
+      "fit-clouds",
+      "Fit every labelled object of labelled PCD clouds (e.g. ../shared/data/pointclouds/mOSD/*.pcd) as a\n"
+      "cuboid or cylinder from its points and the RANSAC table plane (shape chosen geometrically), and score\n"
+      "it by 3D IoU with the tight upright box of its points: writes fit.json, fit.md, run.json");
+  fitc_cmd->add_option("--pcd", fitc.pcd, "PCD files with fields label x y z [rgba] (ascii, binary or binary_compressed)")
+      ->required()->expected(1, -1);
+  fitc_cmd->add_flag("--raw-labels", fitc.raw_labels,
+                     "Every label > 0 is one object and the plane comes from every point (default: the mOSD "
+                     "scheme: 0 invalid, 1-9 table, 10k..10k+9 parts of object k)");
+  fitc_cmd->add_option("--seed", fitc.seed, "Seed of the isolation forest (default 1)");
+  fitc_cmd->add_option("--out", fitc.out, "Output folder (created)")->required();
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -145,6 +160,7 @@ int run_cli(int argc, char** argv) {
     return run_track(track);
   }
   if (*map_cmd) return run_map(map);
+  if (*fitc_cmd) return run_fit_clouds(fitc);
   return kExitBadInput;
 }
 

@@ -69,4 +69,13 @@ struct MapOptions {
 };
 int run_map(const MapOptions& o);
 
+// activemap fit-clouds --pcd FILE... --out DIR: labelled PCD clouds (mOSD) -> fit.json, fit.md
+struct FitCloudsOptions {
+  std::vector<std::filesystem::path> pcd;
+  bool raw_labels = false;       // every label > 0 is an object (default: the mOSD scheme)
+  std::optional<uint64_t> seed;  // isolation forest (default 1)
+  std::filesystem::path out;
+};
+int run_fit_clouds(const FitCloudsOptions& o);
+
 }  // namespace activemap::app

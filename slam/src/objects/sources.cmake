@@ -5,6 +5,7 @@ target_sources(activemap_slam PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/background_filters.cpp
   ${CMAKE_CURRENT_LIST_DIR}/centroid_t_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/circle_fit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fit_object_points.cpp
   ${CMAKE_CURRENT_LIST_DIR}/initial_pose.cpp
   ${CMAKE_CURRENT_LIST_DIR}/isolation_forest.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mann_whitney.cpp
