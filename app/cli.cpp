@@ -101,13 +101,43 @@ int run_cli(int argc, char** argv) {
   MapOptions map;
   auto* map_cmd = cli.add_subcommand(
       "map",
-      "Build the object map (cuboids and cylinders) from the simulated desk's views with ground-truth\n"
-      "camera poses: writes map.json, map.glb, overlay.png, metrics.json, metrics.md");
-  map_cmd->add_option("--scene", map.scene, "Scene YAML file")->required()->check(CLI::ExistingFile);
-  map_cmd->add_option("--views", map.views, "View set: init = the four top views over the desk corners")
-      ->check(CLI::IsMember({"init"}));
-  map_cmd->add_flag("--no-noise", map.no_noise, "Turn the sensor and detector noise off");
-  map_cmd->add_option("--seed", map.seed, "Seed of the noise and of the mapper (default: the scene's)");
+      "Build the object map (cuboids and cylinders, 9-DoF poses) from RGB-D frames with detections: the\n"
+      "simulated desk (--scene, ground-truth or tracked poses, metrics against the truth) or a recorded TUM\n"
+      "folder (--tum, tracked poses, FastestDet or detection files). Writes map.json, map.glb, overlay.png,\n"
+      "and on the simulator metrics.json and metrics.md");
+  auto* map_scene = map_cmd->add_option("--scene", map.scene, "Scene YAML file (the simulated desk)")
+                        ->check(CLI::ExistingFile);
+  auto* map_tum = map_cmd->add_option("--tum", map.tum, "TUM RGB-D folder (rgb.txt, depth.txt, ...)")
+                      ->check(CLI::ExistingDirectory)
+                      ->excludes(map_scene);
+  map_cmd->add_option("--views", map.views,
+                      "Simulator view set: init = the four top views over the desk quarters; orbit = a circle "
+                      "around the desk centre")
+      ->check(CLI::IsMember({"init", "orbit"}))
+      ->excludes(map_tum)
+      ->capture_default_str();
+  map_cmd->add_option("--poses", map.poses,
+                      "Simulator camera poses: truth, or tracked (the tracker with the arm's FK prior, run on "
+                      "every frame of the path)")
+      ->check(CLI::IsMember({"truth", "tracked"}))
+      ->excludes(map_tum)
+      ->capture_default_str();
+  map_cmd->add_option("--map-every", map.map_every, "orbit views: map every n-th frame")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  auto* map_det = map_cmd->add_option("--detector", map.detector,
+                                      "TUM: detect with FastestDet through OpenCV DNN: onnx = the shipped "
+                                      "assets/detector/FastestDet.onnx, or a path to a model")
+                      ->needs(map_tum);
+  map_cmd->add_option("--detections", map.detections, "TUM: folder of detection files <rgb timestamp>.txt")
+      ->check(CLI::ExistingDirectory)
+      ->needs(map_tum)
+      ->excludes(map_det);
+  map_cmd->add_option("--intrinsics", map.intrinsics, "TUM: fr1|fr2|fr3|fx,fy,cx,cy")->needs(map_tum);
+  map_cmd->add_option("--stride", map.stride, "TUM: use every n-th frame")->check(CLI::PositiveNumber)->needs(map_tum);
+  map_cmd->add_option("--max-frames", map.max_frames, "TUM: at most this many frames (0 = all)")->needs(map_tum);
+  map_cmd->add_flag("--no-noise", map.no_noise, "Simulator: turn the sensor and detector noise off");
+  map_cmd->add_option("--seed", map.seed, "Seed of the noise, the tracker and the mapper (default: the scene's)");
   map_cmd->add_option("--out", map.out, "Output folder (created)")->required();
 
   // fit-clouds

@@ -61,10 +61,18 @@ int run_track(const TrackOptions& o);
 
 // activemap map --scene FILE --views init --out DIR
 struct MapOptions {
-  std::filesystem::path scene;   // the simulated desk
-  std::string views = "init";    // the view set
+  std::filesystem::path scene;   // the simulated desk ...
+  std::string views = "init";    // ... its view set: init | orbit
+  std::string poses = "truth";   // ... camera poses: truth | tracked
+  int map_every = 10;            // orbit: map every n-th frame
+  std::filesystem::path tum;     // or a recorded TUM RGB-D folder ...
+  std::string detector;          // ... with FastestDet ("onnx" = the shipped model, or a .onnx path)
+  std::filesystem::path detections;  // ... or detection files (<rgb timestamp>.txt)
+  std::string intrinsics;        // TUM: fr1|fr2|fr3|fx,fy,cx,cy (default: intrinsics.yaml or the folder name)
+  int stride = 1;                // TUM: every n-th frame
+  int max_frames = 0;            // TUM: 0 = all
   bool no_noise = false;
-  std::optional<uint64_t> seed;  // sensor, detector and mapper seeds
+  std::optional<uint64_t> seed;  // sensor, detector, tracker and mapper seeds
   std::filesystem::path out;
 };
 int run_map(const MapOptions& o);

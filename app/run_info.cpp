@@ -35,6 +35,11 @@ void write_run_info(const std::filesystem::path& dir, const RunInfo& info) {
   nlohmann::json t = nlohmann::json::object();
   for (const auto& [k, v] : info.timings_s) t[k] = v;
   j["timings_s"] = t;
+  if (!info.results.empty()) {
+    nlohmann::json r = nlohmann::json::object();
+    for (const auto& [k, v] : info.results) r[k] = v;
+    j["results"] = r;
+  }
   std::filesystem::create_directories(dir);
   slam::io::write_file_atomic(dir / "run.json", j.dump(2) + "\n");
 }

@@ -12,6 +12,7 @@ struct RunInfo {
   std::string seed;
   double wall_s = 0.0;
   std::vector<std::pair<std::string, double>> timings_s;
+  std::vector<std::pair<std::string, double>> results;  // headline figures of the run ("results")
 };
 
 void set_command_line(int argc, char** argv);

@@ -42,4 +42,6 @@ else
   echo "bench: no $BUILD/bin/peer_open3d_odometry (Open3D not installed): tracking peer table not updated"
 fi
 python3 scripts/bench_to_results.py docs/results.md "$OUT_DIR"/bench_*.json "$OUT_DIR"/peer_*.json
+# Object-map accuracy on the seven paper scenes (init views; truth and tracked poses).
+python3 scripts/bench_map.py "$BUILD" docs/results.md "$OUT_DIR/map_runs"
 echo "bench: wrote docs/results.md"

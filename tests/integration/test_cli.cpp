@@ -113,3 +113,49 @@ TEST(Cli, RenderWithExplicitCameraPose) {
   EXPECT_NEAR(gt["camera"]["T_world_camera"]["position"][2].get<double>(), 0.6, 1e-9);
   EXPECT_NEAR(gt["camera"]["T_world_camera"]["matrix_row_major"][10].get<double>(), -1.0, 1e-9);
 }
+
+TEST(Cli, MapOnTheSimulatorWritesTheMapAndMetricsAgainstTheTruth) {
+  activemap::testing::TempDir dir;
+  const Result r = run("map --scene assets/scenes/paper/scene1.yaml --views init --seed 2 --out " + dir.path().string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"map.json", "map.glb", "overlay.png", "metrics.json", "metrics.md", "run.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
+  const auto metrics = nlohmann::json::parse(slurp(dir.path() / "metrics.json"));
+  ASSERT_EQ(metrics["objects"].size(), 4u);  // the scene's four true objects
+  // Seen whole from the init views with ground-truth poses, the objects found are good.
+  EXPECT_GE(metrics["mean"]["iou3d"].get<double>(), 0.45);
+  EXPECT_LE(metrics["mean"]["cde_cm"].get<double>(), 2.0);
+  for (const auto& o : metrics["objects"])
+    for (const char* k : {"name", "class", "shape", "iou3d", "iou2d", "cde_cm", "yae_deg"}) EXPECT_TRUE(o.contains(k)) << k;
+  const auto map = nlohmann::json::parse(slurp(dir.path() / "map.json"));
+  EXPECT_GE(map["objects"].size(), 3u);
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST(Cli, MapInputMistakesExitWithStatusTwo) {
+  activemap::testing::TempDir dir;
+  EXPECT_EQ(run("map --out " + dir.path().string()).status, 2);  // neither --scene nor --tum
+  EXPECT_EQ(run("map --scene assets/scenes/default.yaml --views spiral --out " + dir.path().string()).status, 2);
+  const std::filesystem::path tum = std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_desk_9f";
+  if (std::filesystem::exists(tum)) {  // a recorded folder needs a detection source
+    EXPECT_EQ(run("map --tum " + tum.string() + " --out " + dir.path().string()).status, 2);
+    EXPECT_EQ(run("map --tum " + tum.string() + " --detector /nonexistent.onnx --out " + dir.path().string()).status, 2);
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "map.json"));
+}
+
+TEST(Cli, MapOnARecordedTumFolderWithTheOnnxDetector) {
+  const std::filesystem::path tum = std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_desk_9f";
+  if (!std::filesystem::exists(tum)) GTEST_SKIP() << "no shared data";
+  activemap::testing::TempDir dir;
+  const Result r = run("map --tum " + tum.string() + " --detector onnx --out " + dir.path().string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto map = nlohmann::json::parse(slurp(dir.path() / "map.json"));
+  ASSERT_GE(map["objects"].size(), 1u) << r.output;  // a desk with a keyboard, books, a monitor...
+  for (const auto& o : map["objects"]) {
+    for (const auto& v : o["half_extents"]) EXPECT_GT(v.get<double>(), 0.0);
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "overlay.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "metrics.json"));  // no truth for the objects
+}

@@ -1,6 +1,7 @@
 #include "activemap/slam/mapping/object_mapper.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <set>
@@ -26,6 +27,12 @@ namespace activemap::slam {
 
 namespace {
 using objects::ImageBox;
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+struct StageTimes {
+  double isolation_ms = 0.0, initial_pose_ms = 0.0, optimise_ms = 0.0;
+};
 using objects::OrientedBox;
 
 struct VoxelKey {
@@ -114,13 +121,28 @@ struct ObjectMapper::Impl {
     b.half_extents.z() = half;
   }
 
-  void refit(Track& t) {
+  void refit(Track& t, StageTimes* times = nullptr) {
+    StageTimes local;
+    StageTimes& st = times ? *times : local;
     std::vector<Eigen::Vector3d> pts = t.points();
+    auto tic = Clock::now();
     if (options.isolation_forest && static_cast<int>(pts.size()) >= 30) {
       objects::IsolationForestOptions io;
       io.seed = objects::isolation_seed(options.seed, static_cast<uint64_t>(t.id));
       pts = objects::remove_isolation_outliers(pts, io);
     }
+    st.isolation_ms += ms_since(tic);
+    tic = Clock::now();
+    struct AddOnExit {  // the initial pose's time, however refit leaves
+      double& total;
+      Clock::time_point& from;
+      bool& done;
+      ~AddOnExit() {
+        if (!done) total += ms_since(from);
+      }
+    };
+    bool initial_done = false;
+    AddOnExit initial_timer{st.initial_pose_ms, tic, initial_done};
     if (static_cast<int>(pts.size()) < std::min(options.min_points, 10)) return;
     if (t.shape == ObjectShape::unknown) t.shape = objects::resolve_shape(shapes, t.class_name, pts, table.normal);
     if (t.shape == ObjectShape::unknown) t.shape = ObjectShape::cuboid;
@@ -148,6 +170,9 @@ struct ObjectMapper::Impl {
         b.half_extents = r.half_extents;
       }
     }
+    st.initial_pose_ms += ms_since(tic);
+    initial_done = true;
+    tic = Clock::now();
     if (options.optimise && !t.observations.empty()) {
       std::vector<double> line_yaws;
       for (const auto& v : t.line_views) {
@@ -162,6 +187,7 @@ struct ObjectMapper::Impl {
           r.box.centre.allFinite())
         b = r.box;
     }
+    st.optimise_ms += ms_since(tic);
     // The refinement and the optimisation may lift the bottom face off the table (no
     // points within 1 cm of it survive the background filter): objects stand on it.
     extend_to_table(b);
@@ -188,7 +214,7 @@ struct ObjectMapper::Impl {
     return objects::centroid_t_test(mean_of(pts), t.centroid_history).pass;
   }
 
-  int merge_duplicates() {
+  int merge_duplicates(std::vector<std::string>* notes) {
     int merged = 0;
     for (size_t i = 0; i < tracks.size(); ++i) {
       for (size_t j = i + 1; j < tracks.size();) {
@@ -215,6 +241,8 @@ struct ObjectMapper::Impl {
           ++j;
           continue;
         }
+        notes->push_back("merged " + b.class_name + "_" + std::to_string(b.id) + " into " + a.class_name + "_" +
+                         std::to_string(a.id) + (confused ? " (class confusion)" : " (duplicate)"));
         if (confused && b.centroid_history.size() > a.centroid_history.size()) {
           a.class_name = b.class_name;
           a.shape = b.shape;
@@ -254,6 +282,7 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
   rep.detections = static_cast<int>(frame.detections.size());
   std::vector<size_t> seen;
   std::vector<char> used(s.tracks.size(), 0);
+  const auto t_association = Clock::now();
   for (const Detection& det : frame.detections) {
     const ImageBox box = ImageBox::from_detection(det);
     if (!box.valid() || box.area() <= 0.0) {
@@ -320,8 +349,15 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
     t.keyframes.insert(kf);
     seen.push_back(static_cast<size_t>(best));
   }
-  for (size_t i : seen) s.refit(s.tracks[i]);
-  rep.merged = s.merge_duplicates();
+  rep.association_ms = ms_since(t_association);
+  StageTimes times;
+  for (size_t i : seen) s.refit(s.tracks[i], &times);
+  rep.isolation_ms = times.isolation_ms;
+  rep.initial_pose_ms = times.initial_pose_ms;
+  rep.optimise_ms = times.optimise_ms;
+  const auto t_merge = Clock::now();
+  rep.merged = s.merge_duplicates(&rep.notes);
+  rep.merge_ms = ms_since(t_merge);
   ++s.keyframe_count;
   return rep;
 }

@@ -52,6 +52,10 @@ struct MapperFrameReport {
   int created = 0;
   int skipped = 0;    // no points, low score, border, ...
   int merged = 0;
+  // Wall time of the stages in this keyframe, ms: object points + data association; the
+  // isolation forest; the initial pose (tight box, line alignment, slice refinement or
+  // the circle fit); the Ceres optimisation; the duplicate merge.
+  double association_ms = 0.0, isolation_ms = 0.0, initial_pose_ms = 0.0, optimise_ms = 0.0, merge_ms = 0.0;
   std::vector<std::string> notes;  // why detections were skipped
 };
 

@@ -1,0 +1,255 @@
+// The object mapper end to end on ray-cast frames of boxes and an upright cylinder
+// standing on the table z = 0, whose true solids are known; and on bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "activemap/slam/eval/iou_solid.hpp"
+#include "activemap/slam/mapping/object_mapper.hpp"
+
+using namespace activemap::slam;
+
+namespace {
+struct TrueSolid {
+  std::string class_name;
+  ObjectShape shape;
+  Eigen::Vector3d centre;       // m
+  Eigen::Vector3d half_extents; // m (cylinder: radius, radius, half height)
+};
+
+// Distance along the ray (o + t d) to an axis-aligned box, or +inf.
+double hit_box(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const TrueSolid& s) {
+  double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const double lo = s.centre[k] - s.half_extents[k], hi = s.centre[k] + s.half_extents[k];
+    if (std::abs(d[k]) < 1e-12) {
+      if (o[k] < lo || o[k] > hi) return std::numeric_limits<double>::infinity();
+      continue;
+    }
+    double a = (lo - o[k]) / d[k], b = (hi - o[k]) / d[k];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  return t0 <= t1 ? t0 : std::numeric_limits<double>::infinity();
+}
+
+// Distance to an upright closed cylinder, or +inf.
+double hit_cylinder(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const TrueSolid& s) {
+  const double r = s.half_extents.x(), zlo = s.centre.z() - s.half_extents.z(), zhi = s.centre.z() + s.half_extents.z();
+  double best = std::numeric_limits<double>::infinity();
+  if (std::abs(d.z()) > 1e-12) {  // the top cap
+    const double t = (zhi - o.z()) / d.z();
+    const Eigen::Vector3d p = o + t * d;
+    if (t > 0 && (p.head<2>() - s.centre.head<2>()).norm() <= r) best = t;
+  }
+  const Eigen::Vector2d oc = o.head<2>() - s.centre.head<2>(), dd = d.head<2>();
+  const double a = dd.squaredNorm(), b = 2 * oc.dot(dd), c = oc.squaredNorm() - r * r;
+  const double disc = b * b - 4 * a * c;
+  if (a > 1e-12 && disc >= 0) {
+    const double t = (-b - std::sqrt(disc)) / (2 * a);
+    const double z = o.z() + t * d.z();
+    if (t > 0 && z >= zlo && z <= zhi) best = std::min(best, t);
+  }
+  return best;
+}
+
+// A depth frame of the solids on the table z = 0 from a camera at `eye` looking at
+// `target`; one detection per visible solid (the bounding box of its pixels, grown by 2 px).
+RgbdFrame render(const std::vector<TrueSolid>& solids, const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                 Isometry3* T_wc, uint64_t index) {
+  RgbdFrame f;
+  f.index = index;
+  f.timestamp = static_cast<double>(index);
+  f.K = PinholeCamera{};
+  f.bgr = cv::Mat(f.K.height, f.K.width, CV_8UC3, cv::Scalar(128, 128, 128));
+  f.depth = cv::Mat(f.K.height, f.K.width, CV_32FC1, cv::Scalar(0.0f));
+  camera_look_at(eye, target, T_wc);
+  std::vector<int> counts(solids.size(), 0);
+  std::vector<int> x1(solids.size(), 1 << 30), y1(solids.size(), 1 << 30), x2(solids.size(), -1), y2(solids.size(), -1);
+  for (int v = 0; v < f.K.height; ++v)
+    for (int u = 0; u < f.K.width; ++u) {
+      const Eigen::Vector3d ray_c = f.K.backproject(u, v, 1.0);  // z = 1
+      const Eigen::Vector3d d = T_wc->linear() * ray_c;
+      const Eigen::Vector3d o = T_wc->translation();
+      double best = d.z() < 0 ? -o.z() / d.z() : std::numeric_limits<double>::infinity();  // the table
+      int who = -1;
+      for (size_t i = 0; i < solids.size(); ++i) {
+        const double t = solids[i].shape == ObjectShape::cylinder ? hit_cylinder(o, d, solids[i]) : hit_box(o, d, solids[i]);
+        if (t < best) {
+          best = t;
+          who = static_cast<int>(i);
+        }
+      }
+      if (!std::isfinite(best)) continue;
+      f.depth.at<float>(v, u) = static_cast<float>(best);  // ray_c has z = 1: t is the depth
+      if (who >= 0) {
+        ++counts[static_cast<size_t>(who)];
+        x1[static_cast<size_t>(who)] = std::min(x1[static_cast<size_t>(who)], u);
+        y1[static_cast<size_t>(who)] = std::min(y1[static_cast<size_t>(who)], v);
+        x2[static_cast<size_t>(who)] = std::max(x2[static_cast<size_t>(who)], u);
+        y2[static_cast<size_t>(who)] = std::max(y2[static_cast<size_t>(who)], v);
+      }
+    }
+  for (size_t i = 0; i < solids.size(); ++i) {
+    if (counts[i] < 50) continue;
+    Detection det;
+    det.class_name = solids[i].class_name;
+    det.score = 0.9;
+    det.x1 = std::max(0, x1[i] - 2);
+    det.y1 = std::max(0, y1[i] - 2);
+    det.x2 = std::min(f.K.width - 1, x2[i] + 2);
+    det.y2 = std::min(f.K.height - 1, y2[i] + 2);
+    f.detections.push_back(det);
+  }
+  return f;
+}
+
+objects::ShapeTable shapes() {
+  std::string error;
+  auto t = objects::ShapeTable::parse("classes:\n  box: cuboid\n  block: cuboid\n  cup: cylinder\n", "test", &error);
+  EXPECT_TRUE(t) << error;
+  return *t;
+}
+
+eval::ObjectSolid solid_of(const TrueSolid& t) {
+  eval::ObjectSolid s;
+  s.name = t.class_name;
+  s.class_name = t.class_name;
+  s.shape = t.shape;
+  s.centre = t.centre;
+  s.R_world_object = Eigen::Matrix3d::Identity();
+  s.half_extents = t.half_extents;
+  return s;
+}
+
+eval::ObjectSolid solid_of(const MapObject& o) {
+  eval::ObjectSolid s;
+  s.name = o.class_name;
+  s.class_name = o.class_name;
+  s.shape = o.shape;
+  s.centre = o.centre;
+  s.R_world_object = rotation_from_rpy(o.rpy.x(), o.rpy.y(), o.rpy.z());
+  s.half_extents = o.half_extents;
+  return s;
+}
+
+const std::vector<Eigen::Vector3d> kEyes = {{0.25, -0.15, 0.5}, {0.25, 0.15, 0.5}, {0.15, 0.0, 0.45}};
+const Eigen::Vector3d kTarget(0.45, 0.0, 0.0);
+
+std::vector<TrueSolid> desk() {
+  return {{"box", ObjectShape::cuboid, {0.45, -0.08, 0.06}, {0.05, 0.035, 0.06}},
+          {"cup", ObjectShape::cylinder, {0.47, 0.09, 0.05}, {0.04, 0.04, 0.05}}};
+}
+
+const MapObject* find(const ObjectMap& m, const std::string& cls) {
+  for (const auto& o : m.objects)
+    if (o.class_name == cls) return &o;
+  return nullptr;
+}
+}  // namespace
+
+TEST(ObjectMapper, BoxAndCupFromThreeViewsMatchTheirTrueSolids) {
+  ObjectMapper mapper(shapes());
+  mapper.set_table_plane(TablePlane{});
+  const auto solids = desk();
+  for (size_t k = 0; k < kEyes.size(); ++k) {
+    Isometry3 T;
+    const RgbdFrame f = render(solids, kEyes[k], kTarget, &T, k);
+    ASSERT_EQ(f.detections.size(), 2u);
+    const auto rep = mapper.add_keyframe(f, T, {});
+    EXPECT_EQ(rep.skipped, 0);
+  }
+  const ObjectMap m = mapper.map();
+  ASSERT_EQ(m.objects.size(), 2u);
+  for (const auto& t : solids) {
+    const MapObject* o = find(m, t.class_name);
+    ASSERT_NE(o, nullptr) << t.class_name;
+    EXPECT_EQ(o->shape, t.shape);
+    EXPECT_LT((o->centre - t.centre).norm(), 0.01) << t.class_name;
+    EXPECT_GT(eval::iou_3d(solid_of(*o), solid_of(t)), 0.7) << t.class_name;
+    EXPECT_NEAR(o->centre.z() - o->half_extents.z(), 0.0, 0.003) << "stands on the table";
+  }
+}
+
+TEST(ObjectMapper, ClassConfusionIsMergedIntoTheClassSeenMoreOften) {
+  ObjectMapper mapper(shapes());
+  mapper.set_table_plane(TablePlane{});
+  const std::vector<TrueSolid> solids = {{"box", ObjectShape::cuboid, {0.45, 0.0, 0.05}, {0.05, 0.05, 0.05}}};
+  for (size_t k = 0; k < kEyes.size(); ++k) {
+    Isometry3 T;
+    RgbdFrame f = render(solids, kEyes[k], kTarget, &T, k);
+    ASSERT_EQ(f.detections.size(), 1u);
+    if (k == 1) f.detections[0].class_name = "block";  // the detector confuses it once
+    mapper.add_keyframe(f, T, {});
+  }
+  const ObjectMap m = mapper.map();
+  ASSERT_EQ(m.objects.size(), 1u);
+  EXPECT_EQ(m.objects[0].class_name, "box");
+}
+
+TEST(ObjectMapper, UnknownClassGetsAGeometricShape) {
+  ObjectMapper mapper(shapes());
+  mapper.set_table_plane(TablePlane{});
+  auto solids = desk();
+  solids[0].class_name = "gizmo";  // not in the table
+  solids[1].class_name = "thing";
+  for (size_t k = 0; k < kEyes.size(); ++k) {
+    Isometry3 T;
+    const RgbdFrame f = render(solids, kEyes[k], kTarget, &T, k);
+    mapper.add_keyframe(f, T, {});
+  }
+  const ObjectMap m = mapper.map();
+  ASSERT_EQ(m.objects.size(), 2u);
+  EXPECT_EQ(find(m, "gizmo")->shape, ObjectShape::cuboid);
+  EXPECT_EQ(find(m, "thing")->shape, ObjectShape::cylinder);
+}
+
+TEST(ObjectMapper, BadInputIsSkippedWithAReasonAndTheMapStaysValid) {
+  ObjectMapper mapper(shapes());
+  mapper.set_table_plane(TablePlane{});
+  Isometry3 T;
+  RgbdFrame f = render(desk(), kEyes[0], kTarget, &T, 0);
+  const auto good = f.detections;
+
+  f.detections.clear();  // no detections at all
+  auto rep = mapper.add_keyframe(f, T, {});
+  EXPECT_EQ(rep.detections, 0);
+  EXPECT_EQ(mapper.map().objects.size(), 0u);
+
+  Detection outside = good[0];  // entirely outside the image
+  outside.x1 = 700;
+  outside.x2 = 800;
+  Detection nan_box = good[0];
+  nan_box.y2 = std::nan("");
+  f.detections = {outside, nan_box};
+  rep = mapper.add_keyframe(f, T, {});
+  EXPECT_EQ(rep.skipped, 2);
+  EXPECT_EQ(rep.notes.size(), 2u);
+
+  RgbdFrame no_depth = f;  // a box with no valid depth
+  no_depth.depth = cv::Mat(f.depth.size(), CV_32FC1, cv::Scalar(0.0f));
+  no_depth.detections = good;
+  rep = mapper.add_keyframe(no_depth, T, {});
+  EXPECT_EQ(rep.skipped, 2);
+  ASSERT_FALSE(rep.notes.empty());
+  EXPECT_EQ(mapper.map().objects.size(), 0u);
+
+  RgbdFrame nans = f;  // NaN and infinite depth sprinkled over the objects
+  nans.depth = f.depth.clone();
+  for (int v = 0; v < nans.depth.rows; v += 3)
+    for (int u = 0; u < nans.depth.cols; u += 5)
+      nans.depth.at<float>(v, u) = (u + v) % 2 ? std::nanf("") : std::numeric_limits<float>::infinity();
+  nans.detections = good;
+  rep = mapper.add_keyframe(nans, T, {});
+  EXPECT_EQ(rep.created, 2);
+  const ObjectMap m = mapper.map();
+  ASSERT_EQ(m.objects.size(), 2u);
+  for (const auto& o : m.objects) {
+    EXPECT_TRUE(o.centre.allFinite());
+    EXPECT_TRUE(o.half_extents.allFinite());
+    EXPECT_GT(o.half_extents.minCoeff(), 0.0);
+  }
+}
