@@ -16,8 +16,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "activemap/hw/asset_paths.hpp"
-#include "activemap/hw/replay/detection_file.hpp"
-#include "activemap/hw/replay/fastestdet_detector.hpp"
+#include "activemap/hw/replay/detection_source.hpp"
 #include "activemap/hw/replay/sim_sequence.hpp"
 #include "activemap/hw/replay/tum_folder_reader.hpp"
 #include "activemap/render/render_error.hpp"
@@ -156,6 +155,7 @@ int map_simulated(const MapOptions& o, const hw::sim::Scene& scene, MapRun& run)
     return kExitBadInput;
   }
   const bool tracked = o.poses == "tracked";
+  const auto detections = hw::replay::make_frame_detections();
   std::unique_ptr<slam::tracking::Tracker> tracker;
   if (tracked) {
     slam::tracking::TrackerOptions to;
@@ -182,6 +182,8 @@ int map_simulated(const MapOptions& o, const hw::sim::Scene& scene, MapRun& run)
       lines = &tracker->last_features().lines;
     }
     if (!is_mapped(i)) continue;
+    std::vector<std::string> warnings;
+    detections->detect(sf.frame, &warnings);  // the simulator's detector: already on the frame
     if (tracked) run.pose_errors_m.push_back((T_wc.translation() - sf.T_world_camera_true.translation()).norm());
     run.add(sf.frame, T_wc, lines);
   }
@@ -207,23 +209,18 @@ int map_recorded(const MapOptions& o, MapRun& run) {
     return kExitBadInput;
   }
   for (const auto& w : reader->warnings()) spdlog::warn("{}", w);
-  std::unique_ptr<hw::replay::FastestDetDetector> detector;
-  if (!o.detector.empty()) {
-    hw::replay::FastestDetOptions dopt;
-    if (o.detector != "onnx") dopt.model = o.detector;
-    try {
-      detector = std::make_unique<hw::replay::FastestDetDetector>(dopt);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "activemap map: --detector: %s\n", e.what());
-      return kExitBadInput;
-    }
+  std::unique_ptr<hw::replay::DetectionSource> detections =
+      o.detector.empty() ? hw::replay::make_detection_folder(o.detections, &error)
+                         : hw::replay::make_fastestdet(o.detector, &error);
+  if (!detections) {
+    std::fprintf(stderr, "activemap map: %s: %s\n", o.detector.empty() ? "--detections" : "--detector", error.c_str());
+    return kExitBadInput;
   }
   slam::tracking::TrackerOptions to;
   if (o.seed) to.seed = *o.seed;
   slam::tracking::Tracker tracker(to);
   run.table_up_is_z = false;
-  spdlog::info("TUM folder {}: {} frames, detections from {}", o.tum.string(), reader->size(),
-               detector ? "FastestDet" : o.detections.string());
+  spdlog::info("TUM folder {}: {} frames, detections from {}", o.tum.string(), reader->size(), detections->name());
   int lost = 0;
   for (size_t i = 0; i < reader->size(); ++i) {
     std::string why;
@@ -240,21 +237,9 @@ int map_recorded(const MapOptions& o, MapRun& run) {
       continue;
     }
     if (!r.keyframe) continue;
-    if (detector) {
-      try {
-        frame->detections = detector->detect(frame->bgr);
-      } catch (const std::exception& e) {
-        spdlog::warn("frame {}: detector: {}", i, e.what());
-      }
-    } else {
-      char name[64];
-      std::snprintf(name, sizeof name, "%.6f.txt", reader->entries()[i].t_rgb);
-      const auto file = o.detections / name;
-      auto d = hw::replay::read_detection_file(file, frame->bgr.cols, frame->bgr.rows);
-      for (const auto& w : d.warnings) spdlog::warn("{}", w);
-      if (!d.found) spdlog::warn("frame {}: no detection file {}", i, file.string());
-      frame->detections = std::move(d.detections);
-    }
+    std::vector<std::string> warnings;
+    detections->detect(*frame, &warnings);
+    for (const auto& w : warnings) spdlog::warn("{}", w);
     run.add(*frame, r.T_world_camera, &tracker.last_features().lines);
   }
   if (lost > 0) spdlog::warn("{} frames without a trustworthy pose were not mapped", lost);

@@ -1,9 +1,11 @@
 // Detection files and the FastestDet ONNX detector on a real TUM frame.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "activemap/hw/replay/detection_file.hpp"
+#include "activemap/hw/replay/detection_source.hpp"
 #include "activemap/hw/replay/fastestdet_detector.hpp"
 #include "common/temp_dir.hpp"
 
@@ -76,4 +78,52 @@ TEST(FastestDet, BadInputsAreClearErrors) {
   EXPECT_THROW(det.detect(cv::Mat(10, 10, CV_32FC1)), DetectorError);
   const auto blank = det.detect(cv::Mat(480, 640, CV_8UC3, cv::Scalar(0, 0, 0)));
   EXPECT_LE(blank.size(), 1u);  // nothing to see
+}
+
+TEST(DetectionSource, ThreeSourcesBehindOneInterface) {
+  namespace r = activemap::hw::replay;
+  activemap::slam::RgbdFrame frame;
+  frame.bgr = cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+  frame.timestamp = 1305031102.175304;
+  activemap::slam::Detection sim;
+  sim.class_name = "cup";
+  frame.detections = {sim};
+  r::make_frame_detections()->detect(frame, nullptr);  // the simulator's: kept as they are
+  ASSERT_EQ(frame.detections.size(), 1u);
+  EXPECT_EQ(frame.detections[0].class_name, "cup");
+
+  activemap::testing::TempDir dir;
+  {
+    std::ofstream f(dir.path() / "1305031102.175304.txt");
+    f << "cell phone 0.8 10 20 110 220\nbook 0.5 700 10 800 20\n";  // the second is outside
+  }
+  std::string error;
+  auto folder = r::make_detection_folder(dir.path(), &error);
+  ASSERT_TRUE(folder) << error;
+  std::vector<std::string> warnings;
+  folder->detect(frame, &warnings);
+  ASSERT_EQ(frame.detections.size(), 1u);
+  EXPECT_EQ(frame.detections[0].class_name, "cell phone");
+  EXPECT_EQ(warnings.size(), 1u);
+  frame.timestamp += 1.0;  // no file for this frame: no detections, a warning
+  warnings.clear();
+  folder->detect(frame, &warnings);
+  EXPECT_TRUE(frame.detections.empty());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("no detection file"), std::string::npos);
+  EXPECT_FALSE(r::make_detection_folder(dir.path() / "missing", &error));
+  EXPECT_NE(error.find("missing"), std::string::npos);
+
+  EXPECT_FALSE(r::make_fastestdet((dir.path() / "none.onnx").string(), &error));
+  EXPECT_FALSE(error.empty());
+  auto onnx = r::make_fastestdet("onnx", &error);
+  ASSERT_TRUE(onnx) << error;
+  warnings.clear();
+  onnx->detect(frame, &warnings);  // a flat grey image: nothing to find, no warning
+  EXPECT_TRUE(warnings.empty());
+  activemap::slam::RgbdFrame broken;  // no image: a warning, not a throw
+  broken.detections = {sim};
+  onnx->detect(broken, &warnings);
+  EXPECT_TRUE(broken.detections.empty());
+  EXPECT_EQ(warnings.size(), 1u);
 }

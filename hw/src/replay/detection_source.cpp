@@ -1,0 +1,75 @@
+#include "activemap/hw/replay/detection_source.hpp"
+
+#include <cstdio>
+
+#include "activemap/hw/replay/detection_file.hpp"
+#include "activemap/hw/replay/fastestdet_detector.hpp"
+
+namespace activemap::hw::replay {
+
+namespace {
+class FrameDetections final : public DetectionSource {
+ public:
+  void detect(slam::RgbdFrame&, std::vector<std::string>*) override {}
+  std::string name() const override { return "the simulator's detector"; }
+};
+
+class DetectionFolder final : public DetectionSource {
+ public:
+  explicit DetectionFolder(std::filesystem::path folder) : folder_(std::move(folder)) {}
+  void detect(slam::RgbdFrame& frame, std::vector<std::string>* warnings) override {
+    char name[64];
+    std::snprintf(name, sizeof name, "%.6f.txt", frame.timestamp);
+    const auto file = folder_ / name;
+    DetectionFileResult r = read_detection_file(file, frame.bgr.cols, frame.bgr.rows);
+    warnings->insert(warnings->end(), r.warnings.begin(), r.warnings.end());
+    if (!r.found) warnings->push_back(file.string() + ": no detection file for this frame");
+    frame.detections = std::move(r.detections);
+  }
+  std::string name() const override { return "detection files in " + folder_.string(); }
+
+ private:
+  std::filesystem::path folder_;
+};
+
+class FastestDetSource final : public DetectionSource {
+ public:
+  explicit FastestDetSource(std::unique_ptr<FastestDetDetector> d) : detector_(std::move(d)) {}
+  void detect(slam::RgbdFrame& frame, std::vector<std::string>* warnings) override {
+    frame.detections.clear();
+    try {
+      frame.detections = detector_->detect(frame.bgr);
+    } catch (const std::exception& e) {
+      warnings->push_back("frame " + std::to_string(frame.index) + ": detector: " + e.what());
+    }
+  }
+  std::string name() const override { return "FastestDet (OpenCV DNN)"; }
+
+ private:
+  std::unique_ptr<FastestDetDetector> detector_;
+};
+}  // namespace
+
+std::unique_ptr<DetectionSource> make_frame_detections() { return std::make_unique<FrameDetections>(); }
+
+std::unique_ptr<DetectionSource> make_detection_folder(const std::filesystem::path& folder, std::string* error) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) {
+    *error = folder.string() + ": not a folder of detection files";
+    return nullptr;
+  }
+  return std::make_unique<DetectionFolder>(folder);
+}
+
+std::unique_ptr<DetectionSource> make_fastestdet(const std::string& model, std::string* error) {
+  FastestDetOptions o;
+  if (!model.empty() && model != "onnx") o.model = model;
+  try {
+    return std::make_unique<FastestDetSource>(std::make_unique<FastestDetDetector>(o));
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return nullptr;
+  }
+}
+
+}  // namespace activemap::hw::replay
