@@ -216,6 +216,7 @@ std::optional<TumFolderReader> TumFolderReader::open(const fs::path& dir, const 
   if (!fs::is_directory(dir, ec)) return fail(dir.string() + ": not a folder");
   TumFolderReader r;
   r.dir_ = dir;
+  r.rolling_shutter_s_ = o.rolling_shutter_s;
   if (o.intrinsics) {
     r.intrinsics_ = *o.intrinsics;
   } else {
@@ -334,6 +335,7 @@ std::optional<slam::RgbdFrame> TumFolderReader::read(size_t i, std::string* why)
   f.K.width = bgr.cols;
   f.K.height = bgr.rows;
   f.distortion = intrinsics_.distortion;
+  f.rolling_shutter_s = rolling_shutter_s_;
   return f;
 }
 

@@ -1,5 +1,6 @@
 #include "activemap/slam/frames/feature_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -30,6 +31,37 @@ void compensate_depth_time(FrameFeatures* f, const PinholeCamera& K, const Isome
     if (!(z > 0.0)) continue;
     f->depth[i] = z;
     f->p_camera[i] = K.backproject(f->uv[i].x(), f->uv[i].y(), z);
+  }
+}
+
+Isometry3 scaled_motion(const Isometry3& step, double s) {
+  const Eigen::AngleAxisd aa(step.rotation());
+  Isometry3 T = Isometry3::Identity();
+  T.linear() = Eigen::AngleAxisd(aa.angle() * s, aa.axis()).toRotationMatrix();
+  T.translation() = step.translation() * s;
+  return T;
+}
+
+void compensate_rolling_shutter(FrameFeatures* f, const FrameFeatures& raw, const PinholeCamera& K, double readout_s,
+                                const Isometry3& motion, double motion_dt) {
+  if (readout_s == 0.0 || !(motion_dt > 1e-9) || K.height <= 0 || f->size() != raw.size()) return;
+  std::vector<double> z;
+  for (size_t i = 0; i < raw.size(); ++i)
+    if (raw.has_depth(i)) z.push_back(raw.depth[i]);
+  if (z.empty()) return;
+  std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
+  const double z_median = z[z.size() / 2];
+  for (size_t i = 0; i < raw.size(); ++i) {
+    const double t_row = raw.keypoints[i].pt.y / K.height * readout_s;
+    const Isometry3 T_first_row = scaled_motion(motion, t_row / motion_dt);
+    const bool d = raw.has_depth(i);
+    const Eigen::Vector3d X = T_first_row * K.backproject(raw.uv[i].x(), raw.uv[i].y(), d ? raw.depth[i] : z_median);
+    if (!(X.z() > 0.0)) continue;
+    f->uv[i] = {K.fx * X.x() / X.z() + K.cx, K.fy * X.y() / X.z() + K.cy};
+    if (d) {
+      f->depth[i] = X.z();
+      f->p_camera[i] = X;
+    }
   }
 }
 

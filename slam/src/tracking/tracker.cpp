@@ -51,37 +51,13 @@ std::vector<Match> inliers_of(const std::vector<Match>& m, const RefineResult& r
 }
 }  // namespace
 
-// The motion `step` scaled by s (rotation angle and translation, first order).
-namespace {
-Isometry3 scaled_motion(const Isometry3& step, double s) {
-  const Eigen::AngleAxisd aa(step.rotation());
-  Isometry3 T = Isometry3::Identity();
-  T.linear() = Eigen::AngleAxisd(aa.angle() * s, aa.axis()).toRotationMatrix();
-  T.translation() = step.translation() * s;
-  return T;
-}
-}  // namespace
-
 double Tracker::velocity_scale(double dt) const {
   const double span = t_last_ - t_prev_;
   if (!(span > 1e-6) || !(dt > 0.0)) return 1.0;
   return std::clamp(dt / span, 0.0, 4.0);
 }
 
-// EXPERIMENT-HOOK (remove)
-static TrackerOptions exp_hook(TrackerOptions o) {
-  auto env = [](const char* n, double d) { const char* v = std::getenv(n); return v ? std::atof(v) : d; };
-  o.refine_final_poses = env("AM_REFINE_FINAL", o.refine_final_poses ? 1 : 0) != 0;
-  o.local_ba = env("AM_BA", o.local_ba ? 1 : 0) != 0;
-  o.ba.window = static_cast<size_t>(env("AM_BA_WIN", static_cast<double>(o.ba.window)));
-  o.local_window = static_cast<size_t>(env("AM_LOCAL_WIN", static_cast<double>(o.local_window)));
-  o.refine.depth_noise.a = env("AM_DN_A", o.refine.depth_noise.a);
-  o.refine.depth_noise.b = env("AM_DN_B", o.refine.depth_noise.b);
-  o.ba.depth_noise = o.refine.depth_noise;
-  o.compensate_depth_time = env("AM_COMP", o.compensate_depth_time ? 1 : 0) != 0;
-  return o;
-}
-Tracker::Tracker(TrackerOptions options) : options_(exp_hook(options)), builder_(options_.features) {}
+Tracker::Tracker(TrackerOptions options) : options_(options), builder_(options_.features) {}
 
 Isometry3 Tracker::predict(const RgbdFrame& frame) const {
   if (options_.use_prior && frame.prior && last_prior_)
@@ -216,6 +192,13 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
         scaled_motion(T_prev_.inverse() * T_last_, frame.depth_time_offset / (t_last_ - t_prev_));
     compensate_depth_time(&f, frame.K, T_rgb_depth);
   }
+  // Rolling shutter: keypoints moved to the first row's time, with the constant-velocity
+  // motion of the last two frames now and with the refined pose's motion below.
+  const bool rolling = options_.compensate_rolling_shutter && frame.rolling_shutter_s != 0.0;
+  const FrameFeatures f_raw = rolling ? f : FrameFeatures{};
+  if (rolling && have_prev_ && t_last_ > t_prev_)
+    compensate_rolling_shutter(&f, f_raw, frame.K, frame.rolling_shutter_s, T_prev_.inverse() * T_last_,
+                               t_last_ - t_prev_);
   r.features = static_cast<int>(f.size());
   const OdometryPrior* prior = options_.use_prior && frame.prior ? &*frame.prior : nullptr;
   OdometryPrior motion_prior;
@@ -252,7 +235,9 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
   const std::vector<MatchCandidate> cand = local_candidates();
   std::vector<Match> matches = match_by_projection(f, frame.K, T_pred, cand, options_.matching);
   constexpr size_t kFew = 60;
-  if (matches.size() < kFew || lost_) {
+  // Widen also when far fewer than the last frame's inliers were found (a poor prediction
+  // finds some points near their old place and misses the rest, more so in a big local map).
+  if (matches.size() < kFew || lost_ || static_cast<int>(matches.size()) < last_inliers_ / 2) {
     MatchOptions wide = options_.matching;
     wide.radius_px *= 3.0;
     auto m2 = match_by_projection(f, frame.K, T_pred, cand, wide);
@@ -280,6 +265,13 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
     const PnpResult pnp = solve_pnp_ransac(P, uv, frame.K, po);
     if (pnp.ok) T = pnp.T_world_camera;
     RefineResult ref = refine_pose(correspondences(f, map_, matches), frame.K, T, prior, options_.refine);
+    if (rolling && have_last_ && frame.timestamp > t_last_) {
+      // The motion from the last frame to this one as refined: redo the compensation, refine again.
+      f = f_raw;
+      compensate_rolling_shutter(&f, f_raw, frame.K, frame.rolling_shutter_s,
+                                 T_last_.inverse() * ref.T_world_camera, frame.timestamp - t_last_);
+      ref = refine_pose(correspondences(f, map_, matches), frame.K, ref.T_world_camera, prior, options_.refine);
+    }
     MatchOptions tight = options_.matching;
     tight.radius_px = 5.0;
     std::vector<uint64_t> visible;
@@ -333,6 +325,7 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
   lost_ = r.state == TrackingState::kLostPrior || r.state == TrackingState::kLost;
   r.T_world_camera = T;
   r.inliers = inliers;
+  last_inliers_ = lost_ ? 0 : inliers;
   ++frames_since_keyframe_;
 
   // 5. Keyframe and local bundle adjustment (after the tracking time is taken).
@@ -345,6 +338,23 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
     if (make_keyframe) insert_keyframe(frame, f, T, inlier_matches);
   }
   r.keyframe = make_keyframe;
+  if (rolling && !lost_ && !first_keyframe_compensated_) {
+    // The first keyframe had no motion to compensate its rolling shutter with: use the
+    // motion to this frame, and move the points it created.
+    Keyframe& k0 = map_.keyframes().front();
+    const FrameFeatures raw = k0.features;
+    compensate_rolling_shutter(&k0.features, raw, k0.K, frame.rolling_shutter_s, k0.T_world_camera.inverse() * T,
+                               frame.timestamp - k0.timestamp);
+    for (auto& o : k0.observations) {
+      const size_t i = static_cast<size_t>(o.keypoint);
+      o.uv = k0.features.uv[i];
+      o.depth = k0.features.depth[i];
+      MapPoint* p = map_.point(o.point_id);
+      if (p && p->first_keyframe == k0.id && k0.features.has_depth(i))
+        p->p_world = k0.T_world_camera * k0.features.p_camera[i];
+    }
+  }
+  first_keyframe_compensated_ = true;
   last_features_ = f;
   r.track_ms = ms_since(t0);
   record(frame, r, &f, &inlier_matches);  // before BA: a keyframe's record is relative to itself

@@ -51,6 +51,19 @@ TEST(TumFolderReader, AssociatesByTimestampAndReadsMetricDepth) {
   EXPECT_EQ(TumFolderReader::open(d.path(), o, &err)->size(), 2u);
 }
 
+TEST(TumFolderReader, FramesCarryTheKinectRollingShutter) {
+  activemap::testing::TempDir d;
+  make_folder(d, 2);
+  std::string err;
+  auto r = TumFolderReader::open(d.path(), {}, &err);
+  ASSERT_TRUE(r) << err;
+  EXPECT_EQ(r->read(0, &err)->rolling_shutter_s, TumReaderOptions{}.rolling_shutter_s);
+  EXPECT_GT(TumReaderOptions{}.rolling_shutter_s, 0.0);
+  TumReaderOptions o;
+  o.rolling_shutter_s = 0.0;
+  EXPECT_EQ(TumFolderReader::open(d.path(), o, &err)->read(1, &err)->rolling_shutter_s, 0.0);
+}
+
 TEST(TumFolderReader, AssociationKeepsEveryFrameWhenDepthRunsHalfAFrameOff) {
   // fr1-like: depth 12-17 ms before colour. The closest-pair-first rule would give colour
   // frame 1 the depth after it (15.5 ms) and so drop frame 2; the in-order association

@@ -96,3 +96,69 @@ TEST(Features, KeypointsAreUndistortedToConvergenceWithFr1Distortion) {
   }
   EXPECT_LT(worst, 0.01);
 }
+
+TEST(Features, RollingShutterCompensationGivesTheFirstRowImage) {
+  // A camera moving at constant velocity, T(t) = T0 scaled_motion(M, t / dt), exposes row v
+  // at t = v / height * readout. Each point is seen at the pixel of T(t_row) (solved by
+  // fixed point); the compensation must give back its pixel and depth in T(0) = T0.
+  const PinholeCamera K;
+  const double dt = 1.0 / 30.0, readout = 0.02;
+  Isometry3 M = Isometry3::Identity();  // motion per dt, in the camera frame
+  M.linear() = Eigen::AngleAxisd(0.03, Eigen::Vector3d(0.6, -0.8, 0.0)).toRotationMatrix();
+  M.translation() = Eigen::Vector3d(0.004, -0.003, 0.012);
+  FrameFeatures raw;
+  std::vector<Eigen::Vector3d> X0;  // points in the camera at t = 0
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 5; ++j) {
+      // The last point has no depth and lies at the frame's median depth (1.0 m).
+      const double z = (i == 6 && j == 4) ? 1.0 : 0.7 + 0.1 * ((i + 2 * j) % 7);
+      X0.push_back(K.backproject(60.0 + 85.0 * i, 50.0 + 90.0 * j, z));
+    }
+  for (size_t k = 0; k < X0.size(); ++k) {
+    Eigen::Vector2d uv = *K.project(X0[k]);
+    Eigen::Vector3d X_row = X0[k];
+    for (int it = 0; it < 50; ++it) {
+      X_row = scaled_motion(M, uv.y() / K.height * readout / dt).inverse() * X0[k];
+      uv = *K.project(X_row);
+    }
+    cv::KeyPoint kp;
+    kp.pt = cv::Point2f(static_cast<float>(uv.x()), static_cast<float>(uv.y()));
+    raw.keypoints.push_back(kp);
+    raw.uv.push_back(uv);
+    const bool with_depth = k + 1 < X0.size();
+    raw.depth.push_back(with_depth ? X_row.z() : 0.0);
+    raw.p_camera.push_back(with_depth ? X_row : Eigen::Vector3d::Zero());
+  }
+  // Keypoint pixels are floats: solve the rows on the float pixel as the compensation does.
+  for (size_t k = 0; k < X0.size(); ++k) {
+    const double t_row = raw.keypoints[k].pt.y / K.height * readout;
+    const Eigen::Vector3d X_row = scaled_motion(M, t_row / dt).inverse() * X0[k];
+    raw.uv[k] = *K.project(X_row);
+    if (raw.depth[k] > 0.0) {
+      raw.depth[k] = X_row.z();
+      raw.p_camera[k] = X_row;
+    }
+  }
+  FrameFeatures f = raw;
+  compensate_rolling_shutter(&f, raw, K, readout, M, dt);
+  double moved = 0.0;
+  for (size_t k = 0; k < X0.size(); ++k) {
+    const Eigen::Vector2d truth = *K.project(X0[k]);
+    moved = std::max(moved, (raw.uv[k] - truth).norm());
+    // Without depth the frame's median depth stands in: exact for the rotation, first
+    // order in the depth error for the translation (a few hundredths of a pixel here).
+    EXPECT_LT((f.uv[k] - truth).norm(), raw.depth[k] > 0.0 ? 1e-6 : 0.1) << k;
+    if (raw.depth[k] > 0.0) {
+      EXPECT_NEAR(f.depth[k], X0[k].z(), 1e-9) << k;
+      EXPECT_LT((f.p_camera[k] - X0[k]).norm(), 1e-9) << k;
+    } else {
+      EXPECT_EQ(f.depth[k], 0.0);
+    }
+  }
+  EXPECT_GT(moved, 3.0);  // the rolling shutter moved the bottom rows by several pixels
+  // No readout (global shutter) or no motion time: nothing changes.
+  FrameFeatures g = raw;
+  compensate_rolling_shutter(&g, raw, K, 0.0, M, dt);
+  compensate_rolling_shutter(&g, raw, K, readout, M, 0.0);
+  for (size_t k = 0; k < X0.size(); ++k) EXPECT_EQ(g.uv[k], raw.uv[k]);
+}

@@ -41,6 +41,11 @@ struct TumReaderOptions {
   double max_dt_s = 0.02;                   // RGB-depth association
   int stride = 1;                           // every stride-th associated frame
   int max_frames = 0;                       // 0 = all
+  // Rolling-shutter readout of the Kinect's colour camera (s, first to last row; the
+  // timestamp is the first row's), set on every frame as RgbdFrame::rolling_shutter_s.
+  // Fitted on fr1_xyz / fr1_desk: 12-21 ms all help, 16 ms is the middle (docs/tracking.md);
+  // 0 = treat the images as global-shutter.
+  double rolling_shutter_s = 0.016;
 };
 
 class TumFolderReader {
@@ -65,6 +70,7 @@ class TumFolderReader {
   TumIntrinsics intrinsics_;
   std::vector<slam::eval::StampedPose> groundtruth_;
   std::vector<std::string> warnings_;
+  double rolling_shutter_s_ = 0.0;
 };
 
 // Reads a TUM trajectory file ("t tx ty tz qx qy qz qw", '#' comments). Bad lines are

@@ -22,6 +22,21 @@ struct FeatureOptions {
 // order for smooth surfaces otherwise).
 void compensate_depth_time(FrameFeatures* f, const PinholeCamera& K, const Isometry3& T_rgb_depth);
 
+// The motion `step` scaled by s: rotation angle and translation times s (the camera's
+// pose at a fraction s of a constant-velocity step; first order in the translation).
+Isometry3 scaled_motion(const Isometry3& step, double s);
+
+// Moves every keypoint of a rolling-shutter image to the time of its first row. Row v
+// (distorted pixel row of the keypoint) is exposed at (v / K.height) readout_s after the
+// first; the camera moves by `motion` (X_before = motion X_after) every motion_dt seconds
+// at constant velocity. For keypoint i of `raw`, X_row = backproject(uv, depth) (the median
+// depth of the frame when it has none), X_first = scaled_motion(motion, t_row / motion_dt)
+// X_row, and f's uv (and depth, p_camera where measured) become those of X_first. `f` must
+// have raw's keypoints; raw is the frame before compensation (so that it can be redone with
+// a better motion). Nothing happens when readout_s or motion_dt is 0.
+void compensate_rolling_shutter(FrameFeatures* f, const FrameFeatures& raw, const PinholeCamera& K, double readout_s,
+                                const Isometry3& motion, double motion_dt);
+
 class FeatureBuilder {
  public:
   explicit FeatureBuilder(FeatureOptions options = {});

@@ -33,6 +33,9 @@ struct RgbdFrame {
   // Radial-tangential distortion of the colour image (OpenCV k1 k2 p1 p2 k3); all zero
   // when the image is already rectified. Depth is registered to the distorted image.
   std::array<double, 5> distortion{0, 0, 0, 0, 0};
+  // Rolling shutter of the colour camera: the rows are exposed top to bottom over this time
+  // (s), the first row at `timestamp`; 0 = global shutter (the simulator's renderer).
+  double rolling_shutter_s = 0.0;
   std::optional<OdometryPrior> prior;
   std::vector<Detection> detections;
 

@@ -52,6 +52,9 @@ struct TrackerOptions {
   double motion_prior_sigma_m = 0.0;      // m
   double motion_prior_sigma_rad = 0.0;    // rad
   bool compensate_depth_time = true;  // move depth to the colour image's time (constant velocity)
+  // Keypoints of a rolling-shutter frame (RgbdFrame::rolling_shutter_s > 0) moved to the
+  // first row's time (compensate_rolling_shutter), with the motion from the last frame.
+  bool compensate_rolling_shutter = true;
   // final_poses(): every tracked non-keyframe is refined again (motion only, same residuals)
   // against its inlier points as the local BA has left them, starting from its pose
   // relative to its reference keyframe. Off: that relative pose alone.
@@ -121,6 +124,8 @@ class Tracker {
   double t_last_ = 0.0, t_prev_ = 0.0;  // s
   std::optional<OdometryPrior> last_prior_;
   int frames_since_keyframe_ = 0;
+  int last_inliers_ = 0;  // of the last tracked frame (0 after a loss)
+  bool first_keyframe_compensated_ = false;  // rolling shutter of the map's first keyframe
   std::vector<FrameRecord> records_;
 };
 
