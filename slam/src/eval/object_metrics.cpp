@@ -10,6 +10,11 @@
 
 namespace activemap::slam::eval {
 
+double long_axis_yaw(const ObjectSolid& s) {
+  // A box of extents (a, b) at yaw y is the same solid as (b, a) at y + 90 deg.
+  return s.half_extents.x() >= s.half_extents.y() ? s.yaw() : s.yaw() + 0.5 * std::numbers::pi;
+}
+
 YawSymmetry yaw_symmetry(const ObjectSolid& truth, double tol) {
   if (truth.is_cylinder()) return YawSymmetry::none;
   const double sx = truth.half_extents.x(), sy = truth.half_extents.y();
@@ -83,7 +88,7 @@ SceneObjectMetrics evaluate_objects(const std::vector<ObjectSolid>& estimated,
       row.cde_cm = centre_distance_error_cm(e, t);
       const YawSymmetry sym = yaw_symmetry(t, options.square_tolerance_rel);
       if (sym != YawSymmetry::none && !e.is_cylinder())
-        row.yae_deg = yaw_error_deg(e.yaw(), t.yaw(), sym);
+        row.yae_deg = yaw_error_deg(long_axis_yaw(e), long_axis_yaw(t), sym);
       ++m.matched;
       m.mean_cde_cm += *row.cde_cm;
       if (row.yae_deg) {

@@ -9,6 +9,7 @@
 
 #include "activemap/slam/eval/iou_solid.hpp"
 #include "activemap/slam/mapping/detection_points.hpp"
+#include "activemap/slam/mapping/object_lines.hpp"
 #include "activemap/slam/objects/centroid_t_test.hpp"
 #include "activemap/slam/objects/circle_fit.hpp"
 #include "activemap/slam/objects/image_box.hpp"
@@ -283,6 +284,7 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
   std::vector<size_t> seen;
   std::vector<char> used(s.tracks.size(), 0);
   const auto t_association = Clock::now();
+  const std::vector<LineSegment2> object_lines = lines_off_the_table(lines, frame, T_wc, s.table);
   for (const Detection& det : frame.detections) {
     const ImageBox box = ImageBox::from_detection(det);
     if (!box.valid() || box.area() <= 0.0) {
@@ -339,7 +341,7 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
     Track& t = s.tracks[static_cast<size_t>(best)];
     t.centroid_history.push_back(mean_of(dp.points_world));
     t.observations.push_back({T_wc, frame.K, box});
-    t.line_views.push_back({T_wc, frame.K, box, objects::select_object_lines(lines, box)});
+    t.line_views.push_back({T_wc, frame.K, box, objects::select_object_lines(object_lines, box)});
     if (static_cast<int>(t.line_views.size()) > s.options.max_line_views) t.line_views.erase(t.line_views.begin());
     if (static_cast<int>(t.observations.size()) > 3 * s.options.max_line_views)
       t.observations.erase(t.observations.begin());

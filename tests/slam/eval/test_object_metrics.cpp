@@ -34,6 +34,17 @@ TEST(YawError, SquareFootprintHas90DegSymmetry) {
   EXPECT_EQ(yaw_symmetry(cyl), YawSymmetry::none);
 }
 
+TEST(ObjectMetrics, SwappedExtentsAreTheSameBoxNot90DegOff) {
+  // 16 x 7 cm at 60 deg is the solid 7 x 16 cm at 150 deg (or -30 deg).
+  const auto truth = ObjectSolid::cuboid("t", "box", {0.4, 0.0, 0.1}, 60 * kDeg, {0.08, 0.035, 0.1});
+  const auto swapped = ObjectSolid::cuboid("e", "box", {0.4, 0.0, 0.1}, -28 * kDeg, {0.035, 0.08, 0.1});
+  EXPECT_NEAR(long_axis_yaw(swapped), 62 * kDeg, 1e-12);
+  const auto m = evaluate_objects({swapped}, {truth});
+  ASSERT_EQ(m.rows.size(), 1u);
+  ASSERT_TRUE(m.rows[0].yae_deg.has_value());
+  EXPECT_NEAR(*m.rows[0].yae_deg, 2.0, 1e-9);
+}
+
 TEST(ObjectMetrics, MatchingByClassAndDistanceWithMissed) {
   std::vector<ObjectSolid> truth = {
       ObjectSolid::cuboid("box_a", "box", {0.0, 0.0, 0.05}, 0.0, {0.05, 0.03, 0.05}),

@@ -8,6 +8,7 @@
 
 #include "activemap/slam/eval/iou_solid.hpp"
 #include "activemap/slam/mapping/object_mapper.hpp"
+#include "activemap/slam/mapping/object_lines.hpp"
 
 using namespace activemap::slam;
 
@@ -252,4 +253,21 @@ TEST(ObjectMapper, BadInputIsSkippedWithAReasonAndTheMapStaysValid) {
     EXPECT_TRUE(o.half_extents.allFinite());
     EXPECT_GT(o.half_extents.minCoeff(), 0.0);
   }
+}
+
+TEST(ObjectLines, TableTextureLinesAreDroppedObjectEdgesKept) {
+  const std::vector<TrueSolid> solids = {{"box", ObjectShape::cuboid, {0.45, 0.0, 0.05}, {0.05, 0.05, 0.05}}};
+  Isometry3 T;
+  const RgbdFrame f = render(solids, {0.45, 0.0, 0.5}, {0.45, 0.0, 0.0}, &T, 0);  // straight down
+  const Eigen::Vector2d c = *f.K.project(T.inverse() * Eigen::Vector3d(0.45, 0.0, 0.1));  // top centre
+  const Eigen::Vector2d far = *f.K.project(T.inverse() * Eigen::Vector3d(0.30, 0.15, 0.0));  // bare table
+  LineSegment2 on_top{c - Eigen::Vector2d(30, 0), c + Eigen::Vector2d(30, 0)};
+  LineSegment2 on_table{far - Eigen::Vector2d(30, 0), far + Eigen::Vector2d(30, 0)};
+  LineSegment2 broken{Eigen::Vector2d(std::nan(""), 0), Eigen::Vector2d(1, 1)};
+  const auto kept = lines_off_the_table({on_top, on_table, broken}, f, T, TablePlane{});
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_NEAR(kept[0].a.x(), on_top.a.x(), 1e-9);
+  RgbdFrame empty = f;
+  empty.depth = cv::Mat();
+  EXPECT_TRUE(lines_off_the_table({on_top}, empty, T, TablePlane{}).empty());
 }

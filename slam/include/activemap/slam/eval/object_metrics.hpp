@@ -25,6 +25,11 @@ YawSymmetry yaw_symmetry(const ObjectSolid& truth, double square_tolerance_rel =
 // 0 for YawSymmetry::none; NaN for non-finite input.
 double yaw_error_deg(double yaw_est, double yaw_true, YawSymmetry symmetry);
 
+// The yaw of a box's longer footprint axis (rad): yaw() when sx >= sy, else yaw() + 90 deg.
+// YAE compares these, so that a box fitted with its extents swapped (the same solid)
+// is not counted as 90 deg off.
+double long_axis_yaw(const ObjectSolid& s);
+
 // Distance of the centres, cm.
 double centre_distance_error_cm(const ObjectSolid& est, const ObjectSolid& truth);
 
