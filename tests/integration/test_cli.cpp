@@ -8,26 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/run_activemap.hpp"
 #include "common/temp_dir.hpp"
 
 namespace {
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(ACTIVEMAP_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int s = pclose(p);
-  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  return r;
-}
+using Result = activemap::testing::CommandResult;
+Result run(const std::string& args) { return activemap::testing::run_activemap(args); }
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream f(p);

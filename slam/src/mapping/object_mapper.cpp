@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "activemap/slam/eval/iou_solid.hpp"
+#include "activemap/slam/geometry/voxel_key.hpp"
 #include "activemap/slam/mapping/detection_points.hpp"
 #include "activemap/slam/mapping/object_lines.hpp"
 #include "activemap/slam/objects/centroid_t_test.hpp"
@@ -36,21 +37,11 @@ struct StageTimes {
 };
 using objects::OrientedBox;
 
-struct VoxelKey {
-  int64_t x, y, z;
-  bool operator==(const VoxelKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-struct VoxelHash {
-  size_t operator()(const VoxelKey& k) const {
-    return static_cast<size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
-  }
-};
-
 struct Track {
   int id = 0;
   std::string class_name;
   ObjectShape shape = ObjectShape::unknown;
-  std::unordered_map<VoxelKey, Eigen::Vector3d, VoxelHash> voxels;  // one point per voxel
+  std::unordered_map<VoxelKey, Eigen::Vector3d, VoxelKeyHash> voxels;  // one point per voxel
   std::vector<Eigen::Vector3d> centroid_history;
   std::vector<objects::ObjectObservation> observations;
   std::vector<objects::LineView> line_views;
@@ -105,9 +96,7 @@ struct ObjectMapper::Impl {
   void add_points(Track& t, const std::vector<Eigen::Vector3d>& pts) const {
     const double inv = 1.0 / options.voxel_m;
     for (const auto& p : pts) {
-      const VoxelKey k{static_cast<int64_t>(std::floor(p.x() * inv)), static_cast<int64_t>(std::floor(p.y() * inv)),
-                       static_cast<int64_t>(std::floor(p.z() * inv))};
-      t.voxels.try_emplace(k, p);
+      t.voxels.try_emplace(VoxelKey::of(p, inv), p);
     }
   }
 

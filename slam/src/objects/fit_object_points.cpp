@@ -14,55 +14,22 @@
 #include "activemap/slam/objects/shape_table.hpp"
 #include "activemap/slam/objects/slice_refinement.hpp"
 #include "activemap/slam/objects/tight_box.hpp"
+#include "activemap/slam/objects/top_view_outline.hpp"
+#include "activemap/slam/geometry/voxel_key.hpp"
 
 namespace activemap::slam::objects {
 
 namespace {
-struct Key {
-  int64_t x, y, z;
-  bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-struct KeyHash {
-  size_t operator()(const Key& k) const {
-    return static_cast<size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
-  }
-};
-
 // One point per voxel, the first in input order (deterministic).
 std::vector<Eigen::Vector3d> voxel_grid(const std::vector<Eigen::Vector3d>& pts, double cell) {
   if (!(cell > 0.0)) return pts;
-  std::unordered_set<Key, KeyHash> seen;
+  std::unordered_set<VoxelKey, VoxelKeyHash> seen;
   std::vector<Eigen::Vector3d> out;
   const double inv = 1.0 / cell;
   for (const auto& p : pts) {
-    const Key k{static_cast<int64_t>(std::floor(p.x() * inv)), static_cast<int64_t>(std::floor(p.y() * inv)),
-                static_cast<int64_t>(std::floor(p.z() * inv))};
-    if (seen.insert(k).second) out.push_back(p);
+    if (seen.insert(VoxelKey::of(p, inv)).second) out.push_back(p);
   }
   return out;
-}
-
-// The outline of a top view: per 5-deg sector about the centroid, the farthest point.
-std::vector<Eigen::Vector2d> top_view_outline(const std::vector<Eigen::Vector2d>& top) {
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  for (const auto& p : top) centroid += p;
-  centroid /= static_cast<double>(std::max<size_t>(1, top.size()));
-  constexpr int kSectors = 72;
-  std::vector<int> far(kSectors, -1);
-  std::vector<double> far_d(kSectors, -1.0);
-  for (size_t i = 0; i < top.size(); ++i) {
-    const Eigen::Vector2d d = top[i] - centroid;
-    const double a = std::atan2(d.y(), d.x()) + std::numbers::pi;
-    const int k = std::clamp(static_cast<int>(a / (2.0 * std::numbers::pi) * kSectors), 0, kSectors - 1);
-    if (d.norm() > far_d[static_cast<size_t>(k)]) {
-      far_d[static_cast<size_t>(k)] = d.norm();
-      far[static_cast<size_t>(k)] = static_cast<int>(i);
-    }
-  }
-  std::vector<Eigen::Vector2d> outline;
-  for (int i : far)
-    if (i >= 0) outline.push_back(top[static_cast<size_t>(i)]);
-  return outline;
 }
 
 TablePlane unit_plane(const TablePlane& t) {

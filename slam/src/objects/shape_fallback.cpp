@@ -5,6 +5,7 @@
 #include "activemap/slam/geometry/footprint.hpp"
 #include "activemap/slam/objects/circle_fit.hpp"
 #include "activemap/slam/objects/shape_table.hpp"
+#include "activemap/slam/objects/top_view_outline.hpp"
 #include "activemap/slam/objects/tight_box.hpp"
 
 namespace activemap::slam::objects {
@@ -29,25 +30,7 @@ ShapeFitChoice choose_shape_by_fit(const std::vector<Eigen::Vector3d>& points_wo
   for (const auto& p : points_world)
     if (p.allFinite()) top.push_back((R_t.transpose() * p).head<2>());
   if (top.size() < 10) return choice;
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  for (const auto& p : top) centroid += p;
-  centroid /= static_cast<double>(top.size());
-  // Outline: the farthest point per 5-deg sector.
-  constexpr int kSectors = 72;
-  std::vector<int> far(kSectors, -1);
-  std::vector<double> far_d(kSectors, -1.0);
-  for (size_t i = 0; i < top.size(); ++i) {
-    const Eigen::Vector2d d = top[i] - centroid;
-    const double a = std::atan2(d.y(), d.x()) + std::numbers::pi;
-    const int k = std::min(kSectors - 1, static_cast<int>(a / (2.0 * std::numbers::pi) * kSectors));
-    if (d.norm() > far_d[k]) {
-      far_d[k] = d.norm();
-      far[k] = static_cast<int>(i);
-    }
-  }
-  std::vector<Eigen::Vector2d> outline;
-  for (int i : far)
-    if (i >= 0) outline.push_back(top[i]);
+  const std::vector<Eigen::Vector2d> outline = top_view_outline(top);
   const CircleFit circle = fit_circle(outline);
   // Rectangle fit: over yaws in 1-deg steps on [-45, 45), the axis-aligned bounds of the
   // points in that frame, scored by the outline's distance to the rectangle boundary.

@@ -13,6 +13,7 @@
 #include "activemap/slam/eval/iou_solid.hpp"
 #include "activemap/slam/objects/fit_object_points.hpp"
 #include "common/labelled_pcd_writer.hpp"
+#include "common/run_activemap.hpp"
 #include "common/temp_dir.hpp"
 #include "synthetic_cloud.hpp"
 
@@ -22,22 +23,8 @@ namespace am_test = activemap::testing;
 using slam::objects::fit_object_points;
 using slam::objects::OrientedBox;
 
-struct Result {
-  int status = -1;
-  std::string output;
-};
-Result run(const std::string& args) {
-  const std::string cmd = std::string(ACTIVEMAP_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int s = pclose(p);
-  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  return r;
-}
+using Result = activemap::testing::CommandResult;
+Result run(const std::string& args) { return activemap::testing::run_activemap(args); }
 nlohmann::json read_json(const std::filesystem::path& p) {
   std::ifstream f(p);
   return nlohmann::json::parse(f);
