@@ -28,6 +28,12 @@ function(activemap_target_defaults target)
   if(ACTIVEMAP_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=undefined)
+    # Under ASan, Eigen switches to its handmade aligned allocator (Memory.h checks
+    # __SANITIZE_ADDRESS__), while PCL, Ceres and OpenCV were built without ASan and use
+    # plain malloc: an Eigen vector allocated inside libpcl and freed by a RANSAC
+    # destructor inlined here would be freed with the wrong scheme. glibc's malloc on
+    # x86-64 is 16-byte aligned, which is all Eigen asks for without AVX.
+    target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

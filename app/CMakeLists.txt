@@ -13,6 +13,11 @@ add_executable(activemap
   map_command.cpp
   map_outputs.cpp
   fit_clouds_command.cpp
+  map_session.cpp
+  explore_session.cpp
+  explore_outputs.cpp
+  explore_command.cpp
+  bench_command.cpp
 )
 target_link_libraries(activemap PRIVATE activemap_hw activemap_render activemap_physics activemap_slam
                                         CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json

@@ -155,6 +155,39 @@ int run_cli(int argc, char** argv) {
   fitc_cmd->add_option("--seed", fitc.seed, "Seed of the isolation forest (default 1)");
   fitc_cmd->add_option("--out", fitc.out, "Output folder (created)")->required();
 
+  // explore
+  ExploreOptions expl;
+  auto* expl_cmd = cli.add_subcommand(
+      "explore",
+      "Explore a simulated desk in a closed loop: the arm moves to each view along a collision-checked joint\n"
+      "path, frames on the way are tracked and mapped, the strategy picks the next view. Writes map.json,\n"
+      "map.glb, overlay.png, metrics.json, metrics.md, trajectory.tum, views.json, report.md, run.json");
+  expl_cmd->add_option("--scene", expl.scene, "Scene YAML file")->required();
+  expl_cmd->add_option("--strategy", expl.strategy,
+                       "object (next-best view by observation completeness), random, coverage (lawn-mower "
+                       "sweep) or init (the four init views only)")
+      ->capture_default_str();
+  expl_cmd->add_option("--seed", expl.seed, "Seed of the strategy, tracker, mapper, encoders and sensor noise");
+  expl_cmd->add_option("--steps", expl.steps, "NBV step budget after the four init views")->capture_default_str();
+  expl_cmd->add_option("--frame-spacing", expl.frame_spacing_m, "A frame every this much camera travel, m")
+      ->capture_default_str();
+  expl_cmd->add_flag("--occlusion-penalty", expl.occlusion_penalty, "object: the (1 - R_IoU)-weighted utility");
+  expl_cmd->add_flag("--no-noise", expl.no_noise, "Turn the sensor and detector noise off");
+  expl_cmd->add_option("--out", expl.out, "Output folder (created)")->required();
+
+  // bench
+  BenchOptions bench;
+  auto* bench_cmd = cli.add_subcommand(
+      "bench",
+      "Run explore per scene x strategy x seed in parallel child processes: table.csv, table.md (per scene\n"
+      "and mean per strategy) and the per-object IoU bar plot of scene 4");
+  bench_cmd->add_option("--scenes", bench.scenes, "Folder of scene YAML files (or one file)")->required();
+  bench_cmd->add_option("--strategies", bench.strategies, "Comma-separated strategies")->capture_default_str();
+  bench_cmd->add_option("--seeds", bench.seeds, "Seeds 1..N per scene and strategy")->capture_default_str();
+  bench_cmd->add_option("--jobs", bench.jobs, "Child processes at once")->capture_default_str();
+  bench_cmd->add_option("--steps", bench.steps, "NBV step budget")->capture_default_str();
+  bench_cmd->add_option("--out", bench.out, "Output folder (created)")->required();
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -191,6 +224,8 @@ int run_cli(int argc, char** argv) {
   }
   if (*map_cmd) return run_map(map);
   if (*fitc_cmd) return run_fit_clouds(fitc);
+  if (*expl_cmd) return run_explore(expl);
+  if (*bench_cmd) return run_bench(bench);
   return kExitBadInput;
 }
 

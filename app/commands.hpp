@@ -86,4 +86,30 @@ struct FitCloudsOptions {
 };
 int run_fit_clouds(const FitCloudsOptions& o);
 
+// activemap explore --scene FILE --strategy object|random|coverage|init --out DIR: the
+// closed exploration loop (app/explore_session.hpp); map, metrics, views and a report.
+struct ExploreOptions {
+  std::filesystem::path scene;
+  std::string strategy = "object";
+  std::optional<uint64_t> seed;    // strategy, tracker, mapper, encoders; sensor noise too when given
+  int steps = 10;                  // NBV step budget after the four init views
+  double frame_spacing_m = 0.035;  // a frame every this much camera travel (or 4 deg of turn)
+  bool occlusion_penalty = false;  // the (1 - R_IoU)-weighted utility
+  bool no_noise = false;
+  std::filesystem::path out;
+};
+int run_explore(const ExploreOptions& o);
+
+// activemap bench --scenes DIR --strategies a,b --seeds N --out DIR: explore per scene x
+// strategy x seed in parallel child processes; table.csv, table.md, the IoU bar plot.
+struct BenchOptions {
+  std::filesystem::path scenes;    // a folder of scene YAML files (or one file)
+  std::string strategies = "init,random,coverage,object";
+  int seeds = 3;                   // seeds 1..N
+  int jobs = 2;                    // child processes at once
+  int steps = 10;
+  std::filesystem::path out;
+};
+int run_bench(const BenchOptions& o);
+
 }  // namespace activemap::app

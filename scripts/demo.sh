@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# make demo: runs the main job on the default scene and says where the results are.
-# Until the explore pipeline lands, the main job is the object map from the `init` view
-# set (the four top views over the desk quarters, sensor and detector noise on, poses
-# from the tracker with the arm's prior), beside the rendered views themselves.
+# make demo: runs the main job on the default scene and says where the results are: the
+# closed exploration loop with the object-driven next-best view (`activemap explore
+# --strategy object`): the four init views, then NBV steps until every object is certain
+# or the budget of 10 steps is spent; the arm moves between views and the frames on the
+# way are tracked and mapped (sensor and detector noise on, tracked poses).
 set -euo pipefail
 BUILD=${1:-build}
 SCENE=${2:-assets/scenes/default.yaml}
@@ -10,13 +11,10 @@ OUT=${3:-runs/demo}
 BIN="$BUILD/bin/activemap"
 
 "$BIN" scene check "$SCENE"
-"$BIN" render --scene "$SCENE" --views init --out "$OUT/views"
-"$BIN" map --scene "$SCENE" --views init --poses tracked --out "$OUT/map"
+"$BIN" explore --scene "$SCENE" --strategy object --out "$OUT/explore"
 echo
-echo "demo results in $OUT/:"
-echo "  $OUT/map/ map.json map.glb (the object map), overlay.png, metrics.json metrics.md (against the truth)"
-for d in "$OUT"/views/view_*; do
-  echo "  $d/ rgb.png depth.png ids.png detections.txt gt.json ($(wc -l < "$d/detections.txt") detections)"
-done
-echo "  $OUT/views/run.json, $OUT/map/run.json (command line, seed, git revision, timings)"
-echo "formats: docs/formats.md"
+echo "demo results in $OUT/explore/:"
+echo "  map.json map.glb (the object map), overlay.png, metrics.json metrics.md (against the truth)"
+echo "  report.md (top_view.png: true vs estimated objects and the camera path; entropy.png: entropy per step)"
+echo "  views.json (each view with its utility and per-object features), trajectory.tum, run.json"
+echo "formats: docs/formats.md; the loop and the strategies: docs/explore.md"

@@ -1,0 +1,57 @@
+// activemap explore / bench as a user runs them: a short exploration of a small scene
+// (two NBV steps), the files it writes and their numbers; bad input exits with 2.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "common/run_activemap.hpp"
+#include "common/temp_dir.hpp"
+
+namespace {
+using activemap::testing::CommandResult;
+CommandResult run(const std::string& args) { return activemap::testing::run_activemap(args); }
+
+nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  return nlohmann::json::parse(f);
+}
+}  // namespace
+
+TEST(ExploreCli, BadInputExitsWithStatusTwo) {
+  activemap::testing::TempDir dir;
+  const std::string out = " --out " + (dir.path() / "x").string();
+  EXPECT_EQ(run("explore --scene /no/such.yaml --strategy object" + out).status, 2);
+  EXPECT_EQ(run("explore --scene assets/scenes/paper/scene1.yaml --strategy greedy" + out).status, 2);
+  EXPECT_EQ(run("explore --scene assets/scenes/paper/scene1.yaml --steps -1" + out).status, 2);
+  EXPECT_EQ(run("explore --strategy object" + out).status, 2);  // no scene
+  EXPECT_EQ(run("bench --scenes /no/such/folder" + out).status, 2);
+  EXPECT_EQ(run("bench --scenes assets/scenes/paper --strategies init,greedy" + out).status, 2);
+}
+
+TEST(ExploreCli, TwoCoverageStepsOnASmallSceneWriteTheRunFolder) {
+  activemap::testing::TempDir dir;
+  const auto out = dir.path() / "run";
+  const CommandResult r = run("explore --scene assets/scenes/paper/scene1.yaml --strategy coverage --steps 2 --seed 2 "
+                       "--out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("step 2/2"), std::string::npos) << r.output;
+  for (const char* f : {"map.json", "map.glb", "overlay.png", "metrics.json", "metrics.md", "trajectory.tum",
+                        "views.json", "report.md", "top_view.png", "entropy.png", "run.json"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  const auto views = read_json(out / "views.json");
+  ASSERT_EQ(views["views"].size(), 6u);  // four init views and two steps
+  EXPECT_EQ(views["views"][0]["kind"], "init");
+  EXPECT_EQ(views["views"][5]["step"], 2);
+  const auto run_json = read_json(out / "run.json");
+  const auto& res = run_json["results"];
+  EXPECT_EQ(res["views"].get<double>(), 6.0);
+  EXPECT_GT(res["path_m"].get<double>(), 0.3);
+  EXPECT_LT(res["path_m"].get<double>(), 10.0);
+  EXPECT_GE(res["iou3d"].get<double>(), 0.0);
+  EXPECT_LE(res["iou3d"].get<double>(), 1.0);
+  EXPECT_GT(res["iou2d"].get<double>(), 0.2);  // four objects in plain view: most are found
+  EXPECT_LT(res["tracked_position_rms_m"].get<double>(), 0.02);
+  const auto metrics = read_json(out / "metrics.json");
+  EXPECT_EQ(metrics["objects"].size(), 4u);
+}

@@ -1,0 +1,160 @@
+// The exploration strategies of slam/nbv/strategy.hpp on synthetic candidates.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "activemap/slam/nbv/strategy.hpp"
+
+namespace nbv = activemap::slam::nbv;
+using activemap::slam::Isometry3;
+
+namespace {
+std::vector<Isometry3> ring_candidates(int n) {
+  std::vector<Isometry3> out;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * M_PI * i / n;
+    Isometry3 T;
+    activemap::slam::camera_look_at({0.4 + 0.3 * std::cos(a), 0.3 * std::sin(a), 0.4}, {0.4, 0.0, 0.0}, &T);
+    out.push_back(T);
+  }
+  return out;
+}
+
+std::vector<int> chosen(nbv::Strategy& s, const std::vector<Isometry3>& cands, int steps) {
+  std::vector<int> out;
+  for (int k = 0; k < steps; ++k) {
+    nbv::StrategyContext ctx;
+    ctx.step = k;
+    ctx.candidates = cands;
+    const auto p = s.propose(ctx);
+    if (p.stop || p.ranked.empty()) break;
+    out.push_back(p.ranked.front().candidate);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(Strategies, FactoryKnowsTheFourNames) {
+  for (const char* n : {"init", "random", "coverage", "object"}) {
+    auto s = nbv::make_strategy(n);
+    ASSERT_TRUE(s) << n;
+    EXPECT_EQ(s->name(), n);
+  }
+  EXPECT_FALSE(nbv::make_strategy("greedy"));
+  EXPECT_EQ(nbv::strategy_names().size(), 4u);
+}
+
+TEST(Strategies, InitHasNoSteps) {
+  auto s = nbv::make_strategy("init");
+  nbv::StrategyContext ctx;
+  ctx.candidates = ring_candidates(10);
+  EXPECT_TRUE(s->propose(ctx).stop);
+}
+
+TEST(Strategies, RandomIsDeterministicPerSeedAndStaysWithinTheCandidates) {
+  const auto cands = ring_candidates(120);
+  nbv::StrategyOptions o;
+  o.seed = 5;
+  auto a = nbv::make_strategy("random", o), b = nbv::make_strategy("random", o);
+  const auto va = chosen(*a, cands, 10), vb = chosen(*b, cands, 10);
+  EXPECT_EQ(va.size(), 10u);
+  EXPECT_EQ(va, vb);
+  o.seed = 6;
+  auto c = nbv::make_strategy("random", o);
+  EXPECT_NE(chosen(*c, cands, 10), va);
+  // Every proposal is one of the candidates, each exactly once per step.
+  nbv::StrategyContext ctx;
+  ctx.step = 3;
+  ctx.candidates = cands;
+  const auto p = a->propose(ctx);
+  ASSERT_EQ(p.ranked.size(), cands.size());
+  std::set<int> seen;
+  for (const auto& v : p.ranked) {
+    ASSERT_GE(v.candidate, 0);
+    ASSERT_LT(v.candidate, static_cast<int>(cands.size()));
+    EXPECT_TRUE(v.T_world_camera.isApprox(cands[static_cast<size_t>(v.candidate)]));
+    seen.insert(v.candidate);
+  }
+  EXPECT_EQ(seen.size(), cands.size());
+  // The budget stops it.
+  ctx.step = o.max_steps;
+  EXPECT_TRUE(a->propose(ctx).stop);
+}
+
+TEST(Strategies, CoverageSweepsTheDeskInLanesAtOneHeightLookingDown) {
+  nbv::StrategyOptions o;
+  o.desk_min = {0.1, -0.4};
+  o.desk_max = {0.7, 0.4};
+  o.desk_z = 0.0;
+  o.coverage_height_m = 0.45;
+  const auto sweep = nbv::coverage_sweep(o, 10);
+  ASSERT_EQ(sweep.size(), 10u);
+  // Sweep points: where each optical axis meets the desk.
+  std::vector<Eigen::Vector2d> pts;
+  for (const auto& T : sweep) {
+    EXPECT_NEAR(T.translation().z(), 0.45, 1e-9);               // fixed height
+    const Eigen::Vector3d axis = T.rotation().col(2);
+    EXPECT_LT(axis.z(), -0.85);  // looking down (within ~32 deg of vertical)
+    const double s = -T.translation().z() / axis.z();
+    pts.push_back((T.translation() + s * axis).head<2>());
+  }
+  // Two lanes of five (lane x constant, y monotone, alternating direction).
+  for (int l = 0; l < 2; ++l)
+    for (int k = 1; k < 5; ++k) {
+      const auto& a = pts[static_cast<size_t>(5 * l + k - 1)];
+      const auto& b = pts[static_cast<size_t>(5 * l + k)];
+      EXPECT_NEAR(a.x(), b.x(), 1e-9);
+      if (l == 0) EXPECT_GT(b.y(), a.y()); else EXPECT_LT(b.y(), a.y());
+    }
+  EXPECT_GT(pts[5].x(), pts[0].x() + 0.2);
+  EXPECT_NEAR(pts[4].y(), pts[5].y(), 1e-9);  // the turn: the next lane starts where the last ended
+  for (const auto& p : pts) {                  // inside the desk
+    EXPECT_GT(p.x(), 0.1);
+    EXPECT_LT(p.x(), 0.7);
+    EXPECT_GT(p.y(), -0.4);
+    EXPECT_LT(p.y(), 0.4);
+  }
+  // The strategy proposes sweep point k at step k first, and the same every time.
+  auto s = nbv::make_strategy("coverage", o);
+  EXPECT_FALSE(s->uses_candidates());
+  for (int k = 0; k < 10; ++k) {
+    nbv::StrategyContext ctx;
+    ctx.step = k;
+    const auto p = s->propose(ctx);
+    ASSERT_FALSE(p.stop);
+    ASSERT_FALSE(p.ranked.empty());
+    EXPECT_TRUE(p.ranked.front().T_world_camera.isApprox(sweep[static_cast<size_t>(k)]));
+  }
+  nbv::StrategyContext done;
+  done.step = 10;
+  EXPECT_TRUE(s->propose(done).stop);
+}
+
+TEST(Strategies, ObjectIsDeterministic) {
+  const auto cands = ring_candidates(60);
+  activemap::slam::ObjectMap map;
+  activemap::slam::MapObject box;
+  box.id = 1;
+  box.class_name = "box";
+  box.centre = {0.4, 0.0, 0.05};
+  box.half_extents = {0.05, 0.04, 0.05};
+  map.objects.push_back(box);
+  activemap::slam::completeness::CompletenessMap grids;
+  nbv::VolumeHistory volumes;
+  auto a = nbv::make_strategy("object"), b = nbv::make_strategy("object");
+  ASSERT_TRUE(a);
+  nbv::StrategyContext ctx;
+  ctx.candidates = cands;
+  ctx.map = &map;
+  ctx.grids = &grids;
+  ctx.volumes = &volumes;
+  const auto pa = a->propose(ctx), pb = b->propose(ctx);
+  ASSERT_EQ(pa.ranked.size(), pb.ranked.size());
+  for (size_t i = 0; i < pa.ranked.size(); ++i) EXPECT_EQ(pa.ranked[i].candidate, pb.ranked[i].candidate);
+  for (size_t i = 1; i < pa.ranked.size(); ++i) EXPECT_GE(pa.ranked[i - 1].utility, pa.ranked[i].utility);
+  ASSERT_FALSE(pa.ranked.empty());
+  EXPECT_GT(pa.ranked.front().utility, 0.0);  // an unseen box in view: something to learn
+  ASSERT_FALSE(pa.ranked.front().objects.empty());
+  EXPECT_EQ(pa.ranked.front().objects.front().object_id, 1);
+}
