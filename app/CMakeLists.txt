@@ -6,6 +6,7 @@ add_executable(activemap
   render_command.cpp
   arm_command.cpp
   track_command.cpp
+  tum_input.cpp
   track_outputs.cpp
   number_list.cpp
   run_info.cpp

@@ -26,6 +26,7 @@
 #include "map_outputs.hpp"
 #include "map_session.hpp"
 #include "run_info.hpp"
+#include "tum_input.hpp"
 #include "scene_input.hpp"
 
 namespace activemap::app {
@@ -99,23 +100,9 @@ int map_simulated(const MapOptions& o, const hw::sim::Scene& scene, MapRun& run)
 
 // TUM input: tracked poses, the mapper on the tracker's keyframes.
 int map_recorded(const MapOptions& o, MapRun& run) {
-  hw::replay::TumReaderOptions ro;
+  auto reader = open_tum_for_command("map", o.tum, o.intrinsics, o.stride, o.max_frames);
+  if (!reader) return kExitBadInput;
   std::string error;
-  if (!o.intrinsics.empty()) {
-    ro.intrinsics = hw::replay::intrinsics_from_option(o.intrinsics, &error);
-    if (!ro.intrinsics) {
-      std::fprintf(stderr, "activemap map: --intrinsics: %s\n", error.c_str());
-      return kExitBadInput;
-    }
-  }
-  ro.stride = o.stride;
-  ro.max_frames = o.max_frames;
-  auto reader = hw::replay::TumFolderReader::open(o.tum, ro, &error);
-  if (!reader) {
-    std::fprintf(stderr, "activemap map: %s\n", error.c_str());
-    return kExitBadInput;
-  }
-  for (const auto& w : reader->warnings()) spdlog::warn("{}", w);
   std::unique_ptr<hw::replay::DetectionSource> detections =
       o.detector.empty() ? hw::replay::make_detection_folder(o.detections, &error)
                          : hw::replay::make_fastestdet(o.detector, &error);

@@ -13,6 +13,7 @@
 #include "activemap/slam/io/atomic_file.hpp"
 #include "commands.hpp"
 #include "run_info.hpp"
+#include "tum_input.hpp"
 #include "track_outputs.hpp"
 
 namespace activemap::app {
@@ -41,23 +42,8 @@ int run_track(const TrackOptions& o) {
   std::vector<double> frame_times;
 
   if (!o.tum.empty()) {
-    hw::replay::TumReaderOptions ro;
-    std::string error;
-    if (!o.intrinsics.empty()) {
-      ro.intrinsics = hw::replay::intrinsics_from_option(o.intrinsics, &error);
-      if (!ro.intrinsics) {
-        std::fprintf(stderr, "activemap track: --intrinsics: %s\n", error.c_str());
-        return kExitBadInput;
-      }
-    }
-    ro.stride = o.stride;
-    ro.max_frames = o.max_frames;
-    auto reader = hw::replay::TumFolderReader::open(o.tum, ro, &error);
-    if (!reader) {
-      std::fprintf(stderr, "activemap track: %s\n", error.c_str());
-      return kExitBadInput;
-    }
-    for (const auto& w : reader->warnings()) spdlog::warn("{}", w);
+    auto reader = open_tum_for_command("track", o.tum, o.intrinsics, o.stride, o.max_frames);
+    if (!reader) return kExitBadInput;
     spdlog::info("TUM folder {}: {} frames (stride {}), intrinsics {}, {} ground-truth poses", o.tum.string(),
                  reader->size(), o.stride, reader->intrinsics().name, reader->groundtruth().size());
     source = "tum:" + o.tum.string() + (o.stride > 1 ? " stride " + std::to_string(o.stride) : "");
