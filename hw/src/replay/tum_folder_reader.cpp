@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <optional>
 #include <opencv2/imgcodecs.hpp>
@@ -94,13 +95,9 @@ std::optional<TumIntrinsics> load_intrinsics_yaml(const fs::path& file, std::str
 }
 
 namespace {
-struct Stamped {
-  double t;
-  std::string file;
-};
-
-// "timestamp file" lines; '#' comments. Returns false when the file cannot be opened.
-bool read_list(const fs::path& p, std::vector<Stamped>* out, std::vector<std::string>* warnings) {
+// Calls `line_fn(line_number, fields)` for every line of a TUM text file that is neither
+// empty nor a '#' comment. False when the file cannot be opened.
+bool for_each_data_line(const fs::path& p, const std::function<void(int, std::istringstream&)>& line_fn) {
   std::ifstream in(p);
   if (!in) return false;
   std::string line;
@@ -109,14 +106,26 @@ bool read_list(const fs::path& p, std::vector<Stamped>* out, std::vector<std::st
     ++n;
     if (line.empty() || line[0] == '#') continue;
     std::istringstream is(line);
+    line_fn(n, is);
+  }
+  return true;
+}
+
+struct Stamped {
+  double t;
+  std::string file;
+};
+
+// "timestamp file" lines; '#' comments. Returns false when the file cannot be opened.
+bool read_list(const fs::path& p, std::vector<Stamped>* out, std::vector<std::string>* warnings) {
+  return for_each_data_line(p, [&](int n, std::istringstream& is) {
     Stamped s;
     if (!(is >> s.t >> s.file) || !std::isfinite(s.t)) {
       warnings->push_back(p.filename().string() + ":" + std::to_string(n) + ": skipped unreadable line");
-      continue;
+      return;
     }
     out->push_back(s);
-  }
-  return true;
+  });
 }
 
 // One-to-one association of two time-ordered lists, in order (no crossing pairs): the most
@@ -251,18 +260,12 @@ std::optional<TumFolderReader> TumFolderReader::open(const fs::path& dir, const 
     r.warnings_.push_back("associations.txt ignored: RGB and depth associated by timestamp from rgb.txt and "
                           "depth.txt");
   if (!lists && fs::exists(assoc, ec)) {
-    std::ifstream in(assoc);
-    std::string line;
-    int n = 0;
-    while (std::getline(in, line)) {
-      ++n;
-      if (line.empty() || line[0] == '#') continue;
-      std::istringstream is(line);
+    for_each_data_line(assoc, [&](int n, std::istringstream& is) {
       TumEntry e;
       std::string a, b;
       if (!(is >> e.t_rgb >> a >> e.t_depth >> b)) {
         r.warnings_.push_back("associations.txt:" + std::to_string(n) + ": skipped unreadable line");
-        continue;
+        return;
       }
       // Lines are either "t rgb t depth" or (associate.py on depth first) "t depth t rgb".
       if (a.rfind("depth", 0) == 0 && b.rfind("rgb", 0) == 0) {
@@ -272,7 +275,7 @@ std::optional<TumFolderReader> TumFolderReader::open(const fs::path& dir, const 
       e.rgb = dir / a;
       e.depth = dir / b;
       all.push_back(e);
-    }
+    });
   } else {
     std::vector<Stamped> rgb, depth;
     read_list(dir / "rgb.txt", &rgb, &r.warnings_);
@@ -341,26 +344,22 @@ std::optional<slam::RgbdFrame> TumFolderReader::read(size_t i, std::string* why)
 
 std::vector<slam::eval::StampedPose> read_tum_trajectory(const fs::path& file, int* bad_lines) {
   std::vector<slam::eval::StampedPose> out;
-  std::ifstream in(file);
-  std::string line;
   int bad = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream is(line);
+  for_each_data_line(file, [&](int, std::istringstream& is) {
     double v[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     int n = 0;
     while (n < 8 && is >> v[n]) ++n;
     const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     if (n != 8 || !std::isfinite(v[0]) || q.norm() < 0.5) {
       ++bad;
-      continue;
+      return;
     }
     slam::eval::StampedPose p;
     p.t = v[0];
     p.T.linear() = q.normalized().toRotationMatrix();
     p.T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
     out.push_back(p);
-  }
+  });
   if (bad_lines) *bad_lines = bad;
   return out;
 }

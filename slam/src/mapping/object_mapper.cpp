@@ -111,43 +111,25 @@ struct ObjectMapper::Impl {
     b.half_extents.z() = half;
   }
 
-  void refit(Track& t, StageTimes* times = nullptr) {
-    StageTimes local;
-    StageTimes& st = times ? *times : local;
-    std::vector<Eigen::Vector3d> pts = t.points();
-    auto tic = Clock::now();
-    if (options.isolation_forest && static_cast<int>(pts.size()) >= 30) {
-      objects::IsolationForestOptions io;
-      io.seed = objects::isolation_seed(options.seed, static_cast<uint64_t>(t.id));
-      pts = objects::remove_isolation_outliers(pts, io);
-    }
-    st.isolation_ms += ms_since(tic);
-    tic = Clock::now();
-    struct AddOnExit {  // the initial pose's time, however refit leaves
-      double& total;
-      Clock::time_point& from;
-      bool& done;
-      ~AddOnExit() {
-        if (!done) total += ms_since(from);
-      }
-    };
-    bool initial_done = false;
-    AddOnExit initial_timer{st.initial_pose_ms, tic, initial_done};
-    if (static_cast<int>(pts.size()) < std::min(options.min_points, 10)) return;
+  // The initial solid of a track from its (filtered) points: the shape from the table
+  // (or the geometric choice), then the upright cylinder, or the line-aligned cuboid
+  // resting on the table with slice refinement. nullopt when the points do not give one.
+  std::optional<OrientedBox> initial_solid(Track& t, const std::vector<Eigen::Vector3d>& pts) const {
+    if (static_cast<int>(pts.size()) < std::min(options.min_points, 10)) return std::nullopt;
     if (t.shape == ObjectShape::unknown) t.shape = objects::resolve_shape(shapes, t.class_name, pts, table.normal);
     if (t.shape == ObjectShape::unknown) t.shape = ObjectShape::cuboid;
-    const Eigen::Hyperplane<double, 3> plane(table.normal, table.d);
     if (t.shape == ObjectShape::cylinder) {
+      const Eigen::Hyperplane<double, 3> plane(table.normal, table.d);
       const objects::CylinderFit c = objects::fit_upright_cylinder(pts, &plane);
-      if (c.status != objects::Status::ok || !(c.radius > 0.0) || !(c.half_height > 0.0)) return;
-      t.box.centre = c.centre;
-      t.box.R_world_object = objects::table_aligned_rotation(table.normal, 0.0);
-      t.box.half_extents = {c.radius, c.radius, c.half_height};
-      t.box_valid = true;
-      return;
+      if (c.status != objects::Status::ok || !(c.radius > 0.0) || !(c.half_height > 0.0)) return std::nullopt;
+      OrientedBox b;
+      b.centre = c.centre;
+      b.R_world_object = objects::table_aligned_rotation(table.normal, 0.0);
+      b.half_extents = {c.radius, c.radius, c.half_height};
+      return b;
     }
     const objects::InitialCuboid init = objects::initial_cuboid(pts, table.normal, t.line_views);
-    if (init.status != objects::Status::ok) return;
+    if (init.status != objects::Status::ok) return std::nullopt;
     OrientedBox b = init.box;
     extend_to_table(b);
     if (options.slice_refinement) {
@@ -160,23 +142,47 @@ struct ObjectMapper::Impl {
         b.half_extents = r.half_extents;
       }
     }
-    st.initial_pose_ms += ms_since(tic);
-    initial_done = true;
-    tic = Clock::now();
-    if (options.optimise && !t.observations.empty()) {
-      std::vector<double> line_yaws;
-      for (const auto& v : t.line_views) {
-        const auto y = objects::supporting_line_yaws(b, v);
-        line_yaws.insert(line_yaws.end(), y.begin(), y.end());
-      }
-      objects::OptimiseObjectOptions oo;
-      oo.seed = objects::isolation_seed(options.seed + 1, static_cast<uint64_t>(t.id));
-      const objects::OptimiseObjectResult r =
-          objects::optimise_object(b, t.observations, pts, line_yaws, table.normal, oo);
-      if (r.status == objects::Status::ok && r.box.half_extents.allFinite() && r.box.half_extents.minCoeff() > 0.0 &&
-          r.box.centre.allFinite())
-        b = r.box;
+    return b;
+  }
+
+  // The joint optimisation of a cuboid (SPEC 2.6); the box unchanged when it fails.
+  OrientedBox optimised_cuboid(const Track& t, const OrientedBox& b, const std::vector<Eigen::Vector3d>& pts) const {
+    if (!options.optimise || t.observations.empty()) return b;
+    std::vector<double> line_yaws;
+    for (const auto& v : t.line_views) {
+      const auto y = objects::supporting_line_yaws(b, v);
+      line_yaws.insert(line_yaws.end(), y.begin(), y.end());
     }
+    objects::OptimiseObjectOptions oo;
+    oo.seed = objects::isolation_seed(options.seed + 1, static_cast<uint64_t>(t.id));
+    const objects::OptimiseObjectResult r = objects::optimise_object(b, t.observations, pts, line_yaws, table.normal, oo);
+    const bool ok = r.status == objects::Status::ok && r.box.half_extents.allFinite() &&
+                    r.box.half_extents.minCoeff() > 0.0 && r.box.centre.allFinite();
+    return ok ? r.box : b;
+  }
+
+  void refit(Track& t, StageTimes* times = nullptr) {
+    StageTimes local;
+    StageTimes& st = times ? *times : local;
+    std::vector<Eigen::Vector3d> pts = t.points();
+    auto tic = Clock::now();
+    if (options.isolation_forest && static_cast<int>(pts.size()) >= 30) {
+      objects::IsolationForestOptions io;
+      io.seed = objects::isolation_seed(options.seed, static_cast<uint64_t>(t.id));
+      pts = objects::remove_isolation_outliers(pts, io);
+    }
+    st.isolation_ms += ms_since(tic);
+    tic = Clock::now();
+    const std::optional<OrientedBox> initial = initial_solid(t, pts);
+    st.initial_pose_ms += ms_since(tic);
+    if (!initial) return;
+    if (t.shape == ObjectShape::cylinder) {
+      t.box = *initial;
+      t.box_valid = true;
+      return;
+    }
+    tic = Clock::now();
+    OrientedBox b = optimised_cuboid(t, *initial, pts);
     st.optimise_ms += ms_since(tic);
     // The refinement and the optimisation may lift the bottom face off the table (no
     // points within 1 cm of it survive the background filter): objects stand on it.
