@@ -16,6 +16,8 @@ PACKAGES=(
   libceres-dev libpcl-dev
   # the arm: URDF + KDL kinematics, collision
   liburdfdom-dev liborocos-kdl-dev libfcl-dev
+  # physics (the AR world, the grasp world) and the AR window viewer
+  libbullet-dev libglfw3-dev
   # tests and benchmarks; xvfb + xauth for the window viewer under xvfb-run
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
 )
