@@ -24,7 +24,7 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 
 FrameLog log_line(const slam::RgbdFrame& f, const slam::tracking::TrackResult& r) {
   return {f.timestamp, f.index, slam::tracking::state_name(r.state), r.features, r.matches, r.inliers,
-          r.keyframe, r.track_ms, r.ba_ms, r.note};
+          r.keyframe, r.track_ms, r.ba_ms, r.note, r.track_cpu_ms};
 }
 }  // namespace
 

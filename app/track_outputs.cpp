@@ -27,17 +27,19 @@ double mean(const std::vector<double>& v) {
 
 TrackSummary summarise(const std::vector<FrameLog>& log, const slam::tracking::Tracker& tracker) {
   TrackSummary s;
-  std::vector<double> t, b;
+  std::vector<double> t, c, b;
   for (const auto& f : log) {
     ++s.frames;
     if (f.state == "tracking" || f.state == "initialised" || f.state == "relocalised") ++s.tracked_frames;
     if (f.state != "skipped") t.push_back(f.track_ms);
+    if (f.state != "skipped") c.push_back(f.track_cpu_ms);
     if (f.ba_ms > 0.0) b.push_back(f.ba_ms);
   }
   s.keyframes = static_cast<int>(tracker.map().keyframes().size());
   s.points = static_cast<int>(tracker.map().points().size());
   s.track_ms_median = median(t);
   s.track_ms_mean = mean(t);
+  s.track_cpu_ms_median = median(c);
   s.ba_ms_median = median(b);
   s.ba_ms_mean = mean(b);
   s.ba_ms_max = b.empty() ? 0.0 : *std::max_element(b.begin(), b.end());
@@ -96,6 +98,7 @@ void write_ate_json(const std::filesystem::path& file, const slam::eval::Traject
   j["map_points"] = s.points;
   j["track_ms_median"] = s.track_ms_median;
   j["track_ms_mean"] = s.track_ms_mean;
+  j["track_cpu_ms_median"] = s.track_cpu_ms_median;
   j["ba_runs"] = s.ba_runs;
   j["ba_ms_median"] = s.ba_ms_median;
   j["ba_ms_mean"] = s.ba_ms_mean;

@@ -19,11 +19,12 @@ struct FrameLog {           // one line of tracking.txt
   bool keyframe = false;
   double track_ms = 0.0, ba_ms = 0.0;
   std::string note;
+  double track_cpu_ms = 0.0;  // the tracking thread's CPU time
 };
 
 struct TrackSummary {
   int frames = 0, tracked_frames = 0, keyframes = 0, points = 0;
-  double track_ms_median = 0.0, track_ms_mean = 0.0;
+  double track_ms_median = 0.0, track_ms_mean = 0.0, track_cpu_ms_median = 0.0;
   double ba_ms_median = 0.0, ba_ms_mean = 0.0, ba_ms_max = 0.0;
   int ba_runs = 0;
 };

@@ -1,7 +1,8 @@
 // Camera tracking accuracy and speed: the TUM excerpts (fr1_xyz every 1st, 3rd, 6th frame;
 // fr1_desk) and the simulated orbit with and without the arm prior. One iteration = one
 // whole sequence; counters: ATE RMSE (cm, SE(3)-aligned; sim also unaligned), median
-// tracking ms/frame (features + matching + pose, local BA excluded, one thread) and the
+// tracking ms/frame (features + matching + pose, local BA excluded, one thread; wall clock
+// and the thread's CPU time, which a loaded machine inflates less) and the
 // local BA's median ms per keyframe. The Open3D peer runs in scripts/bench.sh.
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
@@ -25,12 +26,13 @@ double median(std::vector<double> v) {
 
 struct Run {
   std::vector<slam::eval::StampedPose> est;
-  std::vector<double> track_ms, ba_ms;
+  std::vector<double> track_ms, track_cpu_ms, ba_ms;
   int tracked = 0;
 };
 
 void add(Run* run, const slam::RgbdFrame& f, const slam::tracking::TrackResult& r) {
   run->track_ms.push_back(r.track_ms);
+  run->track_cpu_ms.push_back(r.track_cpu_ms);
   if (r.ba_ms > 0) run->ba_ms.push_back(r.ba_ms);
   if (r.state == slam::tracking::TrackingState::kTracking || r.state == slam::tracking::TrackingState::kInitialised ||
       r.state == slam::tracking::TrackingState::kRelocalised)
@@ -48,6 +50,7 @@ void finish(benchmark::State& state, Run& run, const slam::tracking::Tracker& tr
   state.counters["ate_unaligned_cm"] = e.ate_unaligned_rmse_m * 100;
   state.counters["rpe_cm"] = e.rpe_trans_rmse_m * 100;
   state.counters["track_ms"] = median(run.track_ms);
+  state.counters["track_cpu_ms"] = median(run.track_cpu_ms);
   state.counters["ba_ms"] = median(run.ba_ms);
   state.counters["frames"] = static_cast<double>(run.track_ms.size());
   state.counters["tracked"] = run.tracked;

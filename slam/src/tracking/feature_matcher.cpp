@@ -2,12 +2,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <opencv2/core.hpp>
 
 namespace activemap::slam::tracking {
 
+namespace {
+// Bits that differ between two 32-byte ORB descriptors, four 64-bit words at a time
+// (cv::norm on two row headers costs more in Mat bookkeeping than in counting).
+int hamming32(const uint8_t* a, const uint8_t* b) {
+  int bits = 0;
+  for (int w = 0; w < 4; ++w) {
+    uint64_t x = 0, y = 0;
+    std::memcpy(&x, a + 8 * w, 8);
+    std::memcpy(&y, b + 8 * w, 8);
+    bits += __builtin_popcountll(x ^ y);
+  }
+  return bits;
+}
+bool is_orb_row(const cv::Mat& m) { return m.type() == CV_8U && m.rows == 1 && m.cols == 32 && m.isContinuous(); }
+}  // namespace
+
 int hamming(const cv::Mat& a, const cv::Mat& b) {
+  if (is_orb_row(a) && is_orb_row(b)) return hamming32(a.ptr<uint8_t>(), b.ptr<uint8_t>());
   return static_cast<int>(cv::norm(a, b, cv::NORM_HAMMING));
 }
 
@@ -52,7 +71,9 @@ std::vector<Match> match_by_projection(const FrameFeatures& f, const PinholeCame
   const KeypointGrid grid(f, K);
   const Isometry3 T_cw = T_world_camera.inverse();
   const double r2 = options.radius_px * options.radius_px;
+  const bool frame_orb = f.descriptors.type() == CV_8U && f.descriptors.cols == 32 && f.descriptors.isContinuous();
   for (const auto& c : candidates) {
+    const bool orb_rows = frame_orb && is_orb_row(c.descriptor);
     const auto uv = K.project(T_cw * c.p_world);
     if (!uv || !K.inside(*uv)) continue;
     if (visible) visible->push_back(c.point_id);
@@ -65,7 +86,8 @@ std::vector<Match> match_by_projection(const FrameFeatures& f, const PinholeCame
       for (int gx = x0; gx <= x1; ++gx)
         for (int i : grid.cells[static_cast<size_t>(gy * grid.cols + gx)]) {
           if ((f.uv[static_cast<size_t>(i)] - *uv).squaredNorm() > r2) continue;
-          const int d = hamming(f.descriptors.row(i), c.descriptor);
+          const int d = orb_rows ? hamming32(f.descriptors.ptr<uint8_t>(i), c.descriptor.ptr<uint8_t>())
+                                   : hamming(f.descriptors.row(i), c.descriptor);
           if (d < best) {
             second = best;
             best = d;
@@ -85,12 +107,14 @@ std::vector<Match> match_by_descriptor(const FrameFeatures& f, const std::vector
                                        const MatchOptions& options) {
   std::vector<Match> raw;
   if (f.size() == 0 || candidates.size() < 2 || f.descriptors.rows != static_cast<int>(f.size())) return raw;
+  const bool frame_orb = f.descriptors.type() == CV_8U && f.descriptors.cols == 32 && f.descriptors.isContinuous();
   for (int i = 0; i < f.descriptors.rows; ++i) {
     const cv::Mat d = f.descriptors.row(i);
     int best = std::numeric_limits<int>::max(), second = best;
     size_t best_j = 0;
     for (size_t j = 0; j < candidates.size(); ++j) {
-      const int h = hamming(d, candidates[j].descriptor);
+      const cv::Mat& cd = candidates[j].descriptor;
+      const int h = frame_orb && is_orb_row(cd) ? hamming32(d.ptr<uint8_t>(), cd.ptr<uint8_t>()) : hamming(d, cd);
       if (h < best) {
         second = best;
         best = h;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 
 namespace activemap::slam::tracking {
 
@@ -20,9 +21,20 @@ const char* state_name(TrackingState s) {
 }
 
 namespace {
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
+// A span measured in wall-clock and in this thread's CPU time (ms).
+struct SpanClock {
+  std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
+  double cpu0_ms = thread_cpu_ms();
+  static double thread_cpu_ms() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+  }
+  void stamp(TrackResult* r) const {
+    r->track_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0).count();
+    r->track_cpu_ms = thread_cpu_ms() - cpu0_ms;
+  }
+};
 
 cv::Vec3b colour_at(const RgbdFrame& frame, const cv::KeyPoint& kp) {
   const int x = std::clamp(static_cast<int>(std::lround(kp.pt.x)), 0, frame.bgr.cols - 1);
@@ -175,13 +187,13 @@ std::vector<Isometry3> Tracker::final_poses() const {
 }
 
 TrackResult Tracker::track(const RgbdFrame& frame) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const SpanClock clock;
   TrackResult r;
   r.T_world_camera = frame.prior ? frame.prior->T_world_camera : T_last_;
   if (frame.bgr.empty() || frame.depth.empty() || frame.depth.size() != frame.bgr.size() ||
       frame.depth.type() != CV_32F) {
     r.note = "frame without a usable colour or depth image";
-    r.track_ms = ms_since(t0);
+    clock.stamp(&r);
     record(frame, r);
     return r;
   }
@@ -208,7 +220,7 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
     r.T_world_camera = T;
     if (f.valid_depth_count < options_.min_init_points) {
       r.note = "too few features with depth to start the map (" + std::to_string(f.valid_depth_count) + ")";
-      r.track_ms = ms_since(t0);
+      clock.stamp(&r);
       record(frame, r);
       return r;
     }
@@ -218,7 +230,7 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
     have_last_ = true;
     last_prior_ = frame.prior;
     last_features_ = f;
-    r.track_ms = ms_since(t0);
+    clock.stamp(&r);
     record(frame, r);
     return r;
   }
@@ -356,7 +368,7 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
   }
   first_keyframe_compensated_ = true;
   last_features_ = f;
-  r.track_ms = ms_since(t0);
+  clock.stamp(&r);
   record(frame, r, &f, &inlier_matches);  // before BA: a keyframe's record is relative to itself
   if (make_keyframe) {
     const auto tb = std::chrono::steady_clock::now();
@@ -365,7 +377,7 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
       run_local_ba(map_, options_.ba);
       T = map_.keyframes().back().T_world_camera;
     }
-    r.ba_ms = ms_since(tb);
+    r.ba_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tb).count();
   }
   T_prev_ = T_last_;
   t_prev_ = t_last_;

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "activemap/slam/frames/feature_builder.hpp"
+#include "activemap/slam/tracking/feature_matcher.hpp"
 #include "synthetic_scene.hpp"
 
 using namespace activemap::slam;
@@ -161,4 +162,20 @@ TEST(Features, RollingShutterCompensationGivesTheFirstRowImage) {
   compensate_rolling_shutter(&g, raw, K, 0.0, M, dt);
   compensate_rolling_shutter(&g, raw, K, readout, M, 0.0);
   for (size_t k = 0; k < X0.size(); ++k) EXPECT_EQ(g.uv[k], raw.uv[k]);
+}
+
+// The word-wise Hamming distance of 32-byte ORB rows equals OpenCV's NORM_HAMMING on
+// random descriptors, and other shapes still go through cv::norm.
+TEST(Features, HammingMatchesOpenCvNorm) {
+  cv::RNG rng(7);
+  cv::Mat a(50, 32, CV_8U), b(50, 32, CV_8U);
+  rng.fill(a, cv::RNG::UNIFORM, 0, 256);
+  rng.fill(b, cv::RNG::UNIFORM, 0, 256);
+  for (int i = 0; i < a.rows; ++i) {
+    const cv::Mat ra = a.row(i).clone(), rb = b.row(i).clone();
+    EXPECT_EQ(activemap::slam::tracking::hamming(ra, rb), static_cast<int>(cv::norm(ra, rb, cv::NORM_HAMMING)));
+    EXPECT_EQ(activemap::slam::tracking::hamming(ra, ra), 0);
+  }
+  const cv::Mat wide = a.rowRange(0, 2).clone(), wide2 = b.rowRange(0, 2).clone();
+  EXPECT_EQ(activemap::slam::tracking::hamming(wide, wide2), static_cast<int>(cv::norm(wide, wide2, cv::NORM_HAMMING)));
 }

@@ -68,6 +68,7 @@ struct TrackResult {
   int features = 0, matches = 0, inliers = 0;
   bool keyframe = false;
   double track_ms = 0.0;        // features + matching + pose (BA excluded), wall clock
+  double track_cpu_ms = 0.0;    // the same span in the calling thread's CPU time (robust to a loaded machine)
   double ba_ms = 0.0;           // local BA run after this frame (0 if none)
   std::string note;             // why a frame was skipped or lost
 };
