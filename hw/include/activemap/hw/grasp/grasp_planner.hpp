@@ -1,0 +1,111 @@
+#pragma once
+// Grasps from a map object (issue 8). Candidates:
+//   cuboid   - a top pinch across its narrower horizontal side, at its centre (the two
+//              ways round the approach axis);
+//   cylinder - a top pinch across the diameter (8 closing directions), and a side grasp
+//              at 60 % of its height (the approach axis horizontal, 5 azimuths facing the
+//              arm's base), both only when the diameter fits the gripper.
+// Every candidate has a pre-grasp 10 cm back along its approach axis (above the object for
+// a top pinch) and a lift pose 10 cm above the grasp. It is feasible when IK reaches the
+// pre-grasp, grasp and lift poses within the joint limits, the arm (links, open fingers,
+// camera) is free of the desk and the other objects at every pose and every 1 cm on the
+// straight approach and lift, and a joint path from the start joints to the pre-grasp is
+// free (the target counts as an obstacle there). Feasible candidates are scored by the
+// clearance of the open fingers from the neighbours and the opening margin; the best one
+// wins. Objects wider than the gripper, and objects with no feasible candidate, get a
+// reason a person can read.
+// Not thread-safe (owns an IK solver): one planner per thread.
+#include <string>
+#include <vector>
+
+#include "activemap/hw/arm/arm_collision.hpp"
+#include "activemap/hw/arm/inverse_kinematics.hpp"
+#include "activemap/hw/arm/joint_path.hpp"
+#include "activemap/hw/grasp/gripper_geometry.hpp"
+#include "activemap/slam/map/object_map.hpp"
+
+namespace activemap::hw::grasp {
+
+enum class GraspKind { kTopPinch, kSide };
+const char* grasp_kind_name(GraspKind k);
+
+struct GraspPlannerOptions {
+  double pregrasp_m = 0.10;          // pre-grasp distance back along the approach axis, m
+  double lift_m = 0.10;              // lift above the grasp, m
+  double min_margin_m = 0.008;       // the open gripper must exceed the object by this per side, m
+  double grip_depth_m = 0.025;       // top pinch: the fingertips this far below the object's top, m
+  double min_tip_above_desk_m = 0.015;  // the fingertip plane stays this far above the desk, m
+  double side_height_fraction = 0.6;  // side grasp at this fraction of the cylinder's height
+  int top_cylinder_directions = 8;   // closing directions of a cylinder top pinch (over 180 deg)
+  std::vector<double> side_azimuths_deg{0.0, -30.0, 30.0, -60.0, 60.0};  // about the base-to-object direction
+  double straight_step_m = 0.01;     // approach and lift checked this often, m
+  double clearance_cap_m = 0.05;     // clearances beyond this score the same, m
+  double margin_cap_m = 0.03;        // opening margins beyond this score the same, m
+  double clearance_weight = 0.5;     // score = w_c * min(c, cap)/cap + w_m * min(m, cap)/cap
+  double margin_weight = 0.5;
+  double side_penalty = 0.1;         // subtracted from side grasps (top pinches are steadier)
+  int ik_restarts = 8;
+};
+
+struct GraspCandidate {
+  GraspKind kind = GraspKind::kTopPinch;
+  slam::Isometry3 T_world_ee_pregrasp = slam::Isometry3::Identity();
+  slam::Isometry3 T_world_ee_grasp = slam::Isometry3::Identity();
+  slam::Isometry3 T_world_ee_lift = slam::Isometry3::Identity();
+  double width_m = 0.0;              // the object's extent across the fingers, m
+  double margin_m = 0.0;             // (max opening - width) / 2, m
+  double clearance_m = 0.0;          // open fingers to the nearest neighbour, m (capped at 1 m)
+  double score = 0.0;
+  bool feasible = false;
+  std::string why;                   // when !feasible
+  arm::JointVector q_pregrasp, q_grasp, q_lift;  // rad, when feasible
+  arm::JointPath approach;           // start -> pre-grasp (joint path), when feasible
+};
+
+struct GraspPlan {
+  bool ok = false;
+  std::string why;                   // when !ok: the object is too wide, or every candidate's reason
+  int best = -1;                     // index into candidates
+  std::vector<GraspCandidate> candidates;
+  const GraspCandidate& chosen() const { return candidates.at(static_cast<size_t>(best)); }
+};
+
+class GraspPlanner {
+ public:
+  // `model` must outlive the planner.
+  GraspPlanner(const arm::ArmModel& model, const GripperGeometry& gripper, GraspPlannerOptions options = {},
+               arm::ArmCollisionOptions collision_options = {});
+  ~GraspPlanner();
+
+  // Grasps for map.objects[target] (the rest are neighbours and obstacles) from the
+  // joints q_start. Throws std::out_of_range on a bad index.
+  GraspPlan plan(const slam::ObjectMap& map, size_t target, const arm::JointVector& q_start);
+
+  const GripperGeometry& gripper() const { return gripper_; }
+  const GraspPlannerOptions& options() const { return options_; }
+
+  // The candidate poses alone (no IK, no collision): exposed for tests and reports.
+  std::vector<GraspCandidate> candidate_poses(const slam::MapObject& object, double desk_z) const;
+
+ private:
+  void check_candidate(GraspCandidate& c, const arm::JointVector& q_start);
+  // IK from seed, the reach check and the collision check; false with why.
+  bool reach_free(const slam::Isometry3& T_world_ee, const arm::JointVector& seed, const arm::ArmCollision& coll,
+                  arm::JointVector* q, std::string* why);
+  bool straight_free(const slam::Isometry3& from, const slam::Isometry3& to, const arm::JointVector& q_from,
+                     arm::JointVector* q_to, std::string* why);
+
+  const arm::ArmModel& model_;
+  GripperGeometry gripper_;
+  GraspPlannerOptions options_;
+  arm::InverseKinematics ik_;
+  arm::ArmCollision without_target_;  // desk and neighbours
+  arm::ArmCollision with_target_;     // ... and the target
+};
+
+// Desk height from a map's table plane (z of the plane below the point (x, y)).
+double desk_height_below(const slam::TablePlane& table, double x, double y);
+// Collision obstacles of a map's objects, all but `skip` (-1: none).
+arm::CollisionScene map_collision_scene(const slam::ObjectMap& map, double desk_z, int skip);
+
+}  // namespace activemap::hw::grasp

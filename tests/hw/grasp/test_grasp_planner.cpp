@@ -1,0 +1,131 @@
+// The grasp planner on hand-made maps with known answers: a box's grasp is centred on it
+// and closes across its narrow side; cylinders close across the diameter; an object out of
+// the arm's reach and one wider than the gripper come back with a reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "activemap/hw/grasp/grasp_planner.hpp"
+#include "grasp_test_util.hpp"
+
+namespace activemap::hw::grasp {
+namespace {
+
+using slam::ObjectShape;
+
+slam::ObjectMap map_of(std::vector<slam::MapObject> objects) {
+  slam::ObjectMap m;
+  m.objects = std::move(objects);
+  return m;
+}
+
+// The point midway between the pads at the grasp (world).
+Eigen::Vector3d pad_centre(const GraspCandidate& c, const GripperGeometry& g) {
+  return c.T_world_ee_grasp * Eigen::Vector3d(0.0, g.pad_centre_y_m, g.pad_front_z_m - 0.5 * g.pad_length_m);
+}
+
+TEST(GraspPlanner, BoxGraspIsCentredAndAcrossTheNarrowSide) {
+  // 5 cm along its own x, 9 cm along y, 6 cm tall, turned 30 deg: the fingers must close
+  // along the box's x axis, (cos 30, sin 30), at its centre.
+  const double yaw = 30 * test::kDeg;
+  const auto box = test::standing(1, "block", ObjectShape::cuboid, 0.40, 0.10, yaw, {0.05, 0.09, 0.06});
+  GraspPlanner planner(test::mico(), test::mico_gripper());
+  const GraspPlan plan = planner.plan(map_of({box}), 0, test::mico().home());
+  ASSERT_TRUE(plan.ok) << plan.why;
+  const GraspCandidate& c = plan.chosen();
+  EXPECT_EQ(c.kind, GraspKind::kTopPinch);
+  const Eigen::Vector3d closing = c.T_world_ee_grasp.linear().col(0);
+  const Eigen::Vector3d approach = c.T_world_ee_grasp.linear().col(2);
+  EXPECT_GT(std::abs(closing.dot(Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0))), 0.9999);
+  EXPECT_GT(approach.dot(Eigen::Vector3d(0, 0, -1)), 0.9999);
+  const Eigen::Vector3d mid = pad_centre(c, planner.gripper());
+  EXPECT_NEAR(mid.x(), 0.40, 1e-6);
+  EXPECT_NEAR(mid.y(), 0.10, 1e-6);
+  // The fingertips 2.5 cm below the top (6 cm): at 3.5 cm.
+  const Eigen::Vector3d tip = c.T_world_ee_grasp * Eigen::Vector3d(0, 0, planner.gripper().pad_front_z_m);
+  EXPECT_NEAR(tip.z(), 0.035, 1e-6);
+  EXPECT_NEAR(c.width_m, 0.05, 1e-9);
+  EXPECT_NEAR(c.margin_m, 0.5 * (planner.gripper().max_opening_m - 0.05), 1e-9);
+  // Pre-grasp 10 cm straight above, lift 10 cm above the grasp.
+  const Eigen::Vector3d up = c.T_world_ee_pregrasp.translation() - c.T_world_ee_grasp.translation();
+  EXPECT_NEAR((up - Eigen::Vector3d(0, 0, 0.10)).norm(), 0.0, 1e-9);
+  // The joints found really put the hand there (FK of the planned joints).
+  EXPECT_LT((test::mico().T_world_ee(c.q_grasp).translation() - c.T_world_ee_grasp.translation()).norm(), 1e-3);
+  EXPECT_LT((test::mico().T_world_ee(c.q_pregrasp).translation() - c.T_world_ee_pregrasp.translation()).norm(), 1e-3);
+  ASSERT_FALSE(c.approach.empty());
+  EXPECT_LT(test::mico().distance(c.approach.q.back(), c.q_pregrasp), 1e-9);
+}
+
+TEST(GraspPlanner, CylinderTopPinchClosesAcrossTheDiameter) {
+  const auto can = test::standing(2, "can", ObjectShape::cylinder, 0.45, -0.10, 0.0, {0.066, 0.066, 0.12});
+  GraspPlanner planner(test::mico(), test::mico_gripper());
+  const GraspPlan plan = planner.plan(map_of({can}), 0, test::mico().home());
+  ASSERT_TRUE(plan.ok) << plan.why;
+  const GraspCandidate& c = plan.chosen();
+  EXPECT_EQ(c.kind, GraspKind::kTopPinch);
+  EXPECT_NEAR(c.width_m, 0.066, 1e-9);
+  const Eigen::Vector3d mid = pad_centre(c, planner.gripper());
+  EXPECT_NEAR(std::hypot(mid.x() - 0.45, mid.y() + 0.10), 0.0, 1e-6);
+  // Side candidates exist, at 60 % of the height (7.2 cm) with a horizontal approach.
+  int sides = 0;
+  for (const auto& k : plan.candidates) {
+    if (k.kind != GraspKind::kSide) continue;
+    ++sides;
+    EXPECT_NEAR(std::abs(k.T_world_ee_grasp.linear().col(2).z()), 0.0, 1e-9);
+    EXPECT_NEAR(pad_centre(k, planner.gripper()).z(), 0.072, 1e-6);
+  }
+  EXPECT_EQ(sides, 5);
+}
+
+TEST(GraspPlanner, NeighbourClearanceRanksTheClosingDirection) {
+  // A can with a box 12 cm away along world y: the fingers should close along world x,
+  // away from the box (the clearance along y would be small).
+  const auto can = test::standing(1, "can", ObjectShape::cylinder, 0.45, 0.0, 0.0, {0.06, 0.06, 0.10});
+  const auto wall = test::standing(2, "box", ObjectShape::cuboid, 0.45, 0.13, 0.0, {0.20, 0.04, 0.05});
+  GraspPlanner planner(test::mico(), test::mico_gripper());
+  const GraspPlan plan = planner.plan(map_of({can, wall}), 0, test::mico().home());
+  ASSERT_TRUE(plan.ok) << plan.why;
+  const Eigen::Vector3d closing = plan.chosen().T_world_ee_grasp.linear().col(0);
+  EXPECT_GT(std::abs(closing.x()), 0.9);
+  EXPECT_GT(plan.chosen().clearance_m, 0.05);
+}
+
+TEST(GraspPlanner, UnreachableObjectGivesAReason) {
+  const auto far = test::standing(1, "block", ObjectShape::cuboid, 1.30, 0.0, 0.0, {0.05, 0.05, 0.05});
+  GraspPlanner planner(test::mico(), test::mico_gripper());
+  const GraspPlan plan = planner.plan(map_of({far}), 0, test::mico().home());
+  EXPECT_FALSE(plan.ok);
+  EXPECT_NE(plan.why.find("unreachable"), std::string::npos) << plan.why;
+}
+
+TEST(GraspPlanner, ObjectWiderThanTheGripperIsRejected) {
+  const auto bowl = test::standing(1, "bowl", ObjectShape::cylinder, 0.40, 0.0, 0.0, {0.15, 0.15, 0.06});
+  const auto book = test::standing(2, "book", ObjectShape::cuboid, 0.40, 0.2, 0.4, {0.15, 0.21, 0.03});
+  GraspPlanner planner(test::mico(), test::mico_gripper());
+  for (size_t i : {0u, 1u}) {
+    const GraspPlan plan = planner.plan(map_of({bowl, book}), i, test::mico().home());
+    EXPECT_FALSE(plan.ok);
+    EXPECT_NE(plan.why.find("too wide"), std::string::npos) << plan.why;
+    EXPECT_NE(plan.why.find("15.0 cm"), std::string::npos) << plan.why;
+  }
+}
+
+TEST(GraspPlanner, BlockedByNeighboursOnBothSides) {
+  // A thin box between two tall ones 3 cm away on both sides of its narrow axis: the open
+  // fingers (12 cm apart) cannot go down.
+  const auto mid = test::standing(1, "box", ObjectShape::cuboid, 0.45, 0.0, 0.0, {0.04, 0.10, 0.10});
+  const auto left = test::standing(2, "box", ObjectShape::cuboid, 0.40, 0.0, 0.0, {0.04, 0.20, 0.15});
+  const auto right = test::standing(3, "box", ObjectShape::cuboid, 0.50, 0.0, 0.0, {0.04, 0.20, 0.15});
+  GraspPlanner planner(test::mico(), test::mico_gripper());
+  const GraspPlan plan = planner.plan(map_of({mid, left, right}), 0, test::mico().home());
+  EXPECT_FALSE(plan.ok);
+  EXPECT_NE(plan.why.find("collision"), std::string::npos) << plan.why;
+}
+
+TEST(GraspPlanner, BadTargetIndexThrows) {
+  GraspPlanner planner(test::mico(), test::mico_gripper());
+  EXPECT_THROW(planner.plan(slam::ObjectMap{}, 0, test::mico().home()), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace activemap::hw::grasp
