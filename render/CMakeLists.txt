@@ -8,10 +8,19 @@ add_library(activemap_render STATIC
   src/gl_texture.cpp
   src/projection.cpp
   src/offscreen_renderer.cpp
+  src/gltf_loader.cpp
+  src/ar_compositor.cpp
+  src/video_writer.cpp
+  src/window_viewer.cpp
 )
+# AR (issue 7): glTF models (Debian's libtinygltf.so holds the implementation), video
+# files (OpenCV videoio with FFmpeg), the GLFW window viewer.
+find_package(TinyGLTF REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS videoio)
 target_include_directories(activemap_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(activemap_render
   PUBLIC activemap_slam Eigen3::Eigen opencv_core
-  PRIVATE OpenGL::OpenGL OpenGL::EGL opencv_imgproc opencv_imgcodecs)
+  PRIVATE OpenGL::OpenGL OpenGL::EGL opencv_imgproc opencv_imgcodecs opencv_videoio TinyGLTF::TinyGLTF glfw)
 target_compile_definitions(activemap_render PRIVATE GL_GLEXT_PROTOTYPES)
 activemap_target_defaults(activemap_render)

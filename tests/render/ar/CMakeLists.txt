@@ -1,0 +1,15 @@
+# AR (issue 7): glTF loading, the compositor's occlusion against analytic projections,
+# video files and the contact sheet, the GLFW viewer under xvfb-run, `activemap ar`.
+activemap_add_test(render_ar_tests
+  SOURCES test_gltf_loader.cpp test_ar_compositor.cpp test_video_writer.cpp
+  LIBS activemap_render opencv_imgproc opencv_imgcodecs)
+target_include_directories(render_ar_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+
+add_executable(ar_window_probe window_probe.cpp)
+target_link_libraries(ar_window_probe PRIVATE activemap_render opencv_imgproc)
+activemap_target_defaults(ar_window_probe)
+activemap_add_test(render_ar_window_tests
+  SOURCES test_window_viewer.cpp
+  LIBS activemap_render)
+target_compile_definitions(render_ar_window_tests PRIVATE WINDOW_PROBE="$<TARGET_FILE:ar_window_probe>")
+add_dependencies(render_ar_window_tests ar_window_probe)
