@@ -26,3 +26,5 @@ target_include_directories(activemap_physics SYSTEM PUBLIC ${ACTIVEMAP_BULLET_IN
 target_compile_definitions(activemap_physics PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(activemap_physics PUBLIC activemap_slam ${ACTIVEMAP_BULLET_LIBRARIES})
 activemap_target_defaults(activemap_physics)
+# A false positive inside Bullet's btBoxShape::getPlane, seen where we derive from it.
+set_source_files_properties(src/padded_box_shape.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

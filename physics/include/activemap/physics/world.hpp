@@ -53,9 +53,9 @@ struct Contact {
   BodyId a = 0, b = 0;  // a < b; kDeskId, map bodies or virtual bodies
   Eigen::Vector3d point_world = Eigen::Vector3d::Zero();   // m, midway between the surfaces
   Eigen::Vector3d normal_world = Eigen::Vector3d::UnitZ(); // unit, from a towards b
-  double depth_m = 0.0;     // penetration (>= 0); 0 when the surfaces only touch
+  double depth_m = 0.0;     // penetration (>= 0); 0 when the surfaces touch or are apart
   double impulse_Ns = 0.0;  // normal impulse applied in this internal step
-  bool is_new = false;      // true on the first internal step this contact point exists
+  bool is_new = false;      // a and b had no reported contact in the previous internal step
 };
 
 class World {
@@ -95,8 +95,10 @@ class World {
   long internal_steps() const;  // internal steps so far
 
   // Pose of a body's model frame for rendering: interpolated between the last two
-  // internal steps by the time left over in the accumulator (so it lags the physics by
-  // less than one fixed step). Map bodies: their map pose. Throws std::out_of_range.
+  // internal steps by the time left over in the accumulator, i.e. the pose at
+  // time_s() - fixed_step_s + remainder (it lags the physics by at most one fixed step,
+  // and moves smoothly when frames and steps do not line up). Map bodies: their map pose;
+  // the desk: a frame on the plane, z along its normal. Throws std::out_of_range.
   Eigen::Isometry3d T_world_body(BodyId id) const;
   // Pose after the last internal step (no interpolation).
   Eigen::Isometry3d T_world_body_latest(BodyId id) const;
@@ -109,7 +111,9 @@ class World {
   double potential_energy_J() const;  // dynamic bodies: m g z of the centre of mass
 
   // Called after each internal step for every contact point (new and ongoing) closer
-  // than contact_report_distance_m. One callback; a second call replaces it.
+  // than contact_report_distance_m, or farther but pushed on by the solver in that step
+  // (a speculative contact: Bullet stops a fast body before it reaches the surface).
+  // One callback; a second call replaces it.
   void on_contact(std::function<void(const Contact&)> callback);
   // Deepest penetration (m, >= 0) over the internal steps of the last step() call.
   double max_penetration_m() const;

@@ -1,0 +1,147 @@
+// Free fall, rest, kinematic bodies, mass, stepping and interpolation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "world_fixtures.hpp"
+
+namespace activemap::physics {
+namespace {
+
+using test::at;
+using test::box_hull;
+
+constexpr double kG = 9.81;
+constexpr double kH = 1.0 / 240;
+
+TEST(WorldMotion, MassAndVolumeFromDensity) {
+  World world;
+  const BodyId hull = world.add_virtual_body(box_hull({0.05, 0.02, 0.01}), 500.0, at(0, 0, 1));
+  EXPECT_NEAR(world.volume_m3(hull), 0.1 * 0.04 * 0.02, 1e-12);
+  EXPECT_NEAR(world.mass_kg(hull), 500.0 * 0.1 * 0.04 * 0.02, 1e-12);
+  // An L of two boxes: 2 cubes (1 cm half) at x = 0 and x = 2 cm, plus one at y = 2 cm.
+  VirtualBodyShape l;
+  const Eigen::Vector3d h(0.01, 0.01, 0.01);
+  l.boxes = {{at(0, 0, 0), h}, {at(0.02, 0, 0), h}, {at(0, 0.02, 0), h}};
+  const BodyId lid = world.add_virtual_body(l, 1000.0, at(1, 1, 1));
+  EXPECT_NEAR(world.mass_kg(lid), 3 * 1000.0 * 8e-6, 1e-12);
+  EXPECT_NEAR((world.centre_of_mass_world(lid) - Eigen::Vector3d(1 + 0.02 / 3, 1 + 0.02 / 3, 1)).norm(), 0.0, 1e-12);
+  // The model frame comes back unchanged before any step.
+  EXPECT_NEAR((world.T_world_body(lid).matrix() - at(1, 1, 1).matrix()).norm(), 0.0, 1e-12);
+  EXPECT_EQ(world.virtual_bodies(), (std::vector<BodyId>{1, 2}));
+}
+
+TEST(WorldMotion, FreeFallMatchesHalfGTSquared) {
+  World world;
+  world.set_desk(test::desk_map().table);
+  const double z0 = 1.0;
+  const BodyId id = world.add_virtual_body(box_hull({0.02, 0.02, 0.02}), 800.0, at(0.1, 0.2, z0));
+  bool touched = false;
+  world.on_contact([&](const Contact&) { touched = true; });
+  const int n = 96;  // 0.4 s: falls 0.785 m, still 0.2 m above the desk
+  for (int i = 1; i <= n; ++i) {
+    world.step(kH);
+    const double t = i * kH;
+    const double fallen = z0 - world.T_world_body_latest(id).translation().z();
+    // Newton: g t^2 / 2. Bullet integrates semi-implicit Euler (v += g h; x += v h), which
+    // falls g h^2 i (i + 1) / 2: ahead of the exact curve by g h t / 2 (< 2.1 mm here).
+    EXPECT_NEAR(fallen, 0.5 * kG * t * t, 0.5 * kG * kH * t + 1e-9);
+    EXPECT_NEAR(fallen, 0.5 * kG * kH * kH * i * (i + 1), 1e-9);
+    EXPECT_NEAR(world.linear_velocity(id).z(), -kG * t, 1e-9);
+  }
+  EXPECT_FALSE(touched);
+  EXPECT_NEAR(world.time_s(), n * kH, 1e-12);
+  // Sideways it did not move, nor turn.
+  const Eigen::Isometry3d T = world.T_world_body(id);
+  EXPECT_NEAR(T.translation().x(), 0.1, 1e-12);
+  EXPECT_NEAR(T.translation().y(), 0.2, 1e-12);
+  EXPECT_NEAR((T.linear() - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
+}
+
+TEST(WorldMotion, BoxOnTheDeskStaysPut) {
+  World world;
+  world.set_desk(test::desk_map().table);
+  const Eigen::Isometry3d start = at(0.3, -0.1, 0.03);  // 6 cm cube, touching the desk
+  const BodyId id = world.add_virtual_body(box_hull({0.03, 0.03, 0.03}), 700.0, start);
+  double deepest = 0.0;
+  for (int i = 0; i < 480; ++i) {
+    world.step(kH);
+    deepest = std::max(deepest, world.max_penetration_m());
+  }
+  const Eigen::Isometry3d T = world.T_world_body(id);
+  EXPECT_NEAR((T.translation() - start.translation()).norm(), 0.0, 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(T.linear()).angle(), 0.2 * M_PI / 180);
+  EXPECT_LT(world.linear_velocity(id).norm(), 1e-3);
+  EXPECT_LT(deepest, 2e-3);
+}
+
+TEST(WorldMotion, KinematicBodyDoesNotMoveAndHoldsOthers) {
+  World world;
+  world.set_desk(test::desk_map().table);
+  // A kinematic slab 10 cm above the desk; a box dropped onto it stays on it.
+  const Eigen::Isometry3d slab_pose = at(0, 0, 0.1);
+  const BodyId slab = world.add_virtual_body(box_hull({0.1, 0.1, 0.01}), 1000.0, slab_pose, true);
+  const BodyId box = world.add_virtual_body(box_hull({0.02, 0.02, 0.02}), 500.0, at(0, 0, 0.2));
+  for (int i = 0; i < 720; ++i) world.step(kH);
+  EXPECT_NEAR((world.T_world_body(slab).matrix() - slab_pose.matrix()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(world.linear_velocity(slab).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(world.T_world_body(box).translation().z(), 0.11 + 0.02, 2e-3);
+  EXPECT_GT(world.mass_kg(slab), 0.0);  // nominal mass, though it never moves
+  // Its energy is not counted: only the box's.
+  EXPECT_NEAR(world.potential_energy_J(), world.mass_kg(box) * kG * world.centre_of_mass_world(box).z(), 1e-12);
+}
+
+TEST(WorldMotion, StepCountsFixedStepsAndInterpolates) {
+  World world;  // no desk: free fall forever
+  const BodyId id = world.add_virtual_body(box_hull({0.02, 0.02, 0.02}), 800.0, at(0, 0, 0.5));
+  // The render pose shows the time of the last step minus one step plus what is left in
+  // the accumulator: interpolated between the last two steps.
+  std::vector<double> z = {0.5};  // z[i]: after internal step i
+  for (int i = 1; i <= 5; ++i) {
+    world.step(kH);
+    z.push_back(world.T_world_body_latest(id).translation().z());
+  }
+  World again;  // the same body, stepped by other frame lengths
+  const BodyId id2 = again.add_virtual_body(box_hull({0.02, 0.02, 0.02}), 800.0, at(0, 0, 0.5));
+  again.step(1.0 / 60);  // 4 internal steps, nothing left over
+  EXPECT_EQ(again.internal_steps(), 4);
+  EXPECT_NEAR(again.T_world_body_latest(id2).translation().z(), z[4], 1e-12);
+  EXPECT_NEAR(again.T_world_body(id2).translation().z(), z[3], 1e-12);
+  again.step(0.5 * kH);  // half a step: nothing simulated, half way from step 3 to 4
+  EXPECT_EQ(again.internal_steps(), 4);
+  EXPECT_NEAR(again.T_world_body(id2).translation().z(), 0.5 * (z[3] + z[4]), 1e-12);
+  again.step(kH);  // 1.5 steps accumulated: step 5 runs, half a step is left
+  EXPECT_EQ(again.internal_steps(), 5);
+  EXPECT_NEAR(again.T_world_body(id2).translation().z(), 0.5 * (z[4] + z[5]), 1e-12);
+  // Many 1/60 s frames give exactly 4 steps each (no rounding loss).
+  World other;
+  for (int i = 0; i < 600; ++i) other.step(1.0 / 60);
+  EXPECT_EQ(other.internal_steps(), 2400);
+  // A long frame is capped at max_substeps.
+  world.step(1.0);
+  EXPECT_EQ(world.internal_steps(), 5 + WorldConfig{}.max_substeps);
+  EXPECT_NEAR(world.time_s(), (5 + WorldConfig{}.max_substeps) * kH, 1e-12);
+}
+
+TEST(WorldMotion, BodyFallingOutOfTheWorldIsRemoved) {
+  WorldConfig config;
+  config.fall_depth_m = 0.5;
+  World world(config);  // no desk: bodies fall until z < -0.5 m, then they are removed
+  const BodyId id = world.add_virtual_body(box_hull({0.02, 0.02, 0.02}), 800.0, at(0, 0, 0.1));
+  const BodyId stays = world.add_virtual_body(box_hull({0.02, 0.02, 0.02}), 800.0, at(1, 0, 0.1), true);
+  bool removed = false;
+  for (int i = 0; i < 480 && !removed; ++i) {
+    world.step(kH);
+    removed = !world.fallen_bodies().empty();
+  }
+  ASSERT_TRUE(removed);
+  EXPECT_EQ(world.fallen_bodies(), (std::vector<BodyId>{id}));
+  EXPECT_FALSE(world.has_body(id));
+  EXPECT_THROW(world.T_world_body(id), std::out_of_range);
+  EXPECT_EQ(world.virtual_bodies(), (std::vector<BodyId>{stays}));
+  // Free fall to -0.5 m from 0.1 m takes sqrt(2 * 0.6 / g) = 0.35 s.
+  EXPECT_NEAR(world.time_s(), std::sqrt(2 * 0.6 / kG), 2 * kH);
+}
+
+}  // namespace
+}  // namespace activemap::physics
