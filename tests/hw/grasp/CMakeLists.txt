@@ -4,4 +4,5 @@ activemap_add_test(hw_grasp_tests
   SOURCES
     test_gripper_geometry.cpp
     test_grasp_planner.cpp
+    test_pick_session.cpp
   LIBS activemap_hw)

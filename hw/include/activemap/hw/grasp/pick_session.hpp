@@ -1,0 +1,60 @@
+#pragma once
+// Picking every object of a map on the simulated desk (issue 8): for each map object in
+// turn (map order), the grasp planner works from the current map (the arm at home), the
+// planned grasp runs in the physics grasp world built from the scene's true objects (true
+// shapes, masses, friction), with the planned joints perturbed by the arm's joint noise
+// (seeded) and the hand at FK of those joints. After each pick the map and the world are
+// updated: a picked object leaves both (it is put away); after a failed pick the world
+// keeps wherever the physics left every object, and the map keeps its object.
+// Map objects are matched to the scene's true objects by the nearest footprint centre
+// within a gate (each true object once).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "activemap/hw/grasp/grasp_planner.hpp"
+#include "activemap/hw/sim/scene.hpp"
+#include "activemap/physics/grasp_world.hpp"
+
+namespace activemap::hw::grasp {
+
+struct PickOptions {
+  GraspPlannerOptions planner;
+  physics::GraspTrialOptions trial;
+  double finger_force_n = 20.0;     // the motor force limit per finger, N
+  double object_friction = 0.6;     // the scenes give none: one value for every object
+  double joint_noise_rad = -1.0;    // execution noise per joint (sigma); < 0: the scene's encoder noise
+  double match_gate_m = 0.10;       // map object -> true object, centre distance in x-y, m
+  uint64_t seed = 1;                // joint noise
+};
+
+struct PickAttempt {
+  int map_id = -1;
+  std::string map_class;
+  int true_index = -1;               // into scene.objects, -1: no true object within the gate
+  std::string true_name;
+  bool planned = false;
+  bool success = false;
+  std::string why;                   // planner's or physics' reason when !success
+  GraspKind kind = GraspKind::kTopPinch;
+  double score = 0.0;
+  double lift_m = 0.0;               // the true object's lowest point above the desk after the hold
+};
+
+struct PickRun {
+  std::vector<PickAttempt> attempts;  // one per map object, in the order tried
+  slam::ObjectMap map_after;          // picked objects removed
+};
+
+// Physics bodies of the gripper from its measured geometry.
+physics::GripperBodies gripper_bodies(const GripperGeometry& g, double finger_force_n);
+// The scene's true objects as grasp-world objects.
+std::vector<physics::GraspObject> grasp_objects(const sim::Scene& scene, double friction);
+// Each map object's true object (index into scene.objects or -1), greedy by distance.
+std::vector<int> match_map_to_scene(const slam::ObjectMap& map, const sim::Scene& scene, double gate_m);
+
+// Throws arm::ArmError on a bad arm model, std::invalid_argument on bad physics input.
+PickRun pick_all(const sim::Scene& scene, const arm::ArmModel& model, const slam::ObjectMap& map,
+                 const PickOptions& options = {});
+
+}  // namespace activemap::hw::grasp

@@ -1,0 +1,130 @@
+#include "activemap/hw/grasp/pick_session.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <random>
+
+namespace activemap::hw::grasp {
+
+physics::GripperBodies gripper_bodies(const GripperGeometry& g, double finger_force_n) {
+  physics::GripperBodies b;
+  b.max_opening_m = g.max_opening_m;
+  b.pad_thickness_m = g.pad_thickness_m;
+  b.pad_width_m = g.pad_width_m;
+  b.pad_length_m = g.pad_length_m;
+  b.pad_centre_y_m = g.pad_centre_y_m;
+  b.pad_front_z_m = g.pad_front_z_m;
+  b.palm_min = g.palm_min;
+  b.palm_max = g.palm_max;
+  b.finger_force_n = finger_force_n;
+  return b;
+}
+
+std::vector<physics::GraspObject> grasp_objects(const sim::Scene& scene, double friction) {
+  std::vector<physics::GraspObject> out;
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const sim::SceneObject& o = scene.objects[i];
+    physics::GraspObject g;
+    g.name = o.name;
+    g.shape = o.shape == sim::Shape::kCylinder ? slam::ObjectShape::cylinder : slam::ObjectShape::cuboid;
+    g.T_world_object = scene.T_world_object(i);
+    g.size = o.size;
+    g.mass_kg = o.mass;
+    g.friction = friction;
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+std::vector<int> match_map_to_scene(const slam::ObjectMap& map, const sim::Scene& scene, double gate_m) {
+  struct Pair {
+    double d;
+    size_t m, t;
+  };
+  std::vector<Pair> pairs;
+  for (size_t m = 0; m < map.objects.size(); ++m)
+    for (size_t t = 0; t < scene.objects.size(); ++t) {
+      const double d = (map.objects[m].centre.head<2>() - scene.objects[t].position).norm();
+      if (d <= gate_m) pairs.push_back({d, m, t});
+    }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
+  std::vector<int> match(map.objects.size(), -1);
+  std::vector<bool> taken(scene.objects.size(), false);
+  for (const auto& p : pairs) {
+    if (match[p.m] >= 0 || taken[p.t]) continue;
+    match[p.m] = static_cast<int>(p.t);
+    taken[p.t] = true;
+  }
+  return match;
+}
+
+PickRun pick_all(const sim::Scene& scene, const arm::ArmModel& model, const slam::ObjectMap& map,
+                 const PickOptions& options) {
+  const GripperGeometry g = gripper_geometry(model);
+  GraspPlanner planner(model, g, options.planner);
+  const arm::JointVector home = model.home();
+  physics::GraspWorld world(scene.desk.height, grasp_objects(scene, options.object_friction),
+                            gripper_bodies(g, options.finger_force_n), model.T_world_ee(home) *
+                                Eigen::Translation3d(0, 0, -0.05));
+  const std::vector<int> match = match_map_to_scene(map, scene, options.match_gate_m);
+  const double sigma = options.joint_noise_rad >= 0.0 ? options.joint_noise_rad : scene.arm.encoder_noise_rad;
+  std::mt19937_64 rng(options.seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  auto executed = [&](const arm::JointVector& q) {
+    arm::JointVector n = q;
+    for (Eigen::Index i = 0; i < n.size(); ++i) n[i] += sigma * noise(rng);
+    return model.T_world_ee(n);
+  };
+
+  PickRun run;
+  run.map_after = map;
+  for (size_t m = 0; m < map.objects.size(); ++m) {
+    const slam::MapObject& target = map.objects[m];
+    PickAttempt a;
+    a.map_id = target.id;
+    a.map_class = target.class_name;
+    a.true_index = match[m];
+    if (a.true_index >= 0) a.true_name = scene.objects[static_cast<size_t>(a.true_index)].name;
+    // Its index in the current map (earlier picks removed objects).
+    size_t idx = 0;
+    while (idx < run.map_after.objects.size() && run.map_after.objects[idx].id != target.id) ++idx;
+    const GraspPlan plan = planner.plan(run.map_after, idx, home);
+    if (!plan.ok) {
+      a.why = plan.why;
+      run.attempts.push_back(std::move(a));
+      continue;
+    }
+    a.planned = true;
+    const GraspCandidate& c = plan.chosen();
+    a.kind = c.kind;
+    a.score = c.score;
+    if (a.true_index < 0) {
+      a.why = "no true object within " + std::to_string(static_cast<int>(100 * options.match_gate_m)) +
+              " cm of the map object (a false positive)";
+      run.attempts.push_back(std::move(a));
+      continue;
+    }
+    const size_t ti = static_cast<size_t>(a.true_index);
+    physics::GraspTrialPoses poses;
+    poses.T_world_ee_pregrasp = executed(c.q_pregrasp);
+    poses.T_world_ee_grasp = executed(c.q_grasp);
+    poses.T_world_ee_lift = executed(c.q_lift);
+    const physics::GraspTrialResult r = physics::run_grasp_trial(world, ti, poses, options.trial);
+    a.success = r.success;
+    a.lift_m = r.lift_m;
+    a.why = r.why;
+    if (r.success) {
+      world.remove_object(ti);  // put away
+      run.map_after.objects.erase(run.map_after.objects.begin() + static_cast<std::ptrdiff_t>(idx));
+    } else {
+      world.open_fingers(1.0);
+      Eigen::Isometry3d up = world.ee_pose();
+      up.translation().z() += 0.10;
+      world.move_ee(up, 0.1);
+    }
+    run.attempts.push_back(std::move(a));
+  }
+  return run;
+}
+
+}  // namespace activemap::hw::grasp
