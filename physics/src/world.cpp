@@ -167,6 +167,7 @@ struct World::Impl {
 
   void report_contacts() {
     std::set<std::pair<BodyId, BodyId>> now;
+    std::vector<Contact> contacts;
     const int n = dispatcher.getNumManifolds();
     for (int i = 0; i < n; ++i) {
       const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
@@ -192,10 +193,13 @@ struct World::Impl {
         const auto key = std::make_pair(c.a, c.b);
         c.is_new = !touching.count(key);
         now.insert(key);
-        if (contact_callback) contact_callback(c);
+        if (contact_callback) contacts.push_back(c);
       }
     }
     touching = std::move(now);
+    // Called once Bullet's manifolds are no longer being read: the callback may remove
+    // bodies (not step the world).
+    for (const Contact& c : contacts) contact_callback(c);
   }
 
   void remove_fallen() {

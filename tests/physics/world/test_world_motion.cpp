@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "world_fixtures.hpp"
 
@@ -141,6 +142,24 @@ TEST(WorldMotion, BodyFallingOutOfTheWorldIsRemoved) {
   EXPECT_EQ(world.virtual_bodies(), (std::vector<BodyId>{stays}));
   // Free fall to -0.5 m from 0.1 m takes sqrt(2 * 0.6 / g) = 0.35 s.
   EXPECT_NEAR(world.time_s(), std::sqrt(2 * 0.6 / kG), 2 * kH);
+}
+
+TEST(WorldMotion, ContactCallbackMayRemoveTheBody) {
+  World world;
+  world.set_desk(test::desk_map().table);
+  const BodyId doomed = world.add_virtual_body(box_hull({0.02, 0.02, 0.02}), 500.0, at(0, 0, 0.1));
+  const BodyId other = world.add_virtual_body(box_hull({0.02, 0.02, 0.02}), 500.0, at(0.2, 0, 0.3));
+  std::set<BodyId> touched_new;
+  world.on_contact([&](const Contact& c) {
+    EXPECT_EQ(c.a, kDeskId);
+    if (c.is_new) touched_new.insert(c.b);
+    if (c.b == doomed && world.has_body(doomed)) world.remove_body(doomed);
+  });
+  for (int i = 0; i < 480; ++i) world.step(kH);
+  EXPECT_FALSE(world.has_body(doomed));
+  EXPECT_TRUE(world.has_body(other));
+  EXPECT_NEAR(world.T_world_body(other).translation().z(), 0.02, 1e-3);
+  EXPECT_EQ(touched_new, (std::set<BodyId>{doomed, other}));
 }
 
 }  // namespace

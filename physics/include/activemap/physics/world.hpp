@@ -113,7 +113,7 @@ class World {
   // Called after each internal step for every contact point (new and ongoing) closer
   // than contact_report_distance_m, or farther but pushed on by the solver in that step
   // (a speculative contact: Bullet stops a fast body before it reaches the surface).
-  // One callback; a second call replaces it.
+  // One callback; a second call replaces it. It may add or remove bodies, not call step().
   void on_contact(std::function<void(const Contact&)> callback);
   // Deepest penetration (m, >= 0) over the internal steps of the last step() call.
   double max_penetration_m() const;
