@@ -1,4 +1,5 @@
-// Physics speed (issue 7): internal steps (1/240 s) per second of physics::World with 20
+// Physics speed (issue 7): internal steps (1/240 s) per second (the rate column of
+// docs/results.md) of physics::World with 20
 // dynamic virtual bodies on the desk among four map objects.
 #include <benchmark/benchmark.h>
 
@@ -82,7 +83,6 @@ void BM_PhysicsStep20BodiesSettling(benchmark::State& state) {
     ++steps;
   }
   state.SetItemsProcessed(steps);
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["bodies"] = 20;
 }
 BENCHMARK(BM_PhysicsStep20BodiesSettling)->Unit(benchmark::kMicrosecond);
@@ -97,7 +97,6 @@ void BM_PhysicsStep20BodiesResting(benchmark::State& state) {
     ++steps;
   }
   state.SetItemsProcessed(steps);
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["kinetic_energy_J"] = world->kinetic_energy_J();
 }
 BENCHMARK(BM_PhysicsStep20BodiesResting)->Unit(benchmark::kMicrosecond);
