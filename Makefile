@@ -6,7 +6,7 @@ CMAKE_ARGS ?=
 DEMO_OUT   ?= runs/demo
 SCENE      ?= assets/scenes/default.yaml
 
-.PHONY: all deps configure build demo test bench test-asan format clean
+.PHONY: all deps configure build demo ar-demo test bench test-asan format clean
 
 all: build
 
@@ -21,6 +21,9 @@ build: configure
 
 demo: build
 	@./scripts/demo.sh $(BUILD) $(SCENE) $(DEMO_OUT)
+
+ar-demo: build
+	@./scripts/ar-demo.sh $(BUILD) runs/ar-demo
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600

@@ -19,6 +19,8 @@ add_executable(activemap
   explore_outputs.cpp
   explore_command.cpp
   bench_command.cpp
+  ar_model.cpp
+  ar_command.cpp
 )
 target_link_libraries(activemap PRIVATE activemap_hw activemap_render activemap_physics activemap_slam
                                         CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json

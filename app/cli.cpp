@@ -188,6 +188,38 @@ int run_cli(int argc, char** argv) {
   bench_cmd->add_option("--steps", bench.steps, "NBV step budget")->capture_default_str();
   bench_cmd->add_option("--out", bench.out, "Output folder (created)")->required();
 
+  // ar
+  ArCommandOptions arc;
+  auto* ar_cmd = cli.add_subcommand(
+      "ar",
+      "AR on the mapped desk: glTF models dropped (--drop), placed on the desk (--place) or fixed in space\n"
+      "(--fixed), hidden by and colliding with the map's objects (Bullet), seen by the simulated camera on a\n"
+      "new arc (or the run's trajectory). Writes the video (H.264 .mp4, else MJPG .avi), <stem>_sheet.png\n"
+      "(8 frames) and run.json; --window also shows it in a GLFW window (needs DISPLAY, e.g. xvfb-run)");
+  ar_cmd->add_option("--run", arc.run, "Run folder of explore/map: map.json, run.json (its --scene)");
+  ar_cmd->add_option("--scene", arc.scene, "Scene YAML file (default: the run's)");
+  ar_cmd->add_option("--map", arc.map, "Object map JSON (default: RUN/map.json)");
+  ar_cmd->add_option("--model", arc.model, "glTF model (.glb or .gltf)")->required();
+  ar_cmd->add_option("--drop", arc.drop, "\"x y z\" (m): release a model there (repeatable)");
+  ar_cmd->add_option("--place", arc.place, "\"x y\" (m): a model resting on the desk (repeatable)");
+  ar_cmd->add_option("--fixed", arc.fixed, "\"x y z\" (m): a model fixed in space (repeatable)");
+  ar_cmd->add_option("--size", arc.size_m, "Longest horizontal extent of the model, m")->capture_default_str();
+  ar_cmd->add_option("--yaw", arc.yaw_deg, "Yaw of the models about world z, deg")->capture_default_str();
+  ar_cmd->add_option("--density", arc.density, "Density of the models, kg/m^3")->capture_default_str();
+  ar_cmd->add_option("--frames", arc.frames, "Frames to render")->capture_default_str();
+  ar_cmd->add_option("--fps", arc.fps, "Frames per second (the physics step per frame is 1/fps)")
+      ->capture_default_str();
+  ar_cmd->add_option("--path", arc.path, "Camera: orbit (a new arc around the models) or run (RUN/trajectory.tum)")
+      ->capture_default_str();
+  ar_cmd->add_option("--occlusion", arc.occlusion, "What hides the models: map (the map's solids), depth (the "
+                                                   "sensor depth) or none")
+      ->capture_default_str();
+  ar_cmd->add_flag("--wireframe", arc.wireframe, "Draw the map's solids as lines");
+  ar_cmd->add_flag("--window", arc.window, "Show the frames in a GLFW window as well");
+  ar_cmd->add_flag("--no-noise", arc.no_noise, "Turn the camera's sensor noise off");
+  ar_cmd->add_option("--seed", arc.seed, "Seed of the sensor noise");
+  ar_cmd->add_option("--out", arc.out, "Video file (ar.mp4)")->required();
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -226,6 +258,7 @@ int run_cli(int argc, char** argv) {
   if (*fitc_cmd) return run_fit_clouds(fitc);
   if (*expl_cmd) return run_explore(expl);
   if (*bench_cmd) return run_bench(bench);
+  if (*ar_cmd) return run_ar(arc);
   return kExitBadInput;
 }
 

@@ -112,4 +112,31 @@ struct BenchOptions {
 };
 int run_bench(const BenchOptions& o);
 
+// activemap ar (--run DIR | --scene FILE --map map.json) --model FILE.glb --drop "x y z"
+// --out ar.mp4: virtual glTF models dropped, placed or fixed in the mapped desk, hidden by
+// and colliding with the map's objects (app/ar_command.cpp); MP4 (or MJPG .avi), a contact
+// sheet of 8 frames, optionally a GLFW window.
+struct ArCommandOptions {
+  std::filesystem::path run;     // a run folder (map.json; run.json names the scene)
+  std::filesystem::path scene;   // or/and the scene (overrides the run's)
+  std::filesystem::path map;     // the object map (overrides the run's map.json)
+  std::filesystem::path model;   // glTF / glb
+  std::vector<std::string> drop;   // "x y z" (m): dynamic, released at rest
+  std::vector<std::string> place;  // "x y" (m): dynamic, resting on the desk
+  std::vector<std::string> fixed;  // "x y z" (m): kinematic, fixed in space
+  double size_m = 0.12;          // the model's longest horizontal extent
+  double yaw_deg = 0.0;          // the models' yaw about world z
+  double density = 400.0;        // kg/m^3 of the dropped/placed models
+  int frames = 120;
+  double fps = 30.0;
+  std::string path = "orbit";    // camera: orbit (a new arc around the models) | run (the run's trajectory.tum)
+  std::string occlusion = "map"; // map | depth | none
+  bool wireframe = false;
+  bool window = false;
+  bool no_noise = false;
+  std::optional<uint64_t> seed;
+  std::filesystem::path out;     // ar.mp4 (or .avi)
+};
+int run_ar(const ArCommandOptions& o);
+
 }  // namespace activemap::app

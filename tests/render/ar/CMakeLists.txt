@@ -13,3 +13,12 @@ activemap_add_test(render_ar_window_tests
   LIBS activemap_render)
 target_compile_definitions(render_ar_window_tests PRIVATE WINDOW_PROBE="$<TARGET_FILE:ar_window_probe>")
 add_dependencies(render_ar_window_tests ar_window_probe)
+
+# activemap ar end to end on the default desk with a hand-written map (the red cup as a
+# cylinder): a dropped tank hits the cup and ends on the desk, a fixed one stays, the
+# video and contact sheet come out, bad input exits 2, --window runs under xvfb-run.
+activemap_add_test(app_ar_tests
+  SOURCES test_ar_command.cpp
+  LIBS activemap_render activemap_slam nlohmann_json::nlohmann_json)
+target_include_directories(app_ar_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+add_dependencies(app_ar_tests activemap)
