@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "world_fixtures.hpp"
 
@@ -57,6 +58,8 @@ DropResult drop_box_on_cylinder(const VirtualBodyShape& box_shape, double box_ha
 }
 
 void expect_rests_on_desk_beside_cylinder(const DropResult& d, double half) {
+  ::testing::Test::RecordProperty("deepest_mm", std::to_string(d.deepest_m * 1e3));
+  ::testing::Test::RecordProperty("energy_growth_percent", std::to_string(100 * d.energy_growth_J / d.drop_energy_J));
   EXPECT_TRUE(d.hit_cylinder);
   EXPECT_TRUE(d.hit_desk);
   EXPECT_LT(d.deepest_m, 2e-3);
@@ -76,7 +79,6 @@ TEST(WorldDrop, HullBoxOntoMappedCylinderRestsOnTheDesk) {
   const double half = 0.02;
   const DropResult d = drop_box_on_cylinder(test::box_hull({half, half, half}), half);
   expect_rests_on_desk_beside_cylinder(d, half);
-  RecordProperty("deepest_mm", std::to_string(d.deepest_m * 1e3));
 }
 
 TEST(WorldDrop, CompoundBoxOntoMappedCylinderRestsOnTheDesk) {
