@@ -18,7 +18,7 @@ if [ "${WINDOW:-0}" = 1 ]; then window=(--window); fi
 # The red cup stands at (0.33, 0.12), 8 cm wide and 10 cm tall; the camera arcs around
 # the tanks from the arm's side, so x > 0.37 is behind the cup.
 "$BIN" ar --run "$OUT/map" --model "$MODEL" --size 0.12 \
-  --place "0.43 0.12" --fixed "0.31 0.10 0.25" --drop "0.35 0.135 0.17" \
+  --place "0.415 0.16" --fixed "0.31 0.10 0.25" --drop "0.345 0.15 0.17" \
   --frames 150 --fps 30 "${window[@]}" --out "$OUT/ar.mp4"
 echo
 echo "ar-demo results in $OUT/: ar.mp4 (or ar.avi), ar_sheet.png (8 frames), run.json; the map in $OUT/map/"
