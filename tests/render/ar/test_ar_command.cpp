@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "activemap/render/video_writer.hpp"
+#include "activemap/slam/geometry/pose.hpp"
 #include "activemap/slam/map/map_json.hpp"
 #include "common/run_activemap.hpp"
 #include "common/temp_dir.hpp"
@@ -85,6 +86,42 @@ TEST(ArCommand, DroppedTankHitsTheCupAndComesToRestOnTheDesk) {
   ASSERT_FALSE(sheet.empty());
   EXPECT_EQ(sheet.cols, 4 * 320 + 5 * 4);
   EXPECT_EQ(sheet.rows, 2 * 240 + 3 * 4);
+}
+
+TEST(ArCommand, ReplaysARunFoldersTrajectoryWithSensorDepthOcclusion) {
+  TempDir tmp;
+  const auto run = tmp.path() / "run";
+  std::filesystem::create_directories(run);
+  std::filesystem::rename(write_cup_map(tmp), run / "map.json");
+  tmp.write("run/run.json", R"({"command": "map", "argv": ["activemap", "map", "--scene", ")" + kScene + R"("]})");
+  // Four camera poses looking at the cup from the arm's side (TUM: t tx ty tz qx qy qz qw).
+  std::string tum;
+  for (int i = 0; i < 4; ++i) {
+    slam::Isometry3 T;
+    ASSERT_TRUE(slam::camera_look_at({0.0, 0.02 * i, 0.35}, {0.33, 0.12, 0.05}, &T));
+    const Eigen::Quaterniond q(T.linear());
+    tum += std::to_string(i * 0.1) + " " + std::to_string(T.translation().x()) + " " +
+           std::to_string(T.translation().y()) + " " + std::to_string(T.translation().z()) + " " +
+           std::to_string(q.x()) + " " + std::to_string(q.y()) + " " + std::to_string(q.z()) + " " +
+           std::to_string(q.w()) + "\n";
+  }
+  tmp.write("run/trajectory.tum", tum);
+  const auto out = run / "ar.mp4";  // beside the map's run.json, which must stay the map's
+  const auto r = run_activemap("-q ar --run " + run.string() + " --model " + kTank +
+                               " --fixed \"0.33 0.12 0.12\" --path run --frames 4 --occlusion depth --wireframe"
+                               " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(activemap::render::read_video_info(out).frames, 4);
+  std::ifstream in(run / "run.json");
+  EXPECT_EQ(nlohmann::json::parse(in).at("command"), "map");
+  // The fixed tank hovers 2 cm above the cup's top (0.10 m).
+  EXPECT_NE(r.output.find("lowest point 0.120 m above the desk"), std::string::npos) << r.output;
+  // Without the trajectory: a clear error.
+  std::filesystem::remove(run / "trajectory.tum");
+  const auto bad = run_activemap("ar --run " + run.string() + " --model " + kTank +
+                                 " --fixed \"0.3 0.1 0.2\" --path run --frames 2 --out " + (tmp.path() / "x.mp4").string());
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("trajectory.tum"), std::string::npos) << bad.output;
 }
 
 TEST(ArCommand, BadInputExitsTwoWithAMessage) {
