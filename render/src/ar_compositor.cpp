@@ -20,7 +20,8 @@ namespace activemap::render {
 
 namespace {
 
-constexpr int kCylinderSegments = 96;
+constexpr int kCylinderSegments = 96;      // depth (occlusion) mesh
+constexpr int kWireCylinderSegments = 20;  // wireframe mesh: a readable outline
 
 // A unit square in the z = 0 plane, [-1, 1]^2, uv over [0, 1]^2, normal +z.
 MeshData make_unit_quad() {
@@ -111,7 +112,7 @@ struct UploadedModel {
 };
 
 struct UploadedSolid {
-  std::unique_ptr<GlMesh> mesh;
+  std::unique_ptr<GlMesh> mesh, wire;
   Eigen::Matrix4f T_world_solid;
 };
 
@@ -213,6 +214,10 @@ void ArCompositor::set_solids(const std::vector<ArSolid>& solids) {
                      : make_cylinder(s.half_extents.x(), s.half_extents.z(), kCylinderSegments, 0.0);
     auto up = std::make_unique<UploadedSolid>();
     up->mesh = std::make_unique<GlMesh>(m);
+    up->wire = s.kind == ArSolid::Kind::cuboid
+                   ? nullptr
+                   : std::make_unique<GlMesh>(make_cylinder(s.half_extents.x(), s.half_extents.z(),
+                                                            kWireCylinderSegments, 0.0));
     up->T_world_solid = s.T_world_solid.matrix().cast<float>();
     impl_->solids.push_back(std::move(up));
   }
@@ -364,7 +369,7 @@ ArFrame ArCompositor::compose(const RenderCamera& cam, const cv::Mat& camera_bgr
     glUniform3fv(s.flat->uniform("u_colour"), 1, o.wireframe_colour.data());
     for (const auto& solid : s.solids) {
       set_model_matrix(*s.flat, solid->T_world_solid);
-      solid->mesh->draw();
+      (solid->wire ? solid->wire : solid->mesh)->draw();
     }
     glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
