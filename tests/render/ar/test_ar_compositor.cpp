@@ -3,6 +3,7 @@
 // the sensor-depth occlusion; the contact shadow and the wireframe; bad input.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -98,6 +99,8 @@ TEST(ArCompositor, MappedBoxHidesTheCubeBehindItExactlyWhereItCoversIt) {
   const double expected = full - covered;
   const double visible = cv::countNonZero(fr.virtual_mask);
   EXPECT_NEAR(visible, expected, 0.01 * expected) << "full " << full << " covered " << covered;
+  std::printf("behind the box: %.0f px visible, analytic %.1f px (%+.2f %%); box covers %.1f of %.1f px\n", visible,
+              expected, 100.0 * (visible - expected) / expected, covered, full);
 
   // Without occlusion the whole cube shows.
   opt.occlusion = ar::ArOcclusion::none;
@@ -119,7 +122,9 @@ TEST(ArCompositor, CubeInFrontOfTheBoxIsFullyVisible) {
   opt.contact_shadow = false;
   const ar::ArFrame fr = f.compositor.compose(f.cam, f.background, {f.cube_at(cube_c, cube_half)}, opt);
   const double full = cv::contourArea(projected_hull(f.cam.K, cube_c, cube_half));
-  EXPECT_NEAR(cv::countNonZero(fr.virtual_mask), full, 0.01 * full);
+  const double visible = cv::countNonZero(fr.virtual_mask);
+  EXPECT_NEAR(visible, full, 0.01 * full);
+  std::printf("in front: %.0f px visible, analytic %.1f px (%+.2f %%)\n", visible, full, 100.0 * (visible - full) / full);
 }
 
 TEST(ArCompositor, SensorDepthHidesTheCubeWhereTheDepthIsNearer) {
@@ -140,7 +145,10 @@ TEST(ArCompositor, SensorDepthHidesTheCubeWhereTheDepthIsNearer) {
   const double full = cv::contourArea(hull), covered = intersection_area(hull, rect);
   ASSERT_GT(covered, 0.2 * full);
   const double expected = full - covered;
-  EXPECT_NEAR(cv::countNonZero(fr.virtual_mask), expected, 0.01 * expected);
+  const double visible = cv::countNonZero(fr.virtual_mask);
+  EXPECT_NEAR(visible, expected, 0.01 * expected);
+  std::printf("sensor depth: %.0f px visible, analytic %.1f px (%+.2f %%)\n", visible, expected,
+              100.0 * (visible - expected) / expected);
   // A wall behind the cube hides nothing.
   depth.setTo(0.0f);
   depth(cv::Rect(250, 180, 100, 120)).setTo(2.0f);
