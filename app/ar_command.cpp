@@ -202,7 +202,12 @@ int run_ar(const ArCommandOptions& o) {
   // --- camera path ------------------------------------------------------------------------
   std::vector<slam::Isometry3> poses;
   if (o.path == "run") {
-    const auto traj = hw::replay::read_tum_trajectory(o.run / "trajectory.tum");
+    std::vector<slam::eval::StampedPose> traj;
+    try {
+      traj = hw::replay::read_tum_trajectory(o.run / "trajectory.tum");
+    } catch (const std::exception& e) {
+      return bad_input(o.run.string() + "/trajectory.tum: " + e.what());
+    }
     if (traj.empty()) return bad_input(o.run.string() + "/trajectory.tum holds no poses");
     for (int i = 0; i < o.frames; ++i)
       poses.push_back(traj[static_cast<size_t>(i) * traj.size() / static_cast<size_t>(o.frames)].T);
