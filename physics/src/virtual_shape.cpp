@@ -32,7 +32,13 @@ double convex_hull(const std::vector<Eigen::Vector3d>& points, double shrink, Hu
                                           static_cast<int>(points.size()), shrink, 0.25);
   hull->vertices.clear();
   hull->faces.clear();
-  for (int i = 0; i < computer.vertices.size(); ++i) hull->vertices.push_back(to_eigen(computer.vertices[i]));
+  // Bullet computes on a fixed-point grid; without shrinking, take the input points the
+  // hull vertices came from (exact mass properties), else the shrunk vertices.
+  for (int i = 0; i < computer.vertices.size(); ++i) {
+    const int original = computer.original_vertex_index[i];
+    const bool exact = shrink <= 0.0 && original >= 0 && original < static_cast<int>(points.size());
+    hull->vertices.push_back(exact ? points[original] : to_eigen(computer.vertices[i]));
+  }
   for (int f = 0; f < computer.faces.size(); ++f) {
     std::vector<int> face;
     const btConvexHullComputer::Edge* first = &computer.edges[computer.faces[f]];

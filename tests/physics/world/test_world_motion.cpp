@@ -32,6 +32,32 @@ TEST(WorldMotion, MassAndVolumeFromDensity) {
   EXPECT_EQ(world.virtual_bodies(), (std::vector<BodyId>{1, 2}));
 }
 
+TEST(WorldMotion, HullOfManyPointsIgnoresInteriorPoints) {
+  // A 32-gon prism (r 3 cm, 10 cm tall) around (0.01, 0, 0.05) in its model frame, plus
+  // points inside it (a mesh's interior vertices): the hull is the prism.
+  VirtualBodyShape prism;
+  const int n = 32;
+  const double r = 0.03, hh = 0.05;
+  const Eigen::Vector3d c(0.01, 0, 0.05);
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    for (double z : {-hh, hh}) prism.points_m.push_back(c + Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z));
+    prism.points_m.push_back(c + 0.5 * Eigen::Vector3d(r * std::cos(3 * a), r * std::sin(a), hh * std::cos(a)));
+  }
+  World world;
+  world.set_desk(test::desk_map().table);
+  Eigen::Isometry3d T = at(0.2, 0.1, 0.0);
+  T.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const BodyId id = world.add_virtual_body(prism, 900.0, T);
+  const double volume = 0.5 * n * r * r * std::sin(2 * M_PI / n) * 2 * hh;
+  EXPECT_NEAR(world.volume_m3(id), volume, 1e-12);
+  EXPECT_NEAR(world.mass_kg(id), 900.0 * volume, 1e-9);
+  EXPECT_NEAR((world.centre_of_mass_world(id) - T * c).norm(), 0.0, 1e-12);
+  // Standing on its end face on the desk, it stays there.
+  for (int i = 0; i < 240; ++i) world.step(kH);
+  EXPECT_NEAR((world.centre_of_mass_world(id) - T * c).norm(), 0.0, 1e-3);
+}
+
 TEST(WorldMotion, FreeFallMatchesHalfGTSquared) {
   World world;
   world.set_desk(test::desk_map().table);
