@@ -102,6 +102,46 @@ TEST(WorldMotion, BoxOnTheDeskStaysPut) {
   EXPECT_LT(deepest, 2e-3);
 }
 
+TEST(WorldMotion, DeskAtTableHeightAndTilted) {
+  // A desk 0.7 m up (n = z, d = -0.7): a box dropped on it rests 2 cm above it.
+  World world;
+  slam::TablePlane high;
+  high.d = -0.7;
+  world.set_desk(high);
+  const BodyId box = world.add_virtual_body(box_hull({0.02, 0.02, 0.02}), 500.0, at(0.1, 0, 0.8));
+  for (int i = 0; i < 480; ++i) world.step(kH);
+  EXPECT_NEAR(world.T_world_body(box).translation().z(), 0.72, 1e-3);
+  EXPECT_NEAR(world.T_world_body(kDeskId).translation().z(), 0.7, 1e-12);
+
+  // Tilted 10 deg about y (the map's plane fit is not exactly level): with friction 0.6 >
+  // tan 10 deg a box set on it stays; without friction it slides down the slope (the plane
+  // z = -tan(tilt) x falls towards +x).
+  const double tilt = 10 * M_PI / 180;
+  slam::TablePlane slope;
+  slope.normal = Eigen::Vector3d(std::sin(tilt), 0, std::cos(tilt));
+  slope.d = 0.0;
+  Eigen::Isometry3d on_slope = Eigen::Isometry3d::Identity();
+  on_slope.linear() = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  on_slope.translation() = 0.02 * slope.normal;  // a 4 cm cube, face down on the plane
+  for (double friction : {0.6, 0.0}) {
+    WorldConfig config;
+    config.desk_friction = friction;
+    World w(config);
+    w.set_desk(slope);
+    const BodyId id = w.add_virtual_body(box_hull({0.02, 0.02, 0.02}), 500.0, on_slope);
+    for (int i = 0; i < 240; ++i) w.step(kH);
+    const Eigen::Vector3d moved = w.T_world_body(id).translation() - on_slope.translation();
+    if (friction > 0) {
+      EXPECT_LT(moved.norm(), 1e-3);
+    } else {
+      // Frictionless: a = g sin(tilt) along the slope; after 1 s about g sin / 2 = 0.85 m.
+      EXPECT_NEAR(moved.norm(), 0.5 * kG * std::sin(tilt) * 1.0, 0.02);
+      EXPECT_GT(moved.x(), 0.0);
+      EXPECT_NEAR(slope.height_at(w.T_world_body(id).translation()), 0.02, 1e-3);
+    }
+  }
+}
+
 TEST(WorldMotion, KinematicBodyDoesNotMoveAndHoldsOthers) {
   World world;
   world.set_desk(test::desk_map().table);
