@@ -32,6 +32,23 @@ TEST(WorldMotion, MassAndVolumeFromDensity) {
   EXPECT_EQ(world.virtual_bodies(), (std::vector<BodyId>{1, 2}));
 }
 
+TEST(WorldMotion, OffCentreCompoundKeepsItsModelPose) {
+  // The L of three 2 cm cubes, its model origin at one cube's centre (not the centre of
+  // mass), laid flat on the desk turned by 30 deg: the model pose comes back exactly and
+  // it stays where it lies.
+  VirtualBodyShape l;
+  const Eigen::Vector3d h(0.01, 0.01, 0.01);
+  l.boxes = {{at(0, 0, 0), h}, {at(0.02, 0, 0), h}, {at(0, 0.02, 0), h}};
+  World world;
+  world.set_desk(test::desk_map().table);
+  Eigen::Isometry3d T = at(0.1, 0.2, 0.01);
+  T.linear() = Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const BodyId id = world.add_virtual_body(l, 800.0, T);
+  EXPECT_NEAR((world.T_world_body(id).matrix() - T.matrix()).norm(), 0.0, 1e-12);
+  for (int i = 0; i < 480; ++i) world.step(kH);
+  EXPECT_NEAR((world.T_world_body(id).matrix() - T.matrix()).norm(), 0.0, 2e-3);
+}
+
 TEST(WorldMotion, HullOfManyPointsIgnoresInteriorPoints) {
   // A 32-gon prism (r 3 cm, 10 cm tall) around (0.01, 0, 0.05) in its model frame, plus
   // points inside it (a mesh's interior vertices): the hull is the prism.
