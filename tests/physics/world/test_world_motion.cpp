@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "world_fixtures.hpp"
@@ -205,6 +206,22 @@ TEST(WorldMotion, StepCountsFixedStepsAndInterpolates) {
   world.step(1.0);
   EXPECT_EQ(world.internal_steps(), 5 + WorldConfig{}.max_substeps);
   EXPECT_NEAR(world.time_s(), (5 + WorldConfig{}.max_substeps) * kH, 1e-12);
+}
+
+TEST(WorldMotion, SetBodyPoseTeleportsAndStops) {
+  World world;
+  const BodyId id = world.add_virtual_body(box_hull({0.02, 0.02, 0.02}), 500.0, at(0, 0, 1.0));
+  for (int i = 0; i < 48; ++i) world.step(kH);
+  ASSERT_LT(world.linear_velocity(id).z(), -1.0);
+  Eigen::Isometry3d T = at(0.3, 0.3, 0.5);
+  T.linear() = Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  world.set_body_pose(id, T);
+  EXPECT_NEAR((world.T_world_body(id).matrix() - T.matrix()).norm(), 0.0, 1e-12);  // no smear
+  EXPECT_NEAR(world.linear_velocity(id).norm(), 0.0, 1e-12);
+  world.step(kH);  // falls again from rest: one Euler step, g h^2
+  EXPECT_NEAR(world.T_world_body_latest(id).translation().z(), 0.5 - kG * kH * kH, 1e-9);
+  EXPECT_THROW(world.set_body_pose(id, at(0, 0, std::numeric_limits<double>::infinity())), std::invalid_argument);
+  EXPECT_THROW(world.set_body_pose(kDeskId, T), std::out_of_range);
 }
 
 TEST(WorldMotion, BodyFallingOutOfTheWorldIsRemoved) {
