@@ -19,6 +19,7 @@ add_executable(activemap
   explore_outputs.cpp
   explore_command.cpp
   bench_command.cpp
+  grasp_command.cpp
   ar_model.cpp
   ar_command.cpp
 )

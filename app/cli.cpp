@@ -188,6 +188,22 @@ int run_cli(int argc, char** argv) {
   bench_cmd->add_option("--steps", bench.steps, "NBV step budget")->capture_default_str();
   bench_cmd->add_option("--out", bench.out, "Output folder (created)")->required();
 
+  // grasp
+  GraspOptions grasp;
+  auto* grasp_cmd = cli.add_subcommand(
+      "grasp",
+      "Pick every object of an object map on the simulated desk: grasps planned from the map (top pinch /\n"
+      "side grasp, reachable and collision-free), run in a Bullet world of the scene's true objects with the\n"
+      "gripper's fingers under a force limit (lift 10 cm, hold 2 s); the map updates after each pick. Writes\n"
+      "grasp.json (success_rate, trials, per object successes / failures with reasons), grasp.md, run.json");
+  grasp_cmd->add_option("--scene", grasp.scene, "Scene YAML file (the truth the picks run against)")->required();
+  grasp_cmd->add_option("--map", grasp.map, "Object map (RUN/map.json of explore or map)");
+  grasp_cmd->add_option("--explore", grasp.explore, "Explore first for the map: object or init");
+  grasp_cmd->add_option("--trials", grasp.trials, "Pick rounds (each with its own joint noise)")->capture_default_str();
+  grasp_cmd->add_option("--seed", grasp.seed, "Seed of the joint noise (and the exploration)")->capture_default_str();
+  grasp_cmd->add_option("--force", grasp.force_n, "Finger force limit, N")->capture_default_str();
+  grasp_cmd->add_option("--out", grasp.out, "Output folder (created)")->required();
+
   // ar
   ArCommandOptions arc;
   auto* ar_cmd = cli.add_subcommand(
@@ -258,6 +274,7 @@ int run_cli(int argc, char** argv) {
   if (*fitc_cmd) return run_fit_clouds(fitc);
   if (*expl_cmd) return run_explore(expl);
   if (*bench_cmd) return run_bench(bench);
+  if (*grasp_cmd) return run_grasp(grasp);
   if (*ar_cmd) return run_ar(arc);
   return kExitBadInput;
 }

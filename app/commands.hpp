@@ -112,6 +112,19 @@ struct BenchOptions {
 };
 int run_bench(const BenchOptions& o);
 
+// activemap grasp --scene FILE (--map RUN/map.json | --explore object|init) --trials N --out DIR:
+// pick every map object in the physics grasp world, N times; grasp.json, grasp.md, run.json.
+struct GraspOptions {
+  std::filesystem::path scene;
+  std::filesystem::path map;       // an object map (map.json) ...
+  std::string explore;             // ... or explore first: object | init
+  int trials = 1;
+  uint64_t seed = 1;               // joint noise of the executions (and the exploration)
+  double force_n = 20.0;           // finger force limit, N
+  std::filesystem::path out;
+};
+int run_grasp(const GraspOptions& o);
+
 // activemap ar (--run DIR | --scene FILE --map map.json) --model FILE.glb --drop "x y z"
 // --out ar.mp4: virtual glTF models dropped, placed or fixed in the mapped desk, hidden by
 // and colliding with the map's objects (app/ar_command.cpp); MP4 (or MJPG .avi), a contact

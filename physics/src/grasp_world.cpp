@@ -63,6 +63,7 @@ struct GraspWorld::Impl {
   Body palm, fingers[2];      // fingers[0] on ee +x, fingers[1] on ee -x
   std::unique_ptr<btSliderConstraint> sliders[2];
   Eigen::Vector3d palm_centre_ee{0, 0, 0};
+  double open_gap = 0.0;
   Eigen::Isometry3d T_world_ee = Eigen::Isometry3d::Identity();
 
   ~Impl() {
@@ -203,6 +204,7 @@ GraspWorld::GraspWorld(double desk_z, const std::vector<GraspObject>& objects, c
     w.sliders[k]->setUpperAngLimit(0.0);
     w.world.addConstraint(w.sliders[k].get(), true);
   }
+  w.open_gap = g.max_opening_m;
   w.set_motor(-1.0);
   const int settle = static_cast<int>(std::ceil(options.settle_s / options.time_step_s));
   for (int i = 0; i < settle; ++i) w.step();
@@ -281,7 +283,7 @@ void GraspWorld::teleport_ee(const Eigen::Isometry3d& T) {
   w.palm.body->setWorldTransform(palm);
   w.palm.body->setInterpolationWorldTransform(palm);
   for (int k = 0; k < 2; ++k) {
-    const btTransform pad = bt(T * Eigen::Translation3d(w.pad_centre_ee(k, w.gripper.max_opening_m)));
+    const btTransform pad = bt(T * Eigen::Translation3d(w.pad_centre_ee(k, w.open_gap)));
     auto& f = *w.fingers[k].body;
     f.setWorldTransform(pad);
     f.setInterpolationWorldTransform(pad);
@@ -295,6 +297,15 @@ void GraspWorld::teleport_ee(const Eigen::Isometry3d& T) {
 void GraspWorld::close_fingers(double duration_s) {
   impl_->set_motor(1.0);
   wait(duration_s);
+}
+
+void GraspWorld::set_open_gap(double gap_m) {
+  Impl& w = *impl_;
+  if (!std::isfinite(gap_m)) throw std::invalid_argument("grasp world: the opening is not finite");
+  w.open_gap = std::clamp(gap_m, 1e-3, w.gripper.max_opening_m);
+  const double outer = 0.5 * w.open_gap + 0.5 * w.gripper.pad_thickness_m;
+  w.sliders[0]->setUpperLinLimit(outer);
+  w.sliders[1]->setLowerLinLimit(-outer);
 }
 
 void GraspWorld::open_fingers(double duration_s) {
@@ -350,6 +361,7 @@ GraspTrialResult run_grasp_trial(GraspWorld& world, size_t target, const GraspTr
   if (target >= world.object_count() || !world.present(target))
     throw std::out_of_range("grasp trial: no object " + std::to_string(target) + " in the world");
   GraspTrialResult r;
+  world.set_open_gap(poses.open_gap_m > 0.0 ? poses.open_gap_m : 1e9);
   world.teleport_ee(poses.T_world_ee_pregrasp);
   world.wait(0.1);
   world.move_ee(poses.T_world_ee_grasp, options.approach_speed_mps);

@@ -40,6 +40,15 @@ double desk_height_below(const slam::TablePlane& table, double x, double y) {
   return -(table.d + n.x() * x + n.y() * y) / n.z();
 }
 
+arm::Obstacle map_obstacle(const slam::MapObject& o) {
+  arm::Obstacle ob;
+  ob.shape = o.shape == slam::ObjectShape::cylinder ? arm::Obstacle::Shape::kCylinder : arm::Obstacle::Shape::kBox;
+  ob.T_world_obstacle = o.T_world_object();
+  ob.size = 2.0 * o.half_extents;
+  ob.name = o.class_name + " " + std::to_string(o.id);
+  return ob;
+}
+
 arm::CollisionScene map_collision_scene(const slam::ObjectMap& map, double desk_z, int skip) {
   arm::CollisionScene scene;
   scene.has_desk = true;
@@ -48,12 +57,7 @@ arm::CollisionScene map_collision_scene(const slam::ObjectMap& map, double desk_
     if (static_cast<int>(i) == skip) continue;
     const slam::MapObject& o = map.objects[i];
     if (!slam::valid_object(o)) continue;
-    arm::Obstacle ob;
-    ob.shape = o.shape == slam::ObjectShape::cylinder ? arm::Obstacle::Shape::kCylinder : arm::Obstacle::Shape::kBox;
-    ob.T_world_obstacle = o.T_world_object();
-    ob.size = 2.0 * o.half_extents;
-    ob.name = o.class_name + " " + std::to_string(o.id);
-    scene.obstacles.push_back(std::move(ob));
+    scene.obstacles.push_back(map_obstacle(o));
   }
   return scene;
 }
@@ -66,12 +70,39 @@ GraspPlanner::GraspPlanner(const arm::ArmModel& model, const GripperGeometry& gr
       ik_(model, [&] {
         arm::IkOptions o;
         o.random_restarts = options_.ik_restarts;
+        o.position_tolerance_m = options_.ik_position_tolerance_m;
+        o.orientation_tolerance_rad = options_.ik_orientation_tolerance_rad;
         return o;
-      }()),
-      without_target_(model, collision_options),
-      with_target_(model, collision_options) {}
+      }()) {
+  arm::ArmCollisionOptions thin = collision_options;
+  thin.obstacle_margin_m = options_.target_margin_m;
+  thin.self_collision = false;
+  std::vector<double> openings{gripper_.max_opening_m};
+  for (double o : options_.preshape_openings_m)
+    if (o > 0.0 && o < gripper_.max_opening_m) openings.push_back(o);
+  for (double opening : openings) {
+    Preshape p;
+    p.finger_q = opening >= gripper_.max_opening_m ? 0.0 : finger_joint_for_opening(model, opening);
+    p.model = std::make_unique<arm::ArmModel>(preshaped_model(model, p.finger_q));
+    p.geometry = opening >= gripper_.max_opening_m ? gripper_ : gripper_geometry(*p.model);
+    p.opening_m = p.geometry.max_opening_m;
+    p.without_target = std::make_unique<arm::ArmCollision>(*p.model, collision_options);
+    p.with_target = std::make_unique<arm::ArmCollision>(*p.model, collision_options);
+    p.target_only = std::make_unique<arm::ArmCollision>(*p.model, thin);
+    preshapes_.push_back(std::move(p));
+  }
+}
 
 GraspPlanner::~GraspPlanner() = default;
+
+int GraspPlanner::preshape_for(double width_m) const {
+  int best = 0;
+  for (size_t k = 0; k < preshapes_.size(); ++k)
+    if (preshapes_[k].opening_m >= width_m + 2.0 * options_.min_margin_m &&
+        preshapes_[k].opening_m < preshapes_[static_cast<size_t>(best)].opening_m)
+      best = static_cast<int>(k);
+  return best;
+}
 
 std::vector<GraspCandidate> GraspPlanner::candidate_poses(const slam::MapObject& o, double desk_z) const {
   std::vector<GraspCandidate> out;
@@ -81,15 +112,33 @@ std::vector<GraspCandidate> GraspPlanner::candidate_poses(const slam::MapObject&
   const double pad_y = gripper_.pad_centre_y_m;
   // Top pinch: the fingertip plane grip_depth below the top (not below the desk margin);
   // the pads centred on the object (the pads sit at ee y = pad_y).
-  auto top_pinch = [&](const Eigen::Vector2d& closing, double width) {
+  // Lean directions: azimuths about the base-to-object direction (the hand leaning outward).
+  const Eigen::Vector3d base = model_.T_world_base().translation();
+  Eigen::Vector2d radial(o.centre.x() - base.x(), o.centre.y() - base.y());
+  if (radial.norm() < 1e-6) radial = Eigen::Vector2d(1, 0);
+  const double radial_az = std::atan2(radial.y(), radial.x());
+  auto lean_direction = [&](double deg) {
+    const double a = radial_az + deg * kPi / 180.0;
+    return Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+  };
+  auto leaning = [&](const Eigen::Vector3d& lean, double tilt_deg) {
+    const double t = tilt_deg * kPi / 180.0;
+    return Eigen::Vector3d(-std::cos(t) * Eigen::Vector3d::UnitZ() + std::sin(t) * lean).normalized();
+  };
+  // approach: unit, pointing down-ish; closing: unit, orthogonal to it.
+  auto top_pinch = [&](const Eigen::Vector3d& closing, const Eigen::Vector3d& approach, double width) {
     GraspCandidate c;
     c.kind = GraspKind::kTopPinch;
-    const Eigen::Vector3d x(closing.x(), closing.y(), 0.0);
-    const Eigen::Matrix3d R = ee_rotation(x.normalized(), down);
+    c.tilt_rad = std::acos(std::clamp(-approach.z(), -1.0, 1.0));
+    const Eigen::Matrix3d R = ee_rotation(closing, approach);
+    c.preshape = preshape_for(width);
+    const GripperGeometry& shaped = preshapes_[static_cast<size_t>(c.preshape)].geometry;
+    c.open_gap_m = shaped.max_opening_m;
+    c.pad_front_z_m = shaped.pad_front_z_m;
     const double tip_z = std::max(top_z - options_.grip_depth_m, desk_z + options_.min_tip_above_desk_m);
     const Eigen::Vector3d tip_centre(o.centre.x(), o.centre.y(), tip_z);
     // ee origin: pads' far end (ee z = pad_front_z) at tip_z, pads' y centre on the object.
-    const Eigen::Vector3d p = tip_centre - R * Eigen::Vector3d(0.0, pad_y, gripper_.pad_front_z_m);
+    const Eigen::Vector3d p = tip_centre - R * Eigen::Vector3d(0.0, pad_y, c.pad_front_z_m);
     c.T_world_ee_grasp.linear() = R;
     c.T_world_ee_grasp.translation() = p;
     c.T_world_ee_pregrasp = c.T_world_ee_grasp;
@@ -105,7 +154,16 @@ std::vector<GraspCandidate> GraspPlanner::candidate_poses(const slam::MapObject&
     const int n = std::max(1, options_.top_cylinder_directions);
     for (int k = 0; k < n; ++k) {
       const double a = kPi * k / n;
-      top_pinch(Eigen::Vector2d(std::cos(a), std::sin(a)), d);
+      top_pinch(Eigen::Vector3d(std::cos(a), std::sin(a), 0.0), down, d);
+    }
+    // Leaning: the closing axis horizontal, across the lean.
+    for (double tilt : options_.top_tilts_deg) {
+      if (tilt <= 0.0) continue;
+      for (double lean_deg : options_.lean_azimuths_deg) {
+        const Eigen::Vector3d lean = lean_direction(lean_deg);
+        const Eigen::Vector3d approach = leaning(lean, tilt);
+        top_pinch(Eigen::Vector3d::UnitZ().cross(lean).normalized(), approach, d);
+      }
     }
     // Side grasps: approach horizontally towards the axis, from the arm's side.
     const Eigen::Vector3d base = model_.T_world_base().translation();
@@ -121,12 +179,16 @@ std::vector<GraspCandidate> GraspPlanner::candidate_poses(const slam::MapObject&
       const Eigen::Matrix3d R = ee_rotation(x, dir);
       // The axis at the pads' middle, but the palm face (ee z = palm_max.z) 5 mm clear of
       // the cylinder's near side.
-      const double axis_ee_z = std::max(gripper_.pad_front_z_m - 0.5 * gripper_.pad_length_m,
+      const double front = preshapes_[static_cast<size_t>(preshape_for(d))].geometry.pad_front_z_m;
+      const double axis_ee_z = std::max(front - 0.5 * gripper_.pad_length_m,
                                         gripper_.palm_max.z() + o.radius() + 0.005);
       const Eigen::Vector3d axis_point(o.centre.x(), o.centre.y(), grasp_z);
       const Eigen::Vector3d p = axis_point - R * Eigen::Vector3d(0.0, pad_y, axis_ee_z);
       GraspCandidate c;
       c.kind = GraspKind::kSide;
+      c.preshape = preshape_for(d);
+      c.open_gap_m = preshapes_[static_cast<size_t>(c.preshape)].opening_m;
+      c.pad_front_z_m = preshapes_[static_cast<size_t>(c.preshape)].geometry.pad_front_z_m;
       c.T_world_ee_grasp.linear() = R;
       c.T_world_ee_grasp.translation() = p;
       c.T_world_ee_pregrasp = c.T_world_ee_grasp;
@@ -142,8 +204,22 @@ std::vector<GraspCandidate> GraspPlanner::candidate_poses(const slam::MapObject&
     const bool first_narrower = solid.horizontal_half[0] <= solid.horizontal_half[1];
     const Eigen::Vector2d closing = first_narrower ? solid.horizontal_axis[0] : solid.horizontal_axis[1];
     const double width = 2.0 * std::min(solid.horizontal_half[0], solid.horizontal_half[1]);
-    top_pinch(closing, width);
-    top_pinch(-closing, width);
+    const Eigen::Vector3d c3(closing.x(), closing.y(), 0.0);
+    top_pinch(c3, down, width);
+    top_pinch(-c3, down, width);
+    // Leaning: the closing axis the box's narrow axis made orthogonal to the approach, kept
+    // when that leaves the pinch within max_pinch_incline_deg of horizontal.
+    for (double tilt : options_.top_tilts_deg) {
+      if (tilt <= 0.0) continue;
+      for (double lean_deg : options_.lean_azimuths_deg) {
+        const Eigen::Vector3d approach = leaning(lean_direction(lean_deg), tilt);
+        const Eigen::Vector3d x = (c3 - c3.dot(approach) * approach);
+        if (x.norm() < 1e-6 || std::abs(x.normalized().z()) > std::sin(options_.max_pinch_incline_deg * kPi / 180.0))
+          continue;
+        top_pinch(x.normalized(), approach, width);
+        top_pinch(-x.normalized(), approach, width);
+      }
+    }
   }
   return out;
 }
@@ -166,7 +242,8 @@ bool GraspPlanner::reach_free(const slam::Isometry3& T_world_ee, const arm::Join
 }
 
 bool GraspPlanner::straight_free(const slam::Isometry3& from, const slam::Isometry3& to,
-                                 const arm::JointVector& q_from, arm::JointVector* q_to, std::string* why) {
+                                 const arm::JointVector& q_from, bool check_target, arm::JointVector* q_to,
+                                 std::string* why) {
   const double length = (to.translation() - from.translation()).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(length / options_.straight_step_m)));
   arm::JointVector q = q_from;
@@ -175,7 +252,14 @@ bool GraspPlanner::straight_free(const slam::Isometry3& from, const slam::Isomet
     slam::Isometry3 T = from;
     T.translation() = (1.0 - s) * from.translation() + s * to.translation();
     arm::JointVector qi;
-    if (!reach_free(T, q, without_target_, &qi, why)) return false;
+    if (!reach_free(T, q, *current_->without_target, &qi, why)) return false;
+    if (check_target) {
+      const arm::CollisionReport c = current_->target_only->check(qi);
+      if (c.collides) {
+        *why = "the hand would hit the target: " + c.str();
+        return false;
+      }
+    }
     // A straight line of the hand needs small joint steps; a jump means IK changed branch.
     if (model_.distance(q, qi) > 0.35) {
       *why = "the straight line needs a joint jump (IK branch change)";
@@ -188,21 +272,32 @@ bool GraspPlanner::straight_free(const slam::Isometry3& from, const slam::Isomet
 }
 
 void GraspPlanner::check_candidate(GraspCandidate& c, const arm::JointVector& q_start) {
+  current_ = &preshapes_.at(static_cast<size_t>(c.preshape));
   std::string why;
   arm::JointVector q_pre, q_grasp, q_lift;
-  if (!reach_free(c.T_world_ee_pregrasp, q_start, with_target_, &q_pre, &why)) {
-    c.why = "pre-grasp " + why;
+  // The grasp first (the farthest pose, by IK with restarts), then the straight line back
+  // to the pre-grasp, each step seeded by the last: the hand's hardest pose decides.
+  if (!reach_free(c.T_world_ee_grasp, q_start, *current_->without_target, &q_grasp, &why)) {
+    c.why = "grasp " + why;
     return;
   }
-  if (!straight_free(c.T_world_ee_pregrasp, c.T_world_ee_grasp, q_pre, &q_grasp, &why)) {
+  if (const arm::CollisionReport t = current_->target_only->check(q_grasp); t.collides) {
+    c.why = "grasp the hand would hit the target: " + t.str();
+    return;
+  }
+  if (!straight_free(c.T_world_ee_grasp, c.T_world_ee_pregrasp, q_grasp, true, &q_pre, &why)) {
     c.why = "approach " + why;
     return;
   }
-  if (!straight_free(c.T_world_ee_grasp, c.T_world_ee_lift, q_grasp, &q_lift, &why)) {
+  if (const arm::CollisionReport t = current_->with_target->check(q_pre); t.collides) {
+    c.why = "pre-grasp in collision: " + t.str();
+    return;
+  }
+  if (!straight_free(c.T_world_ee_grasp, c.T_world_ee_lift, q_grasp, false, &q_lift, &why)) {
     c.why = "lift " + why;
     return;
   }
-  const arm::PathResult path = arm::plan_joint_path(model_, &with_target_, q_start, q_pre);
+  const arm::PathResult path = arm::plan_joint_path(model_, current_->with_target.get(), q_start, q_pre);
   if (!path.ok) {
     c.why = "no free joint path to the pre-grasp: " + path.why;
     return;
@@ -234,8 +329,18 @@ GraspPlan GraspPlanner::plan(const slam::ObjectMap& map, size_t target, const ar
     for (auto& c : plan.candidates) c.why = "too wide";
     return plan;
   }
-  without_target_.set_scene(map_collision_scene(map, desk_z, static_cast<int>(target)));
-  with_target_.set_scene(map_collision_scene(map, desk_z, -1));
+  {
+    const arm::CollisionScene without = map_collision_scene(map, desk_z, static_cast<int>(target));
+    const arm::CollisionScene with = map_collision_scene(map, desk_z, -1);
+    arm::CollisionScene only;
+    only.has_desk = false;
+    only.obstacles = {map_obstacle(o)};
+    for (auto& p : preshapes_) {
+      p.without_target->set_scene(without);
+      p.with_target->set_scene(with);
+      p.target_only->set_scene(only);
+    }
+  }
   std::vector<FootprintShape> neighbours;
   for (size_t i = 0; i < map.objects.size(); ++i)
     if (i != target && slam::valid_object(map.objects[i])) neighbours.push_back(footprint_of(map.objects[i]));
@@ -245,10 +350,13 @@ GraspPlan GraspPlanner::plan(const slam::ObjectMap& map, size_t target, const ar
       c.why = "too wide";
       continue;
     }
-    c.clearance_m = finger_clearance(c.T_world_ee_grasp, gripper_, neighbours);
+    GripperGeometry shaped = gripper_;
+    shaped.max_opening_m = c.open_gap_m;
+    c.clearance_m = finger_clearance(c.T_world_ee_grasp, shaped, neighbours);
     c.score = options_.clearance_weight * std::min(c.clearance_m, options_.clearance_cap_m) / options_.clearance_cap_m +
               options_.margin_weight * std::min(c.margin_m, options_.margin_cap_m) / options_.margin_cap_m -
-              (c.kind == GraspKind::kSide ? options_.side_penalty : 0.0);
+              (c.kind == GraspKind::kSide ? options_.side_penalty : 0.0) -
+              options_.tilt_penalty_per_45deg * std::abs(c.tilt_rad) / (0.25 * kPi);
   }
   // Check the best-scored first; stop at the first feasible one (it is the best feasible).
   std::vector<size_t> order;
@@ -264,8 +372,21 @@ GraspPlan GraspPlanner::plan(const slam::ObjectMap& map, size_t target, const ar
       return plan;
     }
   }
+  // Why they failed, by kind of reason (the text before the first ':'), most common first.
+  std::vector<std::pair<std::string, int>> kinds;
+  for (size_t i : order) {
+    const std::string& w = plan.candidates[i].why;
+    const std::string k = w.substr(0, w.find(':'));
+    auto it = std::find_if(kinds.begin(), kinds.end(), [&](const auto& p) { return p.first == k; });
+    if (it == kinds.end())
+      kinds.push_back({k, 1});
+    else
+      ++it->second;
+  }
+  std::stable_sort(kinds.begin(), kinds.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   std::ostringstream why;
   why << "no feasible grasp among " << order.size() << " candidates";
+  for (size_t k = 0; k < kinds.size(); ++k) why << (k == 0 ? ": " : ", ") << kinds[k].second << " " << kinds[k].first;
   if (!order.empty()) why << " (best-scored: " << plan.candidates[order.front()].why << ")";
   plan.why = why.str();
   return plan;

@@ -75,4 +75,42 @@ GripperGeometry gripper_geometry(const ArmModel& model) {
   return g;
 }
 
+arm::ArmModel preshaped_model(const arm::ArmModel& model, double finger_q) {
+  ArmDescription d = model.description();
+  // Proximal finger links: T_segment_finger(q) = T_segment_finger(0) * Rz(q); the links below
+  // them (the distal tips) move with them: T_segment_tip(q) = T_segment_finger(q) *
+  // T_segment_finger(0)^-1 * T_segment_tip(0).
+  const std::vector<LinkInfo> frozen = d.links;
+  for (auto& link : d.links) {
+    if (link.in_chain || link.name.find("finger") == std::string::npos) continue;
+    const bool tip = link.name.find("finger_tip") != std::string::npos;
+    std::string proximal = link.name;
+    if (tip) proximal.replace(proximal.find("finger_tip"), 10, "finger");
+    const auto it = std::find_if(frozen.begin(), frozen.end(), [&](const LinkInfo& l) { return l.name == proximal; });
+    if (it == frozen.end()) throw ArmError("gripper: no proximal finger link '" + proximal + "'");
+    const slam::Isometry3 T0 = it->T_segment_link;
+    const slam::Isometry3 Tq = T0 * Eigen::AngleAxisd(finger_q, Eigen::Vector3d::UnitZ());
+    link.T_segment_link = Tq * T0.inverse() * link.T_segment_link;
+  }
+  ArmModelOptions o;
+  o.base_link = d.base_link;
+  o.tip_link = d.tip_link;
+  o.T_world_base = model.T_world_base();
+  o.T_ee_camera = model.T_ee_camera();
+  o.home = model.home();
+  return ArmModel(std::move(d), o);
+}
+
+double finger_joint_for_opening(const arm::ArmModel& model, double opening_m) {
+  auto opening_at = [&](double q) { return gripper_geometry(preshaped_model(model, q)).max_opening_m; };
+  if (opening_m >= opening_at(0.0)) return 0.0;
+  double lo = 0.0, hi = 1.2;  // opening(lo) >= opening_m
+  if (opening_at(hi) >= opening_m) return hi;
+  for (int i = 0; i < 12; ++i) {  // 0.3 mrad
+    const double mid = 0.5 * (lo + hi);
+    (opening_at(mid) >= opening_m ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 }  // namespace activemap::hw::grasp

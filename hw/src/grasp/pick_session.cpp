@@ -106,9 +106,13 @@ PickRun pick_all(const sim::Scene& scene, const arm::ArmModel& model, const slam
     }
     const size_t ti = static_cast<size_t>(a.true_index);
     physics::GraspTrialPoses poses;
-    poses.T_world_ee_pregrasp = executed(c.q_pregrasp);
-    poses.T_world_ee_grasp = executed(c.q_grasp);
-    poses.T_world_ee_lift = executed(c.q_lift);
+    // The physics pads are the open fingers' tips; with the fingers pre-shaped the tips
+    // curl forward (c.pad_front_z_m): the pads go where those tips are.
+    const Eigen::Translation3d to_tips(0.0, 0.0, c.pad_front_z_m - g.pad_front_z_m);
+    poses.T_world_ee_pregrasp = executed(c.q_pregrasp) * to_tips;
+    poses.T_world_ee_grasp = executed(c.q_grasp) * to_tips;
+    poses.T_world_ee_lift = executed(c.q_lift) * to_tips;
+    poses.open_gap_m = c.open_gap_m;
     const physics::GraspTrialResult r = physics::run_grasp_trial(world, ti, poses, options.trial);
     a.success = r.success;
     a.lift_m = r.lift_m;

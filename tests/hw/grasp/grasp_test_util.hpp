@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "activemap/hw/arm/arm_model.hpp"
+#include "activemap/hw/grasp/grasp_planner.hpp"
 #include "activemap/hw/grasp/gripper_geometry.hpp"
 #include "activemap/slam/map/object_map.hpp"
 
@@ -17,6 +18,13 @@ inline const arm::ArmModel& mico() {
 inline const GripperGeometry& mico_gripper() {
   static const GripperGeometry g = gripper_geometry(mico());
   return g;
+}
+
+// One planner for the tests (its construction measures four finger shapes and loads the
+// collision meshes of each); plan() sets its own collision scene every call.
+inline GraspPlanner& planner() {
+  static GraspPlanner p(mico(), mico_gripper());
+  return p;
 }
 
 inline constexpr double kDeg = 3.14159265358979323846 / 180.0;

@@ -29,7 +29,7 @@ TEST(GraspPlanner, BoxGraspIsCentredAndAcrossTheNarrowSide) {
   // along the box's x axis, (cos 30, sin 30), at its centre.
   const double yaw = 30 * test::kDeg;
   const auto box = test::standing(1, "block", ObjectShape::cuboid, 0.40, 0.10, yaw, {0.05, 0.09, 0.06});
-  GraspPlanner planner(test::mico(), test::mico_gripper());
+  GraspPlanner& planner = test::planner();
   const GraspPlan plan = planner.plan(map_of({box}), 0, test::mico().home());
   ASSERT_TRUE(plan.ok) << plan.why;
   const GraspCandidate& c = plan.chosen();
@@ -42,7 +42,7 @@ TEST(GraspPlanner, BoxGraspIsCentredAndAcrossTheNarrowSide) {
   EXPECT_NEAR(mid.x(), 0.40, 1e-6);
   EXPECT_NEAR(mid.y(), 0.10, 1e-6);
   // The fingertips 2.5 cm below the top (6 cm): at 3.5 cm.
-  const Eigen::Vector3d tip = c.T_world_ee_grasp * Eigen::Vector3d(0, 0, planner.gripper().pad_front_z_m);
+  const Eigen::Vector3d tip = c.T_world_ee_grasp * Eigen::Vector3d(0, 0, c.pad_front_z_m);
   EXPECT_NEAR(tip.z(), 0.035, 1e-6);
   EXPECT_NEAR(c.width_m, 0.05, 1e-9);
   EXPECT_NEAR(c.margin_m, 0.5 * (planner.gripper().max_opening_m - 0.05), 1e-9);
@@ -58,7 +58,7 @@ TEST(GraspPlanner, BoxGraspIsCentredAndAcrossTheNarrowSide) {
 
 TEST(GraspPlanner, CylinderTopPinchClosesAcrossTheDiameter) {
   const auto can = test::standing(2, "can", ObjectShape::cylinder, 0.45, -0.10, 0.0, {0.066, 0.066, 0.12});
-  GraspPlanner planner(test::mico(), test::mico_gripper());
+  GraspPlanner& planner = test::planner();
   const GraspPlan plan = planner.plan(map_of({can}), 0, test::mico().home());
   ASSERT_TRUE(plan.ok) << plan.why;
   const GraspCandidate& c = plan.chosen();
@@ -82,7 +82,7 @@ TEST(GraspPlanner, NeighbourClearanceRanksTheClosingDirection) {
   // away from the box (the clearance along y would be small).
   const auto can = test::standing(1, "can", ObjectShape::cylinder, 0.45, 0.0, 0.0, {0.06, 0.06, 0.10});
   const auto wall = test::standing(2, "box", ObjectShape::cuboid, 0.45, 0.13, 0.0, {0.20, 0.04, 0.05});
-  GraspPlanner planner(test::mico(), test::mico_gripper());
+  GraspPlanner& planner = test::planner();
   const GraspPlan plan = planner.plan(map_of({can, wall}), 0, test::mico().home());
   ASSERT_TRUE(plan.ok) << plan.why;
   const Eigen::Vector3d closing = plan.chosen().T_world_ee_grasp.linear().col(0);
@@ -92,7 +92,7 @@ TEST(GraspPlanner, NeighbourClearanceRanksTheClosingDirection) {
 
 TEST(GraspPlanner, UnreachableObjectGivesAReason) {
   const auto far = test::standing(1, "block", ObjectShape::cuboid, 1.30, 0.0, 0.0, {0.05, 0.05, 0.05});
-  GraspPlanner planner(test::mico(), test::mico_gripper());
+  GraspPlanner& planner = test::planner();
   const GraspPlan plan = planner.plan(map_of({far}), 0, test::mico().home());
   EXPECT_FALSE(plan.ok);
   EXPECT_NE(plan.why.find("unreachable"), std::string::npos) << plan.why;
@@ -101,7 +101,7 @@ TEST(GraspPlanner, UnreachableObjectGivesAReason) {
 TEST(GraspPlanner, ObjectWiderThanTheGripperIsRejected) {
   const auto bowl = test::standing(1, "bowl", ObjectShape::cylinder, 0.40, 0.0, 0.0, {0.15, 0.15, 0.06});
   const auto book = test::standing(2, "book", ObjectShape::cuboid, 0.40, 0.2, 0.4, {0.15, 0.21, 0.03});
-  GraspPlanner planner(test::mico(), test::mico_gripper());
+  GraspPlanner& planner = test::planner();
   for (size_t i : {0u, 1u}) {
     const GraspPlan plan = planner.plan(map_of({bowl, book}), i, test::mico().home());
     EXPECT_FALSE(plan.ok);
@@ -116,14 +116,14 @@ TEST(GraspPlanner, BlockedByNeighboursOnBothSides) {
   const auto mid = test::standing(1, "box", ObjectShape::cuboid, 0.45, 0.0, 0.0, {0.04, 0.10, 0.10});
   const auto left = test::standing(2, "box", ObjectShape::cuboid, 0.40, 0.0, 0.0, {0.04, 0.20, 0.15});
   const auto right = test::standing(3, "box", ObjectShape::cuboid, 0.50, 0.0, 0.0, {0.04, 0.20, 0.15});
-  GraspPlanner planner(test::mico(), test::mico_gripper());
+  GraspPlanner& planner = test::planner();
   const GraspPlan plan = planner.plan(map_of({mid, left, right}), 0, test::mico().home());
   EXPECT_FALSE(plan.ok);
   EXPECT_NE(plan.why.find("collision"), std::string::npos) << plan.why;
 }
 
 TEST(GraspPlanner, BadTargetIndexThrows) {
-  GraspPlanner planner(test::mico(), test::mico_gripper());
+  GraspPlanner& planner = test::planner();
   EXPECT_THROW(planner.plan(slam::ObjectMap{}, 0, test::mico().home()), std::out_of_range);
 }
 

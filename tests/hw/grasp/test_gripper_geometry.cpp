@@ -21,5 +21,22 @@ TEST(GripperGeometry, MicoOpeningAndPadsFromTheUrdf) {
   EXPECT_NEAR(g.palm_min.x(), -g.palm_max.x(), 1e-3);
 }
 
+TEST(GripperGeometry, PreshapedFingersOpenAsAsked) {
+  for (double want : {0.10, 0.085, 0.07}) {
+    const double q = finger_joint_for_opening(test::mico(), want);
+    EXPECT_GT(q, 0.0);
+    const GripperGeometry g = gripper_geometry(preshaped_model(test::mico(), q));
+    EXPECT_GE(g.max_opening_m, want - 1e-6);
+    EXPECT_LT(g.max_opening_m, want + 0.001);
+    // Closing, the distal tips curl forward along the approach axis.
+    EXPECT_GT(g.pad_front_z_m, test::mico_gripper().pad_front_z_m);
+  }
+  // The chain itself does not change: the same end-effector pose.
+  const arm::ArmModel shaped = preshaped_model(test::mico(), 0.5);
+  const arm::JointVector q = test::mico().home();
+  EXPECT_LT((shaped.T_base_ee(q).matrix() - test::mico().T_base_ee(q).matrix()).norm(), 1e-12);
+  EXPECT_EQ(finger_joint_for_opening(test::mico(), 0.2), 0.0);  // wider than open: fully open
+}
+
 }  // namespace
 }  // namespace activemap::hw::grasp

@@ -78,6 +78,9 @@ class GraspWorld {
   // Fingers close (or open) at their speed under the force limit for duration_s, then
   // keep pushing (holding) until the next command.
   void close_fingers(double duration_s = 1.5);
+  // How far the fingers open (the pre-shape), m, clamped to (0, max_opening_m]; the open
+  // motor stops there. Starts at max_opening_m.
+  void set_open_gap(double gap_m);
   void open_fingers(double duration_s = 1.5);
   void wait(double duration_s);
   double finger_gap_m() const;            // between the pads' inner faces
@@ -98,6 +101,7 @@ struct GraspTrialPoses {
   Eigen::Isometry3d T_world_ee_pregrasp = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_world_ee_grasp = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_world_ee_lift = Eigen::Isometry3d::Identity();
+  double open_gap_m = 0.0;  // the fingers' pre-shaped opening (0: fully open)
 };
 struct GraspTrialOptions {
   double approach_speed_mps = 0.05;

@@ -5,16 +5,19 @@
 //   cylinder - a top pinch across the diameter (8 closing directions), and a side grasp
 //              at 60 % of its height (the approach axis horizontal, 5 azimuths facing the
 //              arm's base), both only when the diameter fits the gripper.
-// Every candidate has a pre-grasp 10 cm back along its approach axis (above the object for
+// Top pinches come straight down and also leaning (up to 60 deg from vertical, mostly
+// outward from the arm's base, scored a little lower). Every candidate has a pre-grasp 10 cm back along its approach axis (above the object for
 // a top pinch) and a lift pose 10 cm above the grasp. It is feasible when IK reaches the
 // pre-grasp, grasp and lift poses within the joint limits, the arm (links, open fingers,
 // camera) is free of the desk and the other objects at every pose and every 1 cm on the
-// straight approach and lift, and a joint path from the start joints to the pre-grasp is
+// straight approach and lift, the hand and the finger links stay 3 mm off the target itself
+// on the approach and at the grasp, and a joint path from the start joints to the pre-grasp is
 // free (the target counts as an obstacle there). Feasible candidates are scored by the
 // clearance of the open fingers from the neighbours and the opening margin; the best one
 // wins. Objects wider than the gripper, and objects with no feasible candidate, get a
 // reason a person can read.
 // Not thread-safe (owns an IK solver): one planner per thread.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +40,13 @@ struct GraspPlannerOptions {
   double min_tip_above_desk_m = 0.015;  // the fingertip plane stays this far above the desk, m
   double side_height_fraction = 0.6;  // side grasp at this fraction of the cylinder's height
   int top_cylinder_directions = 8;   // closing directions of a cylinder top pinch (over 180 deg)
+  // Top pinches also leaning: the MICO reaches few straight-down poses far from its base.
+  // The approach leans by each tilt towards each lean azimuth (about the base-to-object
+  // direction: 0 = the hand leaning outward, away from the base).
+  std::vector<double> top_tilts_deg{0.0, 20.0, 40.0, 60.0};
+  std::vector<double> lean_azimuths_deg{0.0, 45.0, -45.0, 90.0, -90.0};
+  double max_pinch_incline_deg = 30.0;  // a box's pinch axis may leave the horizontal by this
+  double tilt_penalty_per_45deg = 0.15;  // subtracted from the score per 45 deg of tilt
   std::vector<double> side_azimuths_deg{0.0, -30.0, 30.0, -60.0, 60.0};  // about the base-to-object direction
   double straight_step_m = 0.01;     // approach and lift checked this often, m
   double clearance_cap_m = 0.05;     // clearances beyond this score the same, m
@@ -44,7 +54,13 @@ struct GraspPlannerOptions {
   double clearance_weight = 0.5;     // score = w_c * min(c, cap)/cap + w_m * min(m, cap)/cap
   double margin_weight = 0.5;
   double side_penalty = 0.1;         // subtracted from side grasps (top pinches are steadier)
-  int ik_restarts = 8;
+  int ik_restarts = 32;
+  double ik_position_tolerance_m = 0.002;       // a grasp needs 2 mm ...
+  double ik_orientation_tolerance_rad = 0.0175;  // ... and 1 deg, not the camera's 0.2 mm / 0.02 deg
+  double target_margin_m = 0.003;    // the hand, camera and finger links keep this off the target
+  // Pre-shaped openings (m) besides the full one: a grasp opens the fingers to the smallest
+  // that exceeds the object by min_margin_m per side (open fingers span 21 cm at their tips).
+  std::vector<double> preshape_openings_m{0.10, 0.085, 0.07};
 };
 
 struct GraspCandidate {
@@ -55,6 +71,10 @@ struct GraspCandidate {
   double width_m = 0.0;              // the object's extent across the fingers, m
   double margin_m = 0.0;             // (max opening - width) / 2, m
   double clearance_m = 0.0;          // open fingers to the nearest neighbour, m (capped at 1 m)
+  double tilt_rad = 0.0;             // top pinch: lean of the approach axis from vertical
+  double open_gap_m = 0.0;           // the fingers' pre-shaped opening for this grasp, m
+  int preshape = 0;                  // index of that opening (0: fully open)
+  double pad_front_z_m = 0.0;        // ee z of the pre-shaped fingertips (they curl forward as they close)
   double score = 0.0;
   bool feasible = false;
   std::string why;                   // when !feasible
@@ -86,6 +106,8 @@ class GraspPlanner {
 
   // The candidate poses alone (no IK, no collision): exposed for tests and reports.
   std::vector<GraspCandidate> candidate_poses(const slam::MapObject& object, double desk_z) const;
+  // The smallest pre-shape leaving min_margin_m per side around `width_m` (0: fully open).
+  int preshape_for(double width_m) const;
 
  private:
   void check_candidate(GraspCandidate& c, const arm::JointVector& q_start);
@@ -93,18 +115,30 @@ class GraspPlanner {
   bool reach_free(const slam::Isometry3& T_world_ee, const arm::JointVector& seed, const arm::ArmCollision& coll,
                   arm::JointVector* q, std::string* why);
   bool straight_free(const slam::Isometry3& from, const slam::Isometry3& to, const arm::JointVector& q_from,
-                     arm::JointVector* q_to, std::string* why);
+                     bool check_target, arm::JointVector* q_to, std::string* why);
 
   const arm::ArmModel& model_;
   GripperGeometry gripper_;
   GraspPlannerOptions options_;
   arm::InverseKinematics ik_;
-  arm::ArmCollision without_target_;  // desk and neighbours
-  arm::ArmCollision with_target_;     // ... and the target
+  // Per pre-shaped opening (0: fully open): the arm with its fingers there, and its collision
+  // checks against the desk and neighbours, against those and the target, and against the
+  // target alone (thin margin, no desk).
+  struct Preshape {
+    double opening_m = 0.0;
+    double finger_q = 0.0;
+    GripperGeometry geometry;        // measured with the fingers there
+    std::unique_ptr<arm::ArmModel> model;
+    std::unique_ptr<arm::ArmCollision> without_target, with_target, target_only;
+  };
+  std::vector<Preshape> preshapes_;
+  const Preshape* current_ = nullptr;  // of the candidate being checked
 };
 
 // Desk height from a map's table plane (z of the plane below the point (x, y)).
 double desk_height_below(const slam::TablePlane& table, double x, double y);
+// The collision solid of a map object.
+arm::Obstacle map_obstacle(const slam::MapObject& o);
 // Collision obstacles of a map's objects, all but `skip` (-1: none).
 arm::CollisionScene map_collision_scene(const slam::ObjectMap& map, double desk_z, int skip);
 

@@ -27,4 +27,13 @@ struct GripperGeometry {
 // finger tips or their meshes cannot be read.
 GripperGeometry gripper_geometry(const arm::ArmModel& model);
 
+// The arm with its fingers pre-shaped: both proximal finger joints at finger_q (rad, about
+// their joint z axis, as in the MICO URDF; the distal joints stay at 0), for collision
+// checks of a gripper opened only as far as a grasp needs. Throws ArmError as above.
+arm::ArmModel preshaped_model(const arm::ArmModel& model, double finger_q);
+// The finger joint (rad, in [0, 1.2]) whose opening is closest to, and not below,
+// opening_m (bisection on gripper_geometry of the pre-shaped model); 0 when opening_m is
+// at least the full opening.
+double finger_joint_for_opening(const arm::ArmModel& model, double opening_m);
+
 }  // namespace activemap::hw::grasp

@@ -1,0 +1,232 @@
+// activemap grasp: pick every object of a map on the simulated desk (hw/grasp/pick_session)
+// N times and report per true object and overall: grasp.json, grasp.md, run.json.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "activemap/hw/arm/scene_arm.hpp"
+#include "activemap/hw/grasp/pick_session.hpp"
+#include "activemap/render/render_error.hpp"
+#include "activemap/slam/io/atomic_file.hpp"
+#include "activemap/slam/map/map_json.hpp"
+#include "commands.hpp"
+#include "explore_session.hpp"
+#include "map_session.hpp"
+#include "run_info.hpp"
+#include "scene_input.hpp"
+
+namespace activemap::app {
+namespace {
+
+struct ObjectTally {
+  std::string name, class_name;
+  bool fits = true;  // the true object's narrowest horizontal extent fits the open gripper
+  int successes = 0, failures = 0;
+  std::map<std::string, int> reasons;
+};
+
+// The true object's narrowest width across a top pinch, m.
+double true_width(const hw::sim::SceneObject& o) {
+  return o.shape == hw::sim::Shape::kCylinder ? o.size.x() : std::min(o.size.x(), o.size.y());
+}
+
+}  // namespace
+
+int run_grasp(const GraspOptions& o) {
+  const auto t0 = Clock::now();
+  if (o.trials < 1) {
+    std::fprintf(stderr, "activemap grasp: --trials must be >= 1\n");
+    return kExitBadInput;
+  }
+  if (o.map.empty() == o.explore.empty()) {
+    std::fprintf(stderr, "activemap grasp: give exactly one of --map FILE or --explore object|init\n");
+    return kExitBadInput;
+  }
+  if (!o.explore.empty() && o.explore != "object" && o.explore != "init") {
+    std::fprintf(stderr, "activemap grasp: --explore must be object or init (got '%s')\n", o.explore.c_str());
+    return kExitBadInput;
+  }
+  if (!(o.force_n > 0.0)) {
+    std::fprintf(stderr, "activemap grasp: --force must be > 0\n");
+    return kExitBadInput;
+  }
+  const auto scene = load_scene_for_command(o.scene);
+  if (!scene) return kExitBadInput;
+
+  slam::ObjectMap map;
+  std::string map_source;
+  double explore_s = 0.0;
+  if (!o.map.empty()) {
+    try {
+      map = slam::read_object_map(o.map);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "activemap grasp: %s\n", e.what());
+      return kExitBadInput;
+    }
+    map_source = o.map.string();
+  } else {
+    ExploreConfig cfg;
+    cfg.strategy = o.explore;
+    cfg.seed = o.seed;
+    try {
+      spdlog::info("exploring {} ({}) for the map", scene->file.filename().string(), o.explore);
+      const auto te = Clock::now();
+      ExploreResult r = run_exploration(*scene, cfg);
+      explore_s = seconds_since(te);
+      map = std::move(r.map);
+    } catch (const render::RenderError& e) {
+      std::fprintf(stderr, "activemap grasp: the renderer failed: %s\n", e.what());
+      return kExitFailure;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "activemap grasp: exploration failed: %s\n", e.what());
+      return kExitFailure;
+    }
+    map_source = "explore --strategy " + o.explore;
+    slam::write_object_map(o.out / "map.json", map);
+  }
+
+  std::optional<hw::arm::ArmModel> model;
+  try {
+    model.emplace(hw::arm::load_arm_model(scene->arm));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "activemap grasp: %s\n", e.what());
+    return kExitBadInput;
+  }
+  const hw::grasp::GripperGeometry gripper = hw::grasp::gripper_geometry(*model);
+  hw::grasp::PickOptions popt;
+  popt.finger_force_n = o.force_n;
+  const double usable = gripper.max_opening_m - 2.0 * popt.planner.min_margin_m;
+
+  std::vector<ObjectTally> tally(scene->objects.size());
+  for (size_t i = 0; i < scene->objects.size(); ++i) {
+    tally[i].name = scene->objects[i].name;
+    tally[i].class_name = scene->objects[i].class_name;
+    tally[i].fits = true_width(scene->objects[i]) <= usable;
+  }
+  int false_positive_attempts = 0;
+  nlohmann::json trials_json = nlohmann::json::array();
+  const auto tp = Clock::now();
+  for (int t = 0; t < o.trials; ++t) {
+    popt.seed = o.seed * 1000 + static_cast<uint64_t>(t);
+    hw::grasp::PickRun run;
+    try {
+      run = hw::grasp::pick_all(*scene, *model, map, popt);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "activemap grasp: %s\n", e.what());
+      return kExitFailure;
+    }
+    std::vector<bool> tried(scene->objects.size(), false);
+    nlohmann::json attempts = nlohmann::json::array();
+    for (const auto& a : run.attempts) {
+      attempts.push_back({{"map_id", a.map_id},
+                          {"map_class", a.map_class},
+                          {"true_name", a.true_name},
+                          {"planned", a.planned},
+                          {"kind", a.planned ? hw::grasp::grasp_kind_name(a.kind) : ""},
+                          {"success", a.success},
+                          {"lift_m", a.lift_m},
+                          {"why", a.why}});
+      if (a.true_index < 0) {
+        ++false_positive_attempts;
+        continue;
+      }
+      ObjectTally& ot = tally[static_cast<size_t>(a.true_index)];
+      tried[static_cast<size_t>(a.true_index)] = true;
+      if (a.success) {
+        ++ot.successes;
+      } else {
+        ++ot.failures;
+        ++ot.reasons[a.why];
+      }
+    }
+    for (size_t i = 0; i < tried.size(); ++i) {
+      if (tried[i]) continue;
+      ++tally[i].failures;
+      ++tally[i].reasons["not in the map (no map object within 10 cm)"];
+    }
+    trials_json.push_back({{"trial", t}, {"seed", popt.seed}, {"attempts", attempts}});
+    spdlog::info("trial {}/{}: {} map objects tried", t + 1, o.trials, run.attempts.size());
+  }
+  const double pick_s = seconds_since(tp);
+
+  int succ = 0, total = 0, succ_fit = 0, total_fit = 0;
+  nlohmann::json objects = nlohmann::json::array();
+  for (const auto& ot : tally) {
+    succ += ot.successes;
+    total += ot.successes + ot.failures;
+    if (ot.fits) {
+      succ_fit += ot.successes;
+      total_fit += ot.successes + ot.failures;
+    }
+    nlohmann::json reasons = nlohmann::json::array();
+    for (const auto& [why, n] : ot.reasons) reasons.push_back({{"reason", why}, {"count", n}});
+    objects.push_back({{"name", ot.name},
+                       {"class", ot.class_name},
+                       {"fits_gripper", ot.fits},
+                       {"successes", ot.successes},
+                       {"failures", ot.failures},
+                       {"reasons", reasons}});
+  }
+  const double rate = total > 0 ? static_cast<double>(succ) / total : 0.0;
+  const double rate_fit = total_fit > 0 ? static_cast<double>(succ_fit) / total_fit : 0.0;
+  nlohmann::json j;
+  j["scene"] = scene->file.string();
+  j["map"] = map_source;
+  j["trials"] = o.trials;
+  j["seed"] = o.seed;
+  j["success_rate"] = rate;
+  j["successes"] = succ;
+  j["attempts"] = total;
+  j["success_rate_fitting"] = rate_fit;  // over the true objects narrow enough for the gripper
+  j["successes_fitting"] = succ_fit;
+  j["attempts_fitting"] = total_fit;
+  j["false_positive_attempts"] = false_positive_attempts;
+  j["gripper"] = {{"max_opening_m", gripper.max_opening_m}, {"usable_opening_m", usable}, {"finger_force_n", o.force_n}};
+  j["objects"] = objects;
+  j["trial_details"] = trials_json;
+  std::filesystem::create_directories(o.out);
+  slam::io::write_file_atomic(o.out / "grasp.json", j.dump(2) + "\n");
+
+  std::ostringstream md;
+  md << "# Grasps on " << scene->file.filename().string() << "\n\nMap: " << map_source << "; " << o.trials
+     << " trial(s), seed " << o.seed << ", finger force " << o.force_n << " N, gripper opening "
+     << 100.0 * gripper.max_opening_m << " cm.\n\n";
+  md << "| object | class | fits | successes | failures | reasons |\n|---|---|---|---|---|---|\n";
+  for (const auto& ot : tally) {
+    md << "| " << ot.name << " | " << ot.class_name << " | " << (ot.fits ? "yes" : "no") << " | " << ot.successes
+       << " | " << ot.failures << " | ";
+    bool first = true;
+    for (const auto& [why, n] : ot.reasons) {
+      md << (first ? "" : "; ") << why << " (" << n << ")";
+      first = false;
+    }
+    md << " |\n";
+  }
+  char line[256];
+  std::snprintf(line, sizeof line, "\nSuccess rate: %.1f %% (%d / %d); over the objects that fit the gripper: %.1f %% (%d / %d).\n",
+                100.0 * rate, succ, total, 100.0 * rate_fit, succ_fit, total_fit);
+  md << line;
+  slam::io::write_file_atomic(o.out / "grasp.md", md.str());
+
+  RunInfo info;
+  info.command = "grasp";
+  info.seed = std::to_string(o.seed);
+  info.wall_s = seconds_since(t0);
+  info.timings_s = {{"explore", explore_s}, {"picks", pick_s}};
+  info.results = {{"success_rate", rate},
+                  {"success_rate_fitting", rate_fit},
+                  {"successes", static_cast<double>(succ)},
+                  {"attempts", static_cast<double>(total)}};
+  write_run_info(o.out, info);
+  std::printf("grasp: %s: success %.1f %% (%d / %d), objects that fit the gripper %.1f %% (%d / %d), %d trial(s)\n",
+              scene->file.filename().c_str(), 100.0 * rate, succ, total, 100.0 * rate_fit, succ_fit, total_fit,
+              o.trials);
+  std::printf("wrote %s/{grasp.json, grasp.md, run.json}\n", o.out.c_str());
+  return kExitOk;
+}
+
+}  // namespace activemap::app
