@@ -57,6 +57,7 @@ struct GraspWorld::Impl {
     std::unique_ptr<btDefaultMotionState> motion;
     std::unique_ptr<btRigidBody> body;
   };
+  std::vector<std::unique_ptr<btCollisionShape>> palm_parts;  // children of a compound palm
   Body desk;
   std::vector<GraspObject> specs;
   std::vector<Body> objects;  // body null once removed
@@ -64,6 +65,7 @@ struct GraspWorld::Impl {
   std::unique_ptr<btSliderConstraint> sliders[2];
   Eigen::Vector3d palm_centre_ee{0, 0, 0};
   double open_gap = 0.0;
+  double pad_front_z = 0.0;  // the pads' far end (ee z), may differ from gripper.pad_front_z_m
   Eigen::Isometry3d T_world_ee = Eigen::Isometry3d::Identity();
 
   ~Impl() {
@@ -95,7 +97,7 @@ struct GraspWorld::Impl {
   Eigen::Vector3d pad_centre_ee(int k, double gap) const {
     const double s = k == 0 ? 1.0 : -1.0;
     return Eigen::Vector3d(s * (0.5 * gap + 0.5 * gripper.pad_thickness_m), gripper.pad_centre_y_m,
-                           gripper.pad_front_z_m - 0.5 * gripper.pad_length_m);
+                           pad_front_z - 0.5 * gripper.pad_length_m);
   }
 
   Eigen::Isometry3d palm_body_pose(const Eigen::Isometry3d& T_ee) const {
@@ -171,9 +173,32 @@ GraspWorld::GraspWorld(double desk_z, const std::vector<GraspObject>& objects, c
 
   // The palm: kinematic; the fingers: dynamic pads on sliders along the palm's x axis.
   w.palm_centre_ee = 0.5 * (g.palm_min + g.palm_max);
+  w.pad_front_z = g.pad_front_z_m;
   w.T_world_ee = T_world_ee;
-  w.palm = w.make_body(std::make_unique<btBoxShape>(bt(0.5 * (g.palm_max - g.palm_min))), 0.0,
-                       bt(w.palm_body_pose(T_world_ee)));
+  std::unique_ptr<btCollisionShape> palm_shape;
+  if (g.palm_face_min.z() < g.palm_max.z() && (g.palm_face_max - g.palm_face_min).head<2>().minCoeff() > 0.0 &&
+      g.palm_face_min.z() > g.palm_min.z()) {
+    // The box above the face slab, and the slab; children in the palm body's frame (its
+    // centre = the whole box's centre).
+    auto compound = std::make_unique<btCompoundShape>();
+    w.palm_parts.push_back(std::make_unique<btBoxShape>(
+        bt(0.5 * Eigen::Vector3d(g.palm_max.x() - g.palm_min.x(), g.palm_max.y() - g.palm_min.y(),
+                                 g.palm_face_min.z() - g.palm_min.z()))));
+    compound->addChildShape(
+        btTransform(btQuaternion::getIdentity(),
+                    bt(Eigen::Vector3d(0.5 * (g.palm_min.x() + g.palm_max.x()), 0.5 * (g.palm_min.y() + g.palm_max.y()),
+                                       0.5 * (g.palm_min.z() + g.palm_face_min.z())) - w.palm_centre_ee)),
+        w.palm_parts.back().get());
+    const Eigen::Vector3d face_lo(g.palm_face_min.x(), g.palm_face_min.y(), g.palm_face_min.z());
+    const Eigen::Vector3d face_hi(g.palm_face_max.x(), g.palm_face_max.y(), g.palm_max.z());
+    w.palm_parts.push_back(std::make_unique<btBoxShape>(bt(0.5 * (face_hi - face_lo))));
+    compound->addChildShape(btTransform(btQuaternion::getIdentity(), bt(0.5 * (face_lo + face_hi) - w.palm_centre_ee)),
+                            w.palm_parts.back().get());
+    palm_shape = std::move(compound);
+  } else {
+    palm_shape = std::make_unique<btBoxShape>(bt(0.5 * (g.palm_max - g.palm_min)));
+  }
+  w.palm = w.make_body(std::move(palm_shape), 0.0, bt(w.palm_body_pose(T_world_ee)));
   w.palm.body->setCollisionFlags(w.palm.body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
   w.palm.body->setActivationState(DISABLE_DEACTIVATION);
   w.palm.body->setFriction(g.pad_friction);
@@ -308,6 +333,18 @@ void GraspWorld::set_open_gap(double gap_m) {
   w.sliders[1]->setLowerLinLimit(-outer);
 }
 
+void GraspWorld::set_pad_front(double pad_front_z_m) {
+  Impl& w = *impl_;
+  if (!std::isfinite(pad_front_z_m)) throw std::invalid_argument("grasp world: the pad position is not finite");
+  w.pad_front_z = pad_front_z_m;
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d c = w.pad_centre_ee(k, w.open_gap);
+    const btTransform frame_palm(btQuaternion::getIdentity(),
+                                 bt(Eigen::Vector3d(0.0, c.y(), c.z()) - w.palm_centre_ee));
+    w.sliders[k]->setFrames(frame_palm, btTransform::getIdentity());
+  }
+}
+
 void GraspWorld::open_fingers(double duration_s) {
   impl_->set_motor(-1.0);
   wait(duration_s);
@@ -362,6 +399,7 @@ GraspTrialResult run_grasp_trial(GraspWorld& world, size_t target, const GraspTr
     throw std::out_of_range("grasp trial: no object " + std::to_string(target) + " in the world");
   GraspTrialResult r;
   world.set_open_gap(poses.open_gap_m > 0.0 ? poses.open_gap_m : 1e9);
+  if (poses.pad_front_z_m) world.set_pad_front(*poses.pad_front_z_m);
   world.teleport_ee(poses.T_world_ee_pregrasp);
   world.wait(0.1);
   world.move_ee(poses.T_world_ee_grasp, options.approach_speed_mps);

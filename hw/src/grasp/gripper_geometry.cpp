@@ -21,16 +21,20 @@ struct Box {
   bool empty() const { return !(lo.x() <= hi.x()); }
 };
 
-// Bounding box, in the ee frame, of every collision mesh of link `i` at joints q.
+// Bounding box, in the ee frame, of every collision mesh of link `i` at joints q; with
+// face_depth > 0, of the vertices within face_depth of the box's +z face (a second pass).
 Box link_box_in_ee(const ArmModel& model, size_t i, const std::vector<slam::Isometry3>& T_base_links,
-                   const slam::Isometry3& T_ee_base) {
+                   const slam::Isometry3& T_ee_base, double face_depth = 0.0, double face_z = 0.0) {
   Box box;
   const LinkInfo& link = model.links()[i];
   for (const auto& c : link.collisions) {
     if (c.kind != CollisionGeometry::Kind::kMesh) continue;
     const TriangleMesh mesh = load_stl(c.mesh, c.mesh_scale);
     const slam::Isometry3 T = T_ee_base * T_base_links[i] * c.T_link_geometry;
-    for (const auto& v : mesh.vertices) box.add(T * v);
+    for (const auto& v : mesh.vertices) {
+      const Eigen::Vector3d p = T * v;
+      if (face_depth <= 0.0 || p.z() >= face_z - face_depth) box.add(p);
+    }
   }
   return box;
 }
@@ -42,7 +46,7 @@ GripperGeometry gripper_geometry(const ArmModel& model) {
   const auto T_base_links = model.T_base_links(q);
   const slam::Isometry3 T_ee_base = model.T_base_ee(q).inverse();
   std::vector<Box> tips;
-  Box palm;
+  Box palm, palm_face;
   for (size_t i = 0; i < model.links().size(); ++i) {
     const LinkInfo& link = model.links()[i];
     if (link.name.find("finger_tip") != std::string::npos) {
@@ -52,7 +56,10 @@ GripperGeometry gripper_geometry(const ArmModel& model) {
     const bool hand_mesh = std::any_of(link.collisions.begin(), link.collisions.end(), [](const CollisionGeometry& c) {
       return c.kind == CollisionGeometry::Kind::kMesh && c.mesh.stem().string().find("hand") != std::string::npos;
     });
-    if (hand_mesh) palm = link_box_in_ee(model, i, T_base_links, T_ee_base);
+    if (hand_mesh) {
+      palm = link_box_in_ee(model, i, T_base_links, T_ee_base);
+      palm_face = link_box_in_ee(model, i, T_base_links, T_ee_base, 0.01, palm.hi.z());
+    }
   }
   if (tips.size() != 2 || tips[0].empty() || tips[1].empty())
     throw ArmError("gripper: the URDF needs exactly two finger-tip links with meshes (found " +
@@ -72,6 +79,8 @@ GripperGeometry gripper_geometry(const ArmModel& model) {
   g.pad_length_m = g.pad_front_z_m - std::min(tips[0].lo.z(), tips[1].lo.z());
   g.palm_min = palm.lo;
   g.palm_max = palm.hi;
+  g.palm_face_min = palm_face.lo;
+  g.palm_face_max = palm_face.hi;
   return g;
 }
 

@@ -16,6 +16,8 @@ physics::GripperBodies gripper_bodies(const GripperGeometry& g, double finger_fo
   b.pad_front_z_m = g.pad_front_z_m;
   b.palm_min = g.palm_min;
   b.palm_max = g.palm_max;
+  b.palm_face_min = g.palm_face_min;
+  b.palm_face_max = g.palm_face_max;
   b.finger_force_n = finger_force_n;
   return b;
 }
@@ -106,12 +108,11 @@ PickRun pick_all(const sim::Scene& scene, const arm::ArmModel& model, const slam
     }
     const size_t ti = static_cast<size_t>(a.true_index);
     physics::GraspTrialPoses poses;
-    // The physics pads are the open fingers' tips; with the fingers pre-shaped the tips
-    // curl forward (c.pad_front_z_m): the pads go where those tips are.
-    const Eigen::Translation3d to_tips(0.0, 0.0, c.pad_front_z_m - g.pad_front_z_m);
-    poses.T_world_ee_pregrasp = executed(c.q_pregrasp) * to_tips;
-    poses.T_world_ee_grasp = executed(c.q_grasp) * to_tips;
-    poses.T_world_ee_lift = executed(c.q_lift) * to_tips;
+    poses.T_world_ee_pregrasp = executed(c.q_pregrasp);
+    poses.T_world_ee_grasp = executed(c.q_grasp);
+    poses.T_world_ee_lift = executed(c.q_lift);
+    // Pre-shaped, the fingertips curl forward: the pads go where those tips are.
+    poses.pad_front_z_m = c.pad_front_z_m;
     poses.open_gap_m = c.open_gap_m;
     const physics::GraspTrialResult r = physics::run_grasp_trial(world, ti, poses, options.trial);
     a.success = r.success;

@@ -11,6 +11,7 @@
 // Bullet stays behind this header.
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,10 @@ struct GripperBodies {  // all in the end-effector frame, m
   double pad_front_z_m = 0.0;      // the pads' far end
   Eigen::Vector3d palm_min{-0.054, -0.031, -0.16};
   Eigen::Vector3d palm_max{0.054, 0.031, -0.04};
+  // Optional narrower slab at the palm's face (z from palm_face_min.z to palm_max.z): the
+  // palm is then a compound of it and the box above it. Unset when palm_face_min.z >= palm_max.z.
+  Eigen::Vector3d palm_face_min{0, 0, 0};
+  Eigen::Vector3d palm_face_max{0, 0, 0};
   double finger_force_n = 20.0;    // motor force limit per finger
   double finger_speed_mps = 0.04;  // closing / opening speed per finger
   double finger_mass_kg = 0.1;     // pads lighter than this let squeezed objects jitter out
@@ -81,6 +86,9 @@ class GraspWorld {
   // How far the fingers open (the pre-shape), m, clamped to (0, max_opening_m]; the open
   // motor stops there. Starts at max_opening_m.
   void set_open_gap(double gap_m);
+  // Moves the pads along the approach axis: their far end at ee z = pad_front_z_m (a
+  // pre-shaped MICO finger's tip curls forward as it closes). Call before teleport_ee.
+  void set_pad_front(double pad_front_z_m);
   void open_fingers(double duration_s = 1.5);
   void wait(double duration_s);
   double finger_gap_m() const;            // between the pads' inner faces
@@ -102,6 +110,7 @@ struct GraspTrialPoses {
   Eigen::Isometry3d T_world_ee_grasp = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_world_ee_lift = Eigen::Isometry3d::Identity();
   double open_gap_m = 0.0;  // the fingers' pre-shaped opening (0: fully open)
+  std::optional<double> pad_front_z_m;  // the pads' far end (ee z) for this grasp; unset: the gripper's
 };
 struct GraspTrialOptions {
   double approach_speed_mps = 0.05;

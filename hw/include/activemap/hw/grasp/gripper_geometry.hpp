@@ -20,6 +20,10 @@ struct GripperGeometry {
   // The hand (palm) box below the fingers, in the ee frame:
   Eigen::Vector3d palm_min{0, 0, 0};  // m
   Eigen::Vector3d palm_max{0, 0, 0};  // m; palm_max.z() is the palm face nearest the object
+  // The hand within 1 cm of that face (narrower than the whole hand: the finger mounts
+  // stick out only higher up), m.
+  Eigen::Vector3d palm_face_min{0, 0, 0};
+  Eigen::Vector3d palm_face_max{0, 0, 0};
 };
 
 // Reads the finger-tip links (names containing "finger_tip") and the hand link (the
