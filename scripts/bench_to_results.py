@@ -41,26 +41,33 @@ def table(data):
 
 def peer_table(ours, peers):
     """Side-by-side tracking table: bench_tracking's BM_TrackTum runs against peer_*.json."""
-    by_key = {}
+    by_key, plain = {}, {}
     for b in ours.get("benchmarks", []):
         m = re.match(r"BM_TrackTum/(\w+)/(\d+)", b.get("name", ""))
         if m and b.get("run_type") != "aggregate":
             by_key[("tum_%s" % m.group(1), int(m.group(2)))] = b
+        m = re.match(r"BM_PlainFrameToFrameTum/(\w+)/(\d+)", b.get("name", ""))
+        if m and b.get("run_type") != "aggregate":
+            plain[("tum_%s" % m.group(1), int(m.group(2)))] = b
     lines = [
         "Same frames, same reader, intrinsics (fr1) and ATE code (SE(3) alignment); ms/frame is the",
         "median per-frame time on one thread (ours: tracking without the local BA, reported apart;",
         "wall clock, and the tracking thread's CPU time, which a machine loaded by other work inflates less).",
         "",
-        "| sequence | frames | ours ATE (cm) | Open3D ATE (cm) | ours ms/frame | ours CPU ms/frame | Open3D ms/frame | our local BA ms/keyframe |",
-        "|---|---|---|---|---|---|---|---|",
+        "Plain frame to frame: ORB + PnP-RANSAC between consecutive frames and nothing else",
+        "(tests/bench/plain_frame_to_frame.hpp), the floor the tracking issue names.",
+        "",
+        "| sequence | frames | ours ATE (cm) | Open3D ATE (cm) | plain frame-to-frame ATE (cm) | ours ms/frame | ours CPU ms/frame | Open3D ms/frame | our local BA ms/keyframe |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for p in sorted(peers, key=lambda p: (p["sequence"], p["stride"])):
         seq = os.path.basename(p["sequence"].rstrip("/"))
         key = (seq.replace("_37f", "").replace("_9f", ""), p["stride"])
         b = by_key.get(key, {})
         fmt = lambda v, f="%.3f": (f % v) if isinstance(v, (int, float)) else "-"
-        lines.append("| %s every %d | %d | %s | %s | %s | %s | %s | %s |" % (
+        lines.append("| %s every %d | %d | %s | %s | %s | %s | %s | %s | %s |" % (
             seq, p["stride"], p["frames"], fmt(b.get("ate_cm")), fmt(p["ate_rmse_m"] * 100),
+            fmt(plain.get(key, {}).get("ate_cm")),
             fmt(b.get("track_ms"), "%.1f"), fmt(b.get("track_cpu_ms"), "%.1f"), fmt(p["ms_per_frame_median"], "%.1f"),
             fmt(b.get("ba_ms"), "%.1f")))
     return "\n".join(lines) + "\n"

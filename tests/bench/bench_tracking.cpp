@@ -14,6 +14,7 @@
 #include "activemap/hw/replay/tum_folder_reader.hpp"
 #include "activemap/hw/sim/scene_loader.hpp"
 #include "activemap/slam/tracking/tracker.hpp"
+#include "plain_frame_to_frame.hpp"
 
 using namespace activemap;
 
@@ -82,6 +83,32 @@ void BM_TrackTum(benchmark::State& state, const std::string& name, int stride) {
   state.SetLabel(name + " every " + std::to_string(stride));
 }
 
+// The floor: plain ORB + PnP-RANSAC frame to frame (plain_frame_to_frame.hpp) on the same frames.
+void BM_PlainFrameToFrameTum(benchmark::State& state, const std::string& name, int stride) {
+  cv::setNumThreads(1);
+  const auto dir = std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / ".." / "shared" / "data" / "rgbd" / name;
+  hw::replay::TumReaderOptions o;
+  o.intrinsics = hw::replay::intrinsics_from_option("fr1", nullptr);
+  o.stride = stride;
+  std::string err;
+  auto reader = hw::replay::TumFolderReader::open(dir, o, &err);
+  if (!reader) {
+    state.SkipWithError(err.c_str());
+    return;
+  }
+  std::vector<slam::RgbdFrame> frames;
+  for (size_t i = 0; i < reader->size(); ++i)
+    if (auto f = reader->read(i, &err)) frames.push_back(*f);
+  std::vector<slam::Isometry3> poses;
+  for (auto _ : state) poses = bench::plain_frame_to_frame(frames);
+  std::vector<slam::eval::StampedPose> est;
+  for (size_t i = 0; i < poses.size(); ++i) est.push_back({frames[i].timestamp, poses[i]});
+  const auto e = slam::eval::trajectory_errors(slam::eval::associate(est, reader->groundtruth()));
+  state.counters["ate_cm"] = e.ate_rmse_m * 100;
+  state.counters["frames"] = static_cast<double>(frames.size());
+  state.SetLabel(name + " every " + std::to_string(stride) + ", plain ORB + PnP-RANSAC frame to frame");
+}
+
 void BM_TrackSimOrbit(benchmark::State& state, bool prior) {
   cv::setNumThreads(1);
   const auto scene = hw::sim::load_scene_or_throw(std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / "assets/scenes/default.yaml");
@@ -115,6 +142,12 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)->Iterations(3);
   benchmark::RegisterBenchmark("BM_TrackTum/fr1_desk/1", BM_TrackTum, "tum_fr1_desk_9f", 1)
       ->Unit(benchmark::kMillisecond)->Iterations(3);
+  for (int stride : {1, 3, 6})
+    benchmark::RegisterBenchmark(("BM_PlainFrameToFrameTum/fr1_xyz/" + std::to_string(stride)).c_str(),
+                                 BM_PlainFrameToFrameTum, "tum_fr1_xyz_37f", stride)
+        ->Unit(benchmark::kMillisecond)->Iterations(1);
+  benchmark::RegisterBenchmark("BM_PlainFrameToFrameTum/fr1_desk/1", BM_PlainFrameToFrameTum, "tum_fr1_desk_9f", 1)
+      ->Unit(benchmark::kMillisecond)->Iterations(1);
   benchmark::RegisterBenchmark("BM_TrackSimOrbit/prior", BM_TrackSimOrbit, true)->Unit(benchmark::kMillisecond)->Iterations(1);
   benchmark::RegisterBenchmark("BM_TrackSimOrbit/no_prior", BM_TrackSimOrbit, false)
       ->Unit(benchmark::kMillisecond)->Iterations(1);
