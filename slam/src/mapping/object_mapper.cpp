@@ -100,16 +100,11 @@ struct ObjectMapper::Impl {
     }
   }
 
-  // Extends a table-aligned box down to the table plane (objects stand on the table).
-  void extend_to_table(OrientedBox& b) const {
-    const Eigen::Vector3d up = b.R_world_object.col(2);
-    const double top = table.height_at(b.centre) + b.half_extents.z();
-    const double bottom = table.height_at(b.centre) - b.half_extents.z();
-    if (bottom <= 0.0 || top <= 0.0) return;
-    const double half = 0.5 * top;
-    b.centre += (half - table.height_at(b.centre)) * up / std::max(1e-9, up.dot(table.normal));
-    b.half_extents.z() = half;
-  }
+  // Objects stand on the table: the box's bottom face on the plane, its top kept (a box
+  // lifted off it is extended, one that sinks through it — the optimisation can trade
+  // height for centre when few points bound the bottom, as on a flat book seen from
+  // above — is cut at it).
+  void extend_to_table(OrientedBox& b) const { objects::stand_on_table(&b, table.normal, table.d); }
 
   // The initial solid of a track from its (filtered) points: the shape from the table
   // (or the geometric choice), then the upright cylinder, or the line-aligned cuboid

@@ -24,6 +24,17 @@ Eigen::Matrix3d table_aligned_rotation(const Eigen::Vector3d& table_normal, doub
   return R_min * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
+bool stand_on_table(OrientedBox* b, const Eigen::Vector3d& n, double d) {
+  const Eigen::Vector3d up = b->R_world_object.col(2);
+  const double height = n.dot(b->centre) + d;  // of the centre above the table
+  const double top = height + b->half_extents.z();
+  if (!(top > 0.0) || !(up.dot(n) > 1e-9)) return false;
+  const double half = 0.5 * top;
+  b->centre += (half - height) * up / up.dot(n);
+  b->half_extents.z() = half;
+  return true;
+}
+
 std::optional<OrientedBox> tight_box(const std::vector<Eigen::Vector3d>& points_world,
                                      const Eigen::Matrix3d& R) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());

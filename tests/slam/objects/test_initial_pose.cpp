@@ -101,3 +101,39 @@ TEST(InitialPose, BadInput) {
   std::vector<Eigen::Vector3d> nan_pts(10, Eigen::Vector3d(std::nan(""), 0, 0));
   EXPECT_EQ(initial_cuboid(nan_pts, Eigen::Vector3d::UnitZ(), {}).status, Status::too_few_points);
 }
+
+// A box on the table z = 0 keeps its top and gets its bottom on the table, whether it
+// floats above it or sinks through it; a box wholly below the table is left alone.
+TEST(StandOnTable, LiftedAndSunkBoxesRestOnTheTable) {
+  OrientedBox lifted;
+  lifted.centre = {0.3, 0.1, 0.08};
+  lifted.R_world_object = table_aligned_rotation(Eigen::Vector3d::UnitZ(), 0.3);
+  lifted.half_extents = {0.05, 0.04, 0.02};  // bottom at 6 cm, top at 10 cm
+  ASSERT_TRUE(stand_on_table(&lifted, Eigen::Vector3d::UnitZ(), 0.0));
+  EXPECT_NEAR(lifted.centre.z(), 0.05, 1e-12);
+  EXPECT_NEAR(lifted.half_extents.z(), 0.05, 1e-12);
+  EXPECT_NEAR(lifted.centre.x(), 0.3, 1e-12);
+
+  OrientedBox sunk = lifted;
+  sunk.centre.z() = -0.01;
+  sunk.half_extents.z() = 0.042;  // bottom at -5.2 cm, top at 3.2 cm: a flat book estimated too tall
+  ASSERT_TRUE(stand_on_table(&sunk, Eigen::Vector3d::UnitZ(), 0.0));
+  EXPECT_NEAR(sunk.centre.z() - sunk.half_extents.z(), 0.0, 1e-12);
+  EXPECT_NEAR(sunk.centre.z() + sunk.half_extents.z(), 0.032, 1e-12);
+
+  // A table at z = 0.7 m (d = -0.7) and a tilted normal: the bottom on the plane.
+  const Eigen::Vector3d n = Eigen::Vector3d(0.05, 0.0, 1.0).normalized();
+  OrientedBox tilted;
+  tilted.R_world_object = table_aligned_rotation(n, 0.0);
+  tilted.centre = 0.7 * n + 0.06 * n;  // 6 cm above the plane point 0.7 n
+  tilted.half_extents = {0.03, 0.03, 0.03};
+  ASSERT_TRUE(stand_on_table(&tilted, n, -0.7));
+  EXPECT_NEAR(n.dot(tilted.centre) - 0.7 - tilted.half_extents.z(), 0.0, 1e-12);
+  EXPECT_NEAR(tilted.half_extents.z(), 0.045, 1e-12);
+
+  OrientedBox below = lifted;
+  below.centre.z() = -0.2;
+  const OrientedBox before = below;
+  EXPECT_FALSE(stand_on_table(&below, Eigen::Vector3d::UnitZ(), 0.0));
+  EXPECT_EQ(below.centre, before.centre);
+}

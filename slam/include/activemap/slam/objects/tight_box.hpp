@@ -18,6 +18,11 @@ std::vector<double> yaw_candidates(int n = 30, double lo = -0.25 * 3.14159265358
 // the smallest rotation taking +z to n. For n = +z this is Rz(yaw).
 Eigen::Matrix3d table_aligned_rotation(const Eigen::Vector3d& table_normal, double yaw);
 
+// Puts a table-aligned box's bottom face on the table plane n . x + d = 0 (n unit, up),
+// keeping its top face: a box lifted off the table is extended down to it, one that sinks
+// through it is cut at it. False (box unchanged) when the top is not above the table.
+bool stand_on_table(OrientedBox* box, const Eigen::Vector3d& table_normal, double table_d);
+
 // Min/max box of the points in the frame R_world_object (centre in the world).
 // nullopt when there is no finite point.
 std::optional<OrientedBox> tight_box(const std::vector<Eigen::Vector3d>& points_world,
