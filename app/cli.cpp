@@ -169,9 +169,13 @@ int run_cli(int argc, char** argv) {
       ->capture_default_str();
   expl_cmd->add_option("--seed", expl.seed, "Seed of the strategy, tracker, mapper, encoders and sensor noise");
   expl_cmd->add_option("--steps", expl.steps, "NBV step budget after the four init views")->capture_default_str();
-  expl_cmd->add_option("--frame-spacing", expl.frame_spacing_m, "A frame every this much camera travel, m")
+  expl_cmd->add_option("--frame-spacing", expl.frame_spacing_m, "A frame every this much camera travel, m (or 2 rad per m of it of camera turn)")
       ->capture_default_str();
   expl_cmd->add_flag("--occlusion-penalty", expl.occlusion_penalty, "object: the (1 - R_IoU)-weighted utility");
+  expl_cmd->add_option("--travel-scale", expl.travel_scale_m,
+                       "object: rank views by f exp(-travel / SCALE), travel the camera's straight-line move, m "
+                       "(beyond the paper; 0: by f alone)")
+      ->capture_default_str();
   expl_cmd->add_flag("--no-noise", expl.no_noise, "Turn the sensor and detector noise off");
   expl_cmd->add_option("--out", expl.out, "Output folder (created)")->required();
 

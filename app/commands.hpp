@@ -95,6 +95,7 @@ struct ExploreOptions {
   int steps = 10;                  // NBV step budget after the four init views
   double frame_spacing_m = 0.035;  // a frame every this much camera travel (or 4 deg of turn)
   bool occlusion_penalty = false;  // the (1 - R_IoU)-weighted utility
+  double travel_scale_m = 0.3;     // object: rank by f exp(-travel / scale); 0: by f alone
   bool no_noise = false;
   std::filesystem::path out;
 };

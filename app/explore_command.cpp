@@ -27,8 +27,8 @@ int run_explore(const ExploreOptions& o) {
                  o.strategy.c_str());
     return kExitBadInput;
   }
-  if (o.steps < 0 || o.frame_spacing_m <= 0.0) {
-    std::fprintf(stderr, "activemap explore: --steps must be >= 0 and --frame-spacing > 0\n");
+  if (o.steps < 0 || o.frame_spacing_m <= 0.0 || !(o.travel_scale_m >= 0.0)) {
+    std::fprintf(stderr, "activemap explore: --steps must be >= 0, --frame-spacing > 0 and --travel-scale >= 0\n");
     return kExitBadInput;
   }
   const auto scene = load_scene_for_command(o.scene);
@@ -40,7 +40,9 @@ int run_explore(const ExploreOptions& o) {
   cfg.steps = o.steps;
   cfg.noise = !o.no_noise;
   cfg.frame_spacing_m = o.frame_spacing_m;
+  cfg.frame_turn_rad = 2.0 * o.frame_spacing_m;  // rad per m of spacing: 4 deg at 3.5 cm
   cfg.occlusion_penalty = o.occlusion_penalty;
+  cfg.travel_scale_m = o.travel_scale_m;
   ExploreResult r;
   try {
     r = run_exploration(*scene, cfg);

@@ -62,6 +62,7 @@ std::string views_json(const ExploreResult& r, const std::string& strategy) {
                      {"tracked_pose", pose_json(v.T_tracked)},
                      {"true_pose", pose_json(v.T_true)},
                      {"utility", v.utility},
+                     {"rank_score", v.rank_score},
                      {"candidates", v.candidates},
                      {"skipped", v.skipped},
                      {"path_m", v.path_m},

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <random>
 #include <stdexcept>
 
 #include "activemap/hw/arm/candidate_views.hpp"
@@ -218,9 +219,37 @@ struct Loop {
     result.views.push_back(v);
   }
 
-  // Candidate views of an NBV step: a grid cap around the cluster centre, random caps
-  // around each still-uncertain object.
+  // Candidate views of a random step: uniform points of the desk (inset 10 %), each seen
+  // from one uniform position on its cap (radius, elevation, azimuth); reachable and free
+  // ones kept until `random_views` (the strategy then takes them in a seeded random order).
+  // The map is not consulted: the camera explores blind, as SPEC 5's baseline.
+  std::vector<arm::CandidateView> random_candidates(int step) {
+    const auto t0 = Clock::now();
+    std::mt19937_64 rng(hw::sim::mix_seed(cfg.seed, 50000 + static_cast<uint64_t>(step)));
+    const Eigen::Vector2d lo = scene.desk.min_corner(), hi = scene.desk.max_corner();
+    const Eigen::Vector2d inset = 0.1 * (hi - lo);
+    std::uniform_real_distribution<double> ux(lo.x() + inset.x(), hi.x() - inset.x()),
+        uy(lo.y() + inset.y(), hi.y() - inset.y());
+    std::vector<arm::CandidateView> all;
+    const arm::JointVector q_now = sim_arm->joints();
+    for (int k = 0; k < 40 * cfg.random_views && static_cast<int>(all.size()) < cfg.random_views; ++k) {
+      const double x = ux(rng), y = uy(rng);
+      arm::ViewSamplingOptions ro;
+      ro.random = true;
+      ro.random_samples = 1;
+      ro.seed = rng();
+      auto v = arm::sample_candidate_views(ik, collision, {x, y, scene.desk.height}, q_now, ro);
+      all.insert(all.end(), std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
+    }
+    candidate_s += seconds_since(t0);
+    spdlog::info("step {}: {} random views of the desk", step, all.size());
+    return all;
+  }
+
+  // Candidate views of an object NBV step: a grid cap around the cluster centre, random
+  // caps around each still-uncertain object.
   std::vector<arm::CandidateView> candidates(int step) {
+    if (cfg.strategy == "random") return random_candidates(step);
     const auto t0 = Clock::now();
     const slam::ObjectMap map = run.mapper.map();
     std::vector<Eigen::Vector3d> targets;
@@ -296,6 +325,7 @@ struct Loop {
     so.desk_max = scene.desk.max_corner();
     so.desk_z = scene.desk.height;
     so.base_xy = base_xy;
+    so.travel_scale_m = cfg.travel_scale_m;
     auto strategy = slam::nbv::make_strategy(cfg.strategy, so);
     if (!strategy) throw std::runtime_error("strategy '" + cfg.strategy + "' is not available in this build");
     result.stop_reason = "step budget spent";
@@ -311,6 +341,7 @@ struct Loop {
       if (strategy->uses_candidates() && step < cfg.steps) {
         cands = candidates(step + 1);
         for (const auto& c : cands) ctx.candidates.push_back(c.T_world_camera);
+        ctx.camera_position = model.T_world_camera(sim_arm->joints()).translation();  // FK of a joint reading
       }
       const auto ts = Clock::now();
       const slam::nbv::StrategyStep proposal = strategy->propose(ctx);
@@ -330,6 +361,7 @@ struct Loop {
         ExploreView tryv = v;
         tryv.T_planned = p.T_world_camera;
         tryv.utility = p.utility;
+        tryv.rank_score = p.rank_score;
         tryv.objects = p.objects;
         if (visit(p.T_world_camera, &tryv, &why)) {
           v = std::move(tryv);

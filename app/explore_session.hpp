@@ -37,6 +37,11 @@ struct ExploreConfig {
   int cluster_elevation_steps = 5;
   int object_samples = 30;
   int min_candidates = 100;          // fewer: more random samples around the cluster centre (2 rounds at most)
+  // object: rank candidates by f exp(-travel / travel_scale_m) (beyond the paper; 0: by f).
+  double travel_scale_m = 0.3;
+  // random: views kept per step (each around a uniform random point of the desk, from a
+  // uniform cap position); the map is not consulted.
+  int random_views = 8;
 };
 
 struct ExploreView {
@@ -46,6 +51,7 @@ struct ExploreView {
   slam::Isometry3 T_tracked = slam::Isometry3::Identity();   // tracked at the view frame
   slam::Isometry3 T_true = slam::Isometry3::Identity();      // where the camera truly was
   double utility = 0.0;
+  double rank_score = 0.0;            // what the strategy ranked by (f, or f discounted by travel)
   int candidates = 0;                 // candidates the strategy saw
   int skipped = 0;                    // better-ranked views skipped (unreachable / blocked)
   double path_m = 0.0;                // camera travel to this view

@@ -1,7 +1,6 @@
 #include "activemap/hw/sim/sensor_noise.hpp"
 
 #include <cmath>
-#include <random>
 
 namespace activemap::hw::sim {
 
@@ -46,18 +45,21 @@ cv::Mat invalidate_depth(const cv::Mat& depth, const SensorNoiseSpec& s) {
 cv::Mat apply_depth_noise(const cv::Mat& depth, const SensorNoiseSpec& s, double fx,
                           uint64_t seed) {
   cv::Mat out = invalidate_depth(depth, s);
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
+  // Standard normal draws for the whole image at once (OpenCV's seeded generator; a
+  // per-pixel std::normal_distribution cost a fifth of an exploration's time).
+  cv::Mat normal(out.size(), CV_32F);
+  cv::RNG(seed).fill(normal, cv::RNG::NORMAL, 0.0, 1.0);
   const double fb = fx * s.baseline_m;
   const double step = s.disparity_step_px;
   for (int v = 0; v < out.rows; ++v) {
     float* o = out.ptr<float>(v);
+    const float* n = normal.ptr<float>(v);
     for (int u = 0; u < out.cols; ++u) {
       const double z = o[u];
       if (z <= 0.0) continue;
       const double sigma = depth_sigma(s, z), q = depth_quantum(s, fx, z);
       const double var_gauss = std::max(0.0, sigma * sigma - q * q / 12.0);
-      double zn = z + std::sqrt(var_gauss) * normal(rng);
+      double zn = z + std::sqrt(var_gauss) * n[u];
       if (step > 0.0 && zn > 0.0) {
         const double d = std::round(fb / zn / step) * step;
         zn = d > 0.0 ? fb / d : 0.0;
@@ -70,15 +72,13 @@ cv::Mat apply_depth_noise(const cv::Mat& depth, const SensorNoiseSpec& s, double
 
 cv::Mat apply_rgb_noise(const cv::Mat& bgr, const SensorNoiseSpec& s, uint64_t seed) {
   CV_Assert(bgr.type() == CV_8UC3);
-  cv::Mat out = bgr.clone();
-  if (s.rgb_sigma <= 0.0) return out;
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal(0.0, s.rgb_sigma);
-  for (int v = 0; v < out.rows; ++v) {
-    uint8_t* p = out.ptr<uint8_t>(v);
-    for (int i = 0; i < out.cols * 3; ++i)
-      p[i] = cv::saturate_cast<uint8_t>(p[i] + normal(rng));
-  }
+  if (s.rgb_sigma <= 0.0) return bgr.clone();
+  cv::Mat noise(bgr.size(), CV_32FC3);
+  cv::RNG(seed).fill(noise, cv::RNG::NORMAL, 0.0, s.rgb_sigma);
+  cv::Mat sum, out;
+  bgr.convertTo(sum, CV_32FC3);
+  sum += noise;
+  sum.convertTo(out, CV_8UC3);  // rounded to nearest and saturated, per channel
   return out;
 }
 

@@ -1,6 +1,8 @@
 // `object`: the object-driven NBV (SPEC 4): every candidate scored by the utility f, best
-// first; stops when s(x) = 0 for every object of the map, or when the budget is spent.
+// first (optionally discounted by the camera's travel to it, see strategy.hpp); stops when
+// s(x) = 0 for every object of the map, or when the budget is spent.
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "strategies.hpp"
@@ -30,10 +32,15 @@ class ObjectStrategy final : public Strategy {
         p.utility = v.utility;
         p.objects = std::move(v.objects);
       }
+      p.rank_score = p.utility;
+      if (ctx.camera_position) {
+        p.travel_m = (ctx.candidates[i].translation() - *ctx.camera_position).norm();
+        if (o_.travel_scale_m > 0.0) p.rank_score = p.utility * std::exp(-p.travel_m / o_.travel_scale_m);
+      }
       all.push_back(std::move(p));
     }
     std::stable_sort(all.begin(), all.end(),
-                     [](const ViewProposal& a, const ViewProposal& b) { return a.utility > b.utility; });
+                     [](const ViewProposal& a, const ViewProposal& b) { return a.rank_score > b.rank_score; });
     s.ranked = std::move(all);
     if (s.ranked.empty()) s.why = "no candidate views";
     return s;

@@ -24,6 +24,7 @@ TEST(ExploreCli, BadInputExitsWithStatusTwo) {
   EXPECT_EQ(run("explore --scene /no/such.yaml --strategy object" + out).status, 2);
   EXPECT_EQ(run("explore --scene assets/scenes/paper/scene1.yaml --strategy greedy" + out).status, 2);
   EXPECT_EQ(run("explore --scene assets/scenes/paper/scene1.yaml --steps -1" + out).status, 2);
+  EXPECT_EQ(run("explore --scene assets/scenes/paper/scene1.yaml --travel-scale -0.1" + out).status, 2);
   EXPECT_EQ(run("explore --strategy object" + out).status, 2);  // no scene
   EXPECT_EQ(run("bench --scenes /no/such/folder" + out).status, 2);
   EXPECT_EQ(run("bench --scenes assets/scenes/paper --strategies init,greedy" + out).status, 2);

@@ -158,3 +158,46 @@ TEST(Strategies, ObjectIsDeterministic) {
   ASSERT_FALSE(pa.ranked.front().objects.empty());
   EXPECT_EQ(pa.ranked.front().objects.front().object_id, 1);
 }
+
+// The travel discount: on a ring of views around one box (utilities within a third of each
+// other), with travel_scale_m a view next to the camera ranks first and the ranking follows
+// f exp(-travel / scale); with scale 0 the ranking is by f alone.
+TEST(Strategies, ObjectTravelDiscountPrefersTheNearerOfEqualViews) {
+  const auto cands = ring_candidates(36);
+  activemap::slam::ObjectMap map;
+  activemap::slam::MapObject box;
+  box.id = 1;
+  box.class_name = "box";
+  box.centre = {0.4, 0.0, 0.05};
+  box.half_extents = {0.05, 0.05, 0.05};
+  map.objects.push_back(box);
+  activemap::slam::completeness::CompletenessMap grids;
+  nbv::VolumeHistory volumes;
+  nbv::StrategyContext ctx;
+  ctx.candidates = cands;
+  ctx.map = &map;
+  ctx.grids = &grids;
+  ctx.volumes = &volumes;
+  ctx.camera_position = cands[9].translation() + Eigen::Vector3d(0.0, 0.0, 0.02);  // just above view 9
+  nbv::StrategyOptions o;
+  o.travel_scale_m = 0.3;
+  auto near = nbv::make_strategy("object", o);
+  const auto p = near->propose(ctx);
+  ASSERT_FALSE(p.ranked.empty());
+  for (const auto& v : p.ranked) {
+    if (v.candidate != 9) continue;
+    EXPECT_NEAR(v.travel_m, 0.02, 1e-9);
+  }
+  for (const auto& v : p.ranked) EXPECT_NEAR(v.rank_score, v.utility * std::exp(-v.travel_m / 0.3), 1e-9);
+  for (size_t i = 1; i < p.ranked.size(); ++i) EXPECT_GE(p.ranked[i - 1].rank_score, p.ranked[i].rank_score);
+
+  auto plain = nbv::make_strategy("object");  // travel_scale_m = 0: by f alone
+  const auto q = plain->propose(ctx);
+  for (size_t i = 1; i < q.ranked.size(); ++i) EXPECT_GE(q.ranked[i - 1].utility, q.ranked[i].utility);
+  for (const auto& v : q.ranked) EXPECT_DOUBLE_EQ(v.rank_score, v.utility);
+  // The utilities differ by up to a third around the ring (one side face or two), the
+  // travel by up to 0.6 m: the discounted choice is next to the camera, the plain one need not be.
+  ASSERT_FALSE(q.ranked.empty());
+  EXPECT_LT(p.ranked.front().travel_m, 0.12);
+  EXPECT_LE(p.ranked.front().travel_m, q.ranked.front().travel_m);
+}

@@ -6,7 +6,7 @@
 //   sigma(z) = a + b (z - z0)^2: the Gaussian part has variance sigma(z)^2 - q(z)^2 / 12,
 //   q(z) = z^2 step / (fx b) being the depth quantum (0 when the quantum alone exceeds it);
 // - RGB: additive Gaussian noise per channel.
-// All noise is drawn from std::mt19937_64 seeded by the caller.
+// All noise is drawn from OpenCV's cv::RNG seeded by the caller, one fill per image.
 #include <cstdint>
 #include <opencv2/core.hpp>
 

@@ -7,8 +7,13 @@
 // it can reach by a collision-free joint path (the others are the fall-backs).
 //   init     : no NBV step (the four init views only);
 //   object   : the object-driven NBV: every candidate scored by nbv::score_view, best
-//              first; stops when exploration_done (s(x) = 0 for every object);
-//   random   : the candidates in a seeded uniform random order;
+//              first; stops when exploration_done (s(x) = 0 for every object). Beyond
+//              the paper (switch, travel_scale_m > 0): ranked by f exp(-d / travel_scale_m),
+//              d the camera's straight-line travel to the candidate, so that of two views
+//              with about the same gain the nearer one wins (the paper's utility has no
+//              path term; 0 ranks by f alone);
+//   random   : the candidates in a seeded uniform random order (the app samples them
+//              without the map: uniform desk points seen from uniform caps);
 //   coverage : a boustrophedon (lawn-mower) sweep over the desk at a fixed height,
 //              looking down (its own poses; no candidates needed), one sweep point per step.
 #include <Eigen/Core>
@@ -30,6 +35,7 @@ struct StrategyOptions {
   int max_steps = 10;           // NBV steps after the init views (the same for all)
   uint64_t seed = 1;            // random
   UtilityOptions utility;       // object
+  double travel_scale_m = 0.0;  // object: rank by f exp(-travel / travel_scale_m); 0: by f
   // The desk (coverage): its corners on the surface, its height and the arm base (x, y).
   Eigen::Vector2d desk_min{0.1, -0.4}, desk_max{0.7, 0.4};
   double desk_z = 0.0;
@@ -47,6 +53,7 @@ struct StrategyContext {
   const VolumeHistory* volumes = nullptr;
   PinholeCamera K;
   std::vector<Isometry3> candidates;            // reachable views of this step (T_world_camera)
+  std::optional<Eigen::Vector3d> camera_position;  // where the camera is now (world, m)
 };
 
 // One proposed view.
@@ -54,6 +61,8 @@ struct ViewProposal {
   Isometry3 T_world_camera = Isometry3::Identity();
   int candidate = -1;                           // index into StrategyContext::candidates, -1: own pose
   double utility = 0.0;                         // object: f; others: 0
+  double travel_m = 0.0;                        // object: straight-line camera travel to the view
+  double rank_score = 0.0;                      // object: what the ranking sorts by (f, or f discounted by travel)
   std::vector<ObjectViewFeatures> objects;      // object: the per-object features x
 };
 
