@@ -86,6 +86,7 @@ int run_grasp(const GraspOptions& o) {
       return kExitFailure;
     }
     map_source = "explore --strategy " + o.explore;
+    std::filesystem::create_directories(o.out);
     slam::write_object_map(o.out / "map.json", map);
   }
 

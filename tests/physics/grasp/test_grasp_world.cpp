@@ -100,6 +100,24 @@ TEST(GraspWorld, WeakFingersLetAHeavyObjectSlip) {
   EXPECT_LT(r.lift_m, 0.08);
 }
 
+TEST(GraspWorld, PreshapedOpeningAndPadsAlongTheApproach) {
+  const GripperBodies g = mico_like();
+  GraspWorld world(0.0, {box()}, g, down_at({0.2, 0.3, 0.3}, g));
+  world.set_open_gap(0.07);
+  world.teleport_ee(down_at({0.2, 0.3, 0.3}, g));
+  world.wait(0.5);
+  EXPECT_NEAR(world.finger_gap_m(), 0.07, 0.001);  // the open motor stops at the pre-shape
+  // Pads 3 cm further along the approach (down): a pinch whose hand is 3 cm higher still
+  // takes the box.
+  world.set_pad_front(g.pad_front_z_m + 0.03);
+  GraspTrialPoses p = poses_at({0.40, 0.0, 0.045}, g);
+  p.open_gap_m = 0.07;
+  p.pad_front_z_m = g.pad_front_z_m + 0.03;
+  const GraspTrialResult r = run_grasp_trial(world, 0, p);
+  EXPECT_TRUE(r.success) << r.why;
+  EXPECT_NEAR(r.finger_gap_m, 0.05, 0.004);
+}
+
 TEST(GraspWorld, BadInputThrows) {
   const GripperBodies g = mico_like();
   GraspObject bad = box();

@@ -5,7 +5,7 @@
 //   cylinder - a top pinch across the diameter (8 closing directions), and a side grasp
 //              at 60 % of its height (the approach axis horizontal, 5 azimuths facing the
 //              arm's base), both only when the diameter fits the gripper.
-// Top pinches come straight down and also leaning (up to 60 deg from vertical, mostly
+// Top pinches come straight down and also leaning (up to 75 deg from vertical, mostly
 // outward from the arm's base, scored a little lower). Every candidate has a pre-grasp 10 cm back along its approach axis (above the object for
 // a top pinch) and a lift pose 10 cm above the grasp. It is feasible when IK reaches the
 // pre-grasp, grasp and lift poses within the joint limits, the arm (links, open fingers,
@@ -43,7 +43,7 @@ struct GraspPlannerOptions {
   // Top pinches also leaning: the MICO reaches few straight-down poses far from its base.
   // The approach leans by each tilt towards each lean azimuth (about the base-to-object
   // direction: 0 = the hand leaning outward, away from the base).
-  std::vector<double> top_tilts_deg{0.0, 20.0, 40.0, 60.0};
+  std::vector<double> top_tilts_deg{0.0, 20.0, 40.0, 60.0, 75.0};
   std::vector<double> lean_azimuths_deg{0.0, 45.0, -45.0, 90.0, -90.0};
   double max_pinch_incline_deg = 30.0;  // a box's pinch axis may leave the horizontal by this
   double tilt_penalty_per_45deg = 0.15;  // subtracted from the score per 45 deg of tilt
