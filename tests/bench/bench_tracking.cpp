@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "activemap/hw/replay/sim_sequence.hpp"
 #include "activemap/hw/replay/tum_folder_reader.hpp"
@@ -57,21 +58,31 @@ void finish(benchmark::State& state, Run& run, const slam::tracking::Tracker& tr
   state.counters["tracked"] = run.tracked;
 }
 
-void BM_TrackTum(benchmark::State& state, const std::string& name, int stride) {
-  cv::setNumThreads(1);
+// The excerpt `name` every `stride`-th frame (fr1 intrinsics); false (and the benchmark
+// skipped with the reason) when it cannot be read.
+bool open_tum(benchmark::State& state, const std::string& name, int stride,
+              std::optional<hw::replay::TumFolderReader>* reader, std::vector<slam::RgbdFrame>* frames) {
   const auto dir = std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / ".." / "shared" / "data" / "rgbd" / name;
   hw::replay::TumReaderOptions o;
   o.intrinsics = hw::replay::intrinsics_from_option("fr1", nullptr);
   o.stride = stride;
   std::string err;
-  auto reader = hw::replay::TumFolderReader::open(dir, o, &err);
-  if (!reader) {
+  auto r = hw::replay::TumFolderReader::open(dir, o, &err);
+  if (!r) {
     state.SkipWithError(err.c_str());
-    return;
+    return false;
   }
+  for (size_t i = 0; i < r->size(); ++i)
+    if (auto f = r->read(i, &err)) frames->push_back(*f);
+  reader->emplace(std::move(*r));
+  return true;
+}
+
+void BM_TrackTum(benchmark::State& state, const std::string& name, int stride) {
+  cv::setNumThreads(1);
+  std::optional<hw::replay::TumFolderReader> reader;
   std::vector<slam::RgbdFrame> frames;
-  for (size_t i = 0; i < reader->size(); ++i)
-    if (auto f = reader->read(i, &err)) frames.push_back(*f);
+  if (!open_tum(state, name, stride, &reader, &frames)) return;
   for (auto _ : state) {
     slam::tracking::Tracker tracker;
     Run run;
@@ -86,19 +97,9 @@ void BM_TrackTum(benchmark::State& state, const std::string& name, int stride) {
 // The floor: plain ORB + PnP-RANSAC frame to frame (plain_frame_to_frame.hpp) on the same frames.
 void BM_PlainFrameToFrameTum(benchmark::State& state, const std::string& name, int stride) {
   cv::setNumThreads(1);
-  const auto dir = std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / ".." / "shared" / "data" / "rgbd" / name;
-  hw::replay::TumReaderOptions o;
-  o.intrinsics = hw::replay::intrinsics_from_option("fr1", nullptr);
-  o.stride = stride;
-  std::string err;
-  auto reader = hw::replay::TumFolderReader::open(dir, o, &err);
-  if (!reader) {
-    state.SkipWithError(err.c_str());
-    return;
-  }
+  std::optional<hw::replay::TumFolderReader> reader;
   std::vector<slam::RgbdFrame> frames;
-  for (size_t i = 0; i < reader->size(); ++i)
-    if (auto f = reader->read(i, &err)) frames.push_back(*f);
+  if (!open_tum(state, name, stride, &reader, &frames)) return;
   std::vector<slam::Isometry3> poses;
   for (auto _ : state) poses = bench::plain_frame_to_frame(frames);
   std::vector<slam::eval::StampedPose> est;
