@@ -96,7 +96,7 @@ LocalBaReport run_local_ba(LocalMap& map, const LocalBaOptions& options) {
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_SCHUR;
   so.max_num_iterations = options.max_iterations;
-  so.max_solver_time_in_seconds = options.time_budget_s;
+  if (options.time_budget_s > 0.0) so.max_solver_time_in_seconds = options.time_budget_s;
   so.num_threads = 1;
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;

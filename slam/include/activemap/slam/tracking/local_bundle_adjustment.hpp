@@ -13,7 +13,10 @@ namespace activemap::slam::tracking {
 struct LocalBaOptions {
   size_t window = 6;             // keyframes optimised
   int max_iterations = 8;
-  double time_budget_s = 0.08;   // Ceres stops here (wall clock)
+  // Wall-clock cap (s) for live use; 0 (default): the iteration cap alone decides, so the
+  // same input gives the same map on any machine and load (a wall-clock cap made the
+  // exploration bench differ between a loaded and an idle run).
+  double time_budget_s = 0.0;
   double chi2_2dof = 5.991, chi2_3dof = 7.815;
   DepthNoise depth_noise;
   bool use_priors = true;
