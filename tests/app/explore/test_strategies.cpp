@@ -33,6 +33,29 @@ std::vector<int> chosen(nbv::Strategy& s, const std::vector<Isometry3>& cands, i
   }
   return out;
 }
+// One unseen box on the table, no grids yet, no volume history: the object strategy's
+// context over `cands` (the members outlive the context they fill).
+struct OneBoxScene {
+  activemap::slam::ObjectMap map;
+  activemap::slam::completeness::CompletenessMap grids;
+  nbv::VolumeHistory volumes;
+  OneBoxScene(const Eigen::Vector3d& half_extents) {
+    activemap::slam::MapObject box;
+    box.id = 1;
+    box.class_name = "box";
+    box.centre = {0.4, 0.0, 0.05};
+    box.half_extents = half_extents;
+    map.objects.push_back(box);
+  }
+  nbv::StrategyContext context(const std::vector<Isometry3>& cands) const {
+    nbv::StrategyContext ctx;
+    ctx.candidates = cands;
+    ctx.map = &map;
+    ctx.grids = &grids;
+    ctx.volumes = &volumes;
+    return ctx;
+  }
+};
 }  // namespace
 
 TEST(Strategies, FactoryKnowsTheFourNames) {
@@ -132,23 +155,10 @@ TEST(Strategies, CoverageSweepsTheDeskInLanesAtOneHeightLookingDown) {
 }
 
 TEST(Strategies, ObjectIsDeterministic) {
-  const auto cands = ring_candidates(60);
-  activemap::slam::ObjectMap map;
-  activemap::slam::MapObject box;
-  box.id = 1;
-  box.class_name = "box";
-  box.centre = {0.4, 0.0, 0.05};
-  box.half_extents = {0.05, 0.04, 0.05};
-  map.objects.push_back(box);
-  activemap::slam::completeness::CompletenessMap grids;
-  nbv::VolumeHistory volumes;
+  const OneBoxScene scene({0.05, 0.04, 0.05});
   auto a = nbv::make_strategy("object"), b = nbv::make_strategy("object");
   ASSERT_TRUE(a);
-  nbv::StrategyContext ctx;
-  ctx.candidates = cands;
-  ctx.map = &map;
-  ctx.grids = &grids;
-  ctx.volumes = &volumes;
+  const nbv::StrategyContext ctx = scene.context(ring_candidates(60));
   const auto pa = a->propose(ctx), pb = b->propose(ctx);
   ASSERT_EQ(pa.ranked.size(), pb.ranked.size());
   for (size_t i = 0; i < pa.ranked.size(); ++i) EXPECT_EQ(pa.ranked[i].candidate, pb.ranked[i].candidate);
@@ -164,20 +174,8 @@ TEST(Strategies, ObjectIsDeterministic) {
 // f exp(-travel / scale); with scale 0 the ranking is by f alone.
 TEST(Strategies, ObjectTravelDiscountPrefersTheNearerOfEqualViews) {
   const auto cands = ring_candidates(36);
-  activemap::slam::ObjectMap map;
-  activemap::slam::MapObject box;
-  box.id = 1;
-  box.class_name = "box";
-  box.centre = {0.4, 0.0, 0.05};
-  box.half_extents = {0.05, 0.05, 0.05};
-  map.objects.push_back(box);
-  activemap::slam::completeness::CompletenessMap grids;
-  nbv::VolumeHistory volumes;
-  nbv::StrategyContext ctx;
-  ctx.candidates = cands;
-  ctx.map = &map;
-  ctx.grids = &grids;
-  ctx.volumes = &volumes;
+  const OneBoxScene scene({0.05, 0.05, 0.05});
+  nbv::StrategyContext ctx = scene.context(cands);
   ctx.camera_position = cands[9].translation() + Eigen::Vector3d(0.0, 0.0, 0.02);  // just above view 9
   nbv::StrategyOptions o;
   o.travel_scale_m = 0.3;
