@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <optional>
 #include <set>
@@ -115,7 +116,7 @@ struct ObjectMapper::Impl {
     if (t.shape == ObjectShape::unknown) t.shape = ObjectShape::cuboid;
     if (t.shape == ObjectShape::cylinder) {
       const Eigen::Hyperplane<double, 3> plane(table.normal, table.d);
-      const objects::CylinderFit c = objects::fit_upright_cylinder(pts, &plane);
+      const objects::CylinderFit c = objects::fit_upright_cylinder(pts, &plane, options.cylinder_top);
       if (c.status != objects::Status::ok || !(c.radius > 0.0) || !(c.half_height > 0.0)) return std::nullopt;
       OrientedBox b;
       b.centre = c.centre;

@@ -1,8 +1,10 @@
 #include "activemap/slam/objects/circle_fit.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "activemap/slam/objects/tight_box.hpp"
 
@@ -149,8 +151,30 @@ CircleFit fit_circle_boundary(const std::vector<Eigen::Vector2d>& input, double 
   return f;
 }
 
+namespace {
+double quantile(std::vector<double> v, double q) {
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+}  // namespace
+
+double robust_cylinder_top(const std::vector<double>& heights, const std::vector<Eigen::Vector2d>& top_view,
+                           const Eigen::Vector2d& circle_centre, double radius) {
+  if (heights.empty() || heights.size() != top_view.size()) return std::numeric_limits<double>::quiet_NaN();
+  const double high = quantile(heights, 0.99);
+  std::vector<double> inner;
+  for (size_t i = 0; i < heights.size(); ++i)
+    if ((top_view[i] - circle_centre).norm() < 0.7 * radius) inner.push_back(heights[i]);
+  if (inner.size() >= 20) {
+    const double disc = quantile(inner, 0.5);
+    if (disc > high - 0.01) return disc;  // a closed top seen from above
+  }
+  return high;  // an open top (its interior lies deep) or a top not seen: the rim
+}
+
 CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
-                                 const Eigen::Hyperplane<double, 3>* table) {
+                                 const Eigen::Hyperplane<double, 3>* table, CylinderTop top_rule) {
   CylinderFit out;
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
   double bottom_plane = 0.0;
@@ -165,6 +189,8 @@ CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_worl
   }
   const Eigen::Matrix3d R_t = table_aligned_rotation(n, 0.0);
   std::vector<Eigen::Vector2d> top;
+  std::vector<double> heights;
+  heights.reserve(points_world.size());
   double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
   for (const auto& p : points_world) {
     if (!p.allFinite()) {
@@ -175,10 +201,13 @@ CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_worl
     top.push_back(q.head<2>());
     zmin = std::min(zmin, q.z());
     zmax = std::max(zmax, q.z());
+    heights.push_back(q.z());
   }
   const CircleFit c = fit_circle_boundary(top);
   out.status = c.status;
   if (c.status != Status::ok) return out;
+  if (top_rule == CylinderTop::robust && !heights.empty())
+    zmax = robust_cylinder_top(heights, top, c.centre, c.radius);
   const double z0 = table ? bottom_plane : zmin;
   if (!(zmax > z0)) {
     out.status = Status::degenerate;

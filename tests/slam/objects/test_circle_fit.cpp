@@ -96,3 +96,42 @@ TEST(CylinderFit, TopDiscAndPartOfTheWallGiveTheTrueRadius) {
   ASSERT_EQ(b.status, Status::ok);
   EXPECT_NEAR(b.radius, 0.1, 1e-9);
 }
+
+// A camera above a solid cylinder sees thousands of noisy points of its top disc: the
+// highest lies about 3 sigma above the true top, the robust top (the disc's median) within
+// a millimetre; an open cup (its inside bottom seen deep below the rim) keeps the rim.
+TEST(CylinderFit, RobustTopOfClosedAndOpenCylinders) {
+  std::mt19937_64 rng(33);
+  std::normal_distribution<double> n(0.0, 0.0015);
+  std::uniform_real_distribution<double> u(0.0, 1.0), z(0.012, 0.12);
+  const double r = 0.035, top = 0.12;
+  std::vector<Eigen::Vector3d> wall, disc, inside;
+  for (int i = 0; i < 1500; ++i) {
+    const double t = 2.0 * M_PI * u(rng);
+    wall.emplace_back(0.4 + r * std::cos(t) + n(rng), 0.1 + r * std::sin(t) + n(rng), z(rng));
+  }
+  for (int i = 0; i < 2000; ++i) {
+    const double rr = r * std::sqrt(u(rng)), t = 2.0 * M_PI * u(rng);
+    disc.emplace_back(0.4 + rr * std::cos(t), 0.1 + rr * std::sin(t), top + n(rng));
+    inside.emplace_back(0.4 + 0.8 * rr * std::cos(t), 0.1 + 0.8 * rr * std::sin(t), 0.02 + n(rng));
+  }
+  const Eigen::Hyperplane<double, 3> table(Eigen::Vector3d::UnitZ(), 0.0);
+  std::vector<Eigen::Vector3d> closed = wall;
+  closed.insert(closed.end(), disc.begin(), disc.end());
+  const auto highest = fit_upright_cylinder(closed, &table);
+  ASSERT_EQ(highest.status, Status::ok);
+  EXPECT_GT(2.0 * highest.half_height - top, 0.004);  // the bias of the maximum
+  const auto robust = fit_upright_cylinder(closed, &table, CylinderTop::robust);
+  ASSERT_EQ(robust.status, Status::ok);
+  EXPECT_NEAR(2.0 * robust.half_height, top, 0.0005);
+  EXPECT_NEAR(robust.centre.z(), top / 2, 0.0003);
+  EXPECT_NEAR(robust.radius, highest.radius, 1e-12);  // the circle does not depend on it
+  std::vector<Eigen::Vector3d> open = wall;
+  open.insert(open.end(), inside.begin(), inside.end());
+  const auto cup = fit_upright_cylinder(open, &table, CylinderTop::robust);
+  ASSERT_EQ(cup.status, Status::ok);
+  // The rim, not the inside bottom (10 cm below it): the 99th percentile of the wall sits
+  // a few mm under the rim.
+  EXPECT_NEAR(2.0 * cup.half_height, top, 0.005);
+  EXPECT_TRUE(std::isnan(robust_cylinder_top({}, {}, Eigen::Vector2d::Zero(), 0.1)));
+}

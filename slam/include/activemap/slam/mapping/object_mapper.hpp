@@ -12,7 +12,7 @@
 //      the class table (geometric choice for unknown classes), cuboids: line-aligned
 //      tight box (initial_cuboid) extended down to the table plane, slice-sparsity
 //      refinement, joint optimisation in Ceres; cylinders: circle fit on the top view,
-//      height from the table to the highest points;
+//      height from the table to the top disc's median (or the 99th height percentile);
 //   4. duplicates are merged: same class, never seen in the same keyframe, 3D IoU >= 0.3
 //      or the two-sample (Welch) t test on their points passing; objects of different
 //      classes merge when most of the smaller lies inside the other (class confusion),
@@ -26,6 +26,7 @@
 #include "activemap/slam/frames/line_segment.hpp"
 #include "activemap/slam/frames/rgbd_frame.hpp"
 #include "activemap/slam/map/object_map.hpp"
+#include "activemap/slam/objects/circle_fit.hpp"
 #include "activemap/slam/objects/shape_table.hpp"
 
 namespace activemap::slam {
@@ -42,6 +43,9 @@ struct ObjectMapperOptions {
   // Objects of different classes merge when this fraction of the smaller one's volume
   // lies inside the other (a detector's class confusion; beyond SPEC 2.2).
   double confusion_overlap = 0.5;
+  // A cylinder's top (objects/circle_fit.hpp): robust (the median of a closed top disc, or
+  // the 99th height percentile) or the highest point, which depth noise puts 2-5 mm high.
+  objects::CylinderTop cylinder_top = objects::CylinderTop::robust;
   int max_line_views = 12;          // most recent views kept per object for yaw and Ceres
   uint64_t seed = 1;
 };

@@ -41,8 +41,20 @@ struct CylinderFit {
 
 // Upright cylinder (axis = the table normal, or world z when `table` is null): boundary
 // circle fit (fit_circle_boundary) on the points' top view; height from the points: from the table plane (when given) or
-// the lowest point up to the highest.
+// the lowest point up to the top (CylinderTop).
+enum class CylinderTop {
+  highest,  // the highest point: depth noise puts it ~3 sigma above the true top
+  robust,   // a closed top seen from above (>= 20 points inside 0.7 r, their median within
+            // 1 cm of the 99th height percentile): their median; otherwise (an open top, a
+            // top not seen) the 99th percentile of the heights
+};
 CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
-                                 const Eigen::Hyperplane<double, 3>* table = nullptr);
+                                 const Eigen::Hyperplane<double, 3>* table = nullptr,
+                                 CylinderTop top = CylinderTop::highest);
+
+// The robust top height of points (heights along the axis, top-view positions), given the
+// fitted circle: see CylinderTop::robust. NaN when there are no points.
+double robust_cylinder_top(const std::vector<double>& heights, const std::vector<Eigen::Vector2d>& top_view,
+                           const Eigen::Vector2d& circle_centre, double radius);
 
 }  // namespace activemap::slam::objects
