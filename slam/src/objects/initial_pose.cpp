@@ -1,6 +1,7 @@
 #include "activemap/slam/objects/initial_pose.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "activemap/slam/objects/tight_box.hpp"
 
@@ -33,25 +34,32 @@ InitialCuboid initial_cuboid(const std::vector<Eigen::Vector3d>& points_world,
     lines[v] = select_object_lines(views[v].lines, views[v].detection, options.lines);
 
   std::vector<OrientedBox> boxes;
-  int best = -1, smallest = -1;
-  double best_score = 0.0, smallest_area = std::numeric_limits<double>::infinity();
+  std::vector<double> areas;
+  double smallest_area = std::numeric_limits<double>::infinity();
+  int smallest = -1;
   for (size_t k = 0; k < out.candidate_yaws.size(); ++k) {
     const auto box = tight_box(pts, table_aligned_rotation(table_normal, out.candidate_yaws[k]));
     boxes.push_back(*box);  // pts are finite: always a box
+    areas.push_back(box->half_extents.x() * box->half_extents.y());
+    if (areas.back() < smallest_area) {
+      smallest_area = areas.back();
+      smallest = static_cast<int>(k);
+    }
+  }
+  int best = -1;
+  double best_score = 0.0;
+  for (size_t k = 0; k < out.candidate_yaws.size(); ++k) {
     double score = 0.0;
     for (size_t v = 0; v < views.size(); ++v)
       score +=
-          line_yaw_score(*box, views[v].T_world_camera, views[v].camera, lines[v], options.lines)
+          line_yaw_score(boxes[k], views[v].T_world_camera, views[v].camera, lines[v], options.lines)
               .score;
     out.candidate_scores.push_back(score);
-    if (score > best_score) {
+    const bool tight = options.max_footprint_excess < 0.0 ||
+                       areas[k] <= (1.0 + options.max_footprint_excess) * smallest_area;
+    if (tight && score > best_score) {
       best_score = score;
       best = static_cast<int>(k);
-    }
-    const double area = box->half_extents.x() * box->half_extents.y();
-    if (area < smallest_area) {
-      smallest_area = area;
-      smallest = static_cast<int>(k);
     }
   }
   out.from_lines = best >= 0;

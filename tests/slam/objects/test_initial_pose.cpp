@@ -82,6 +82,40 @@ TEST(LineScore, ProjectedEdgesPickTheTrueYaw) {
   }
 }
 
+// Lines of something else (a neighbour's edges, a texture) inside the detection box can
+// outscore the object's own edges: the yaw they favour gives the 12 x 6 cm box turned 30
+// deg a footprint twice the tight one, so the footprint gate keeps it from winning.
+TEST(InitialPose, FootprintGateRejectsLinesOfTheWrongYaw) {
+  const PinholeCamera cam;
+  const auto truth = test::upright_box({0.48, -0.12, 0.09}, -30 * kDeg, {0.06, 0.03, 0.09});
+  const auto decoy = test::upright_box(truth.centre, 0.0, truth.half_extents);
+  const auto pts = test::face_points(truth, 300, 0.0005, 5);
+  std::vector<LineView> views;
+  for (const Eigen::Vector3d& eye : {Eigen::Vector3d(0.2, -0.3, 0.45), Eigen::Vector3d(0.3, 0.15, 0.4)}) {
+    LineView v;
+    v.T_world_camera = test::look_at(eye, truth.centre);
+    v.camera = cam;
+    v.detection = *project_box_corners(truth, v.T_world_camera, cam);
+    v.lines = test::projected_edges(decoy, v.T_world_camera, cam);
+    views.push_back(v);
+  }
+  const auto yaw_error_deg = [](double yaw) {
+    double d = std::fmod(std::abs(yaw + 30 * kDeg), M_PI / 2);
+    return std::min(d, M_PI / 2 - d) / kDeg;
+  };
+  InitialPoseOptions no_gate;
+  no_gate.max_footprint_excess = -1.0;  // SPEC 2.5 as written: the lines decide
+  const auto fooled = initial_cuboid(pts, Eigen::Vector3d::UnitZ(), views, no_gate);
+  ASSERT_EQ(fooled.status, Status::ok);
+  EXPECT_TRUE(fooled.from_lines);
+  EXPECT_GT(yaw_error_deg(fooled.yaw), 20.0);
+  const auto gated = initial_cuboid(pts, Eigen::Vector3d::UnitZ(), views);
+  ASSERT_EQ(gated.status, Status::ok);
+  EXPECT_LT(yaw_error_deg(gated.yaw), 3.0);
+  EXPECT_NEAR((gated.box.centre - truth.centre).norm(), 0.0, 0.005);
+  EXPECT_NEAR(gated.box.half_extents.x() * gated.box.half_extents.y(), 0.06 * 0.03, 0.0003);
+}
+
 TEST(LineScore, MergeCollinearPieces) {
   const std::vector<LineSegment2> pieces = {
       {{0, 0}, {10, 0}}, {{14, 0.5}, {30, 0.5}}, {{0, 20}, {30, 20}}};

@@ -2,7 +2,10 @@
 // Initial cuboid of an object (SPEC 2.5): roll and pitch from the table normal; yaw by
 // scoring 30 candidates over [-45, 45) deg (and the minimum-area footprint rectangle)
 // against the line segments of the frames that saw the object; the tight min/max box
-// of the points in the chosen frame.
+// of the points in the chosen frame. Beyond SPEC 2.5, only yaws whose tight footprint is
+// at most `max_footprint_excess` larger than the smallest candidate's may win on lines:
+// lines of a texture, a neighbour or the desk can outscore the object's own edges, and a
+// box turned 30 deg off a 12 x 6 cm footprint covers twice its area.
 #include <Eigen/Core>
 #include <vector>
 
@@ -15,6 +18,7 @@ namespace activemap::slam::objects {
 struct InitialPoseOptions {
   int yaw_samples = 30;
   bool try_min_area_rect = true;
+  double max_footprint_excess = 0.25;  // fraction; negative: no footprint gate (SPEC 2.5 as written)
   LineScoreOptions lines;
 };
 
