@@ -70,6 +70,7 @@ GraspPlanner::GraspPlanner(const arm::ArmModel& model, const GripperGeometry& gr
       ik_(model, [&] {
         arm::IkOptions o;
         o.random_restarts = options_.ik_restarts;
+        o.max_iterations = options_.ik_max_iterations;
         o.position_tolerance_m = options_.ik_position_tolerance_m;
         o.orientation_tolerance_rad = options_.ik_orientation_tolerance_rad;
         return o;
@@ -126,7 +127,8 @@ std::vector<GraspCandidate> GraspPlanner::candidate_poses(const slam::MapObject&
     return Eigen::Vector3d(-std::cos(t) * Eigen::Vector3d::UnitZ() + std::sin(t) * lean).normalized();
   };
   // approach: unit, pointing down-ish; closing: unit, orthogonal to it.
-  auto top_pinch = [&](const Eigen::Vector3d& closing, const Eigen::Vector3d& approach, double width) {
+  auto top_pinch_at = [&](const Eigen::Vector3d& closing, const Eigen::Vector3d& approach, double width,
+                          double grip_depth) {
     GraspCandidate c;
     c.kind = GraspKind::kTopPinch;
     c.tilt_rad = std::acos(std::clamp(-approach.z(), -1.0, 1.0));
@@ -135,7 +137,10 @@ std::vector<GraspCandidate> GraspPlanner::candidate_poses(const slam::MapObject&
     const GripperGeometry& shaped = preshapes_[static_cast<size_t>(c.preshape)].geometry;
     c.open_gap_m = shaped.max_opening_m;
     c.pad_front_z_m = shaped.pad_front_z_m;
-    const double tip_z = std::max(top_z - options_.grip_depth_m, desk_z + options_.min_tip_above_desk_m);
+    // Leaning, the pads' lower corners (half the pad width along ee y) dip below the
+    // fingertip centre: the desk margin holds for them.
+    const double dip = 0.5 * gripper_.pad_width_m * std::sin(c.tilt_rad);
+    const double tip_z = std::max(top_z - grip_depth, desk_z + options_.min_tip_above_desk_m + dip);
     const Eigen::Vector3d tip_centre(o.centre.x(), o.centre.y(), tip_z);
     // ee origin: pads' far end (ee z = pad_front_z) at tip_z, pads' y centre on the object.
     const Eigen::Vector3d p = tip_centre - R * Eigen::Vector3d(0.0, pad_y, c.pad_front_z_m);
@@ -148,6 +153,15 @@ std::vector<GraspCandidate> GraspPlanner::candidate_poses(const slam::MapObject&
     c.width_m = width;
     c.margin_m = 0.5 * (gripper_.max_opening_m - width);
     out.push_back(std::move(c));
+  };
+  // Top pinches at grip_depth_m; leaning ones also at the shallower depth (the palm, which
+  // leans over the object's top, keeps clear of it).
+  auto top_pinch = [&](const Eigen::Vector3d& closing, const Eigen::Vector3d& approach, double width) {
+    top_pinch_at(closing, approach, width, options_.grip_depth_m);
+    const double tilt_deg = std::acos(std::clamp(-approach.z(), -1.0, 1.0)) * 180.0 / kPi;
+    if (tilt_deg >= options_.shallow_grip_min_tilt_deg && options_.shallow_grip_depth_m > 0.0 &&
+        options_.shallow_grip_depth_m < options_.grip_depth_m)
+      top_pinch_at(closing, approach, width, options_.shallow_grip_depth_m);
   };
   if (o.shape == slam::ObjectShape::cylinder) {
     const double d = 2.0 * o.radius();
@@ -200,24 +214,45 @@ std::vector<GraspCandidate> GraspPlanner::candidate_poses(const slam::MapObject&
       out.push_back(std::move(c));
     }
   } else {
-    // Cuboid: across the narrower horizontal side, both ways round the approach axis.
-    const bool first_narrower = solid.horizontal_half[0] <= solid.horizontal_half[1];
-    const Eigen::Vector2d closing = first_narrower ? solid.horizontal_axis[0] : solid.horizontal_axis[1];
-    const double width = 2.0 * std::min(solid.horizontal_half[0], solid.horizontal_half[1]);
-    const Eigen::Vector3d c3(closing.x(), closing.y(), 0.0);
-    top_pinch(c3, down, width);
-    top_pinch(-c3, down, width);
-    // Leaning: the closing axis the box's narrow axis made orthogonal to the approach, kept
-    // when that leaves the pinch within max_pinch_incline_deg of horizontal.
-    for (double tilt : options_.top_tilts_deg) {
-      if (tilt <= 0.0) continue;
-      for (double lean_deg : options_.lean_azimuths_deg) {
-        const Eigen::Vector3d approach = leaning(lean_direction(lean_deg), tilt);
-        const Eigen::Vector3d x = (c3 - c3.dot(approach) * approach);
-        if (x.norm() < 1e-6 || std::abs(x.normalized().z()) > std::sin(options_.max_pinch_incline_deg * kPi / 180.0))
-          continue;
-        top_pinch(x.normalized(), approach, width);
-        top_pinch(-x.normalized(), approach, width);
+    // Cuboid: across the narrower horizontal side, both ways round the approach axis. A
+    // box whose two horizontal sides differ by less than square_tolerance_m (a square
+    // footprint, up to the map's error) is also tried across the other side.
+    const double narrow_half = std::min(solid.horizontal_half[0], solid.horizontal_half[1]);
+    for (int axis = 0; axis < 2; ++axis) {
+      const bool narrower = solid.horizontal_half[axis] <= solid.horizontal_half[1 - axis] &&
+                            (axis == 0 || solid.horizontal_half[0] != solid.horizontal_half[1]);
+      if (!narrower && 2.0 * (solid.horizontal_half[axis] - narrow_half) > options_.square_tolerance_m) continue;
+      const Eigen::Vector2d closing = solid.horizontal_axis[axis];
+      const double width = 2.0 * solid.horizontal_half[axis];
+      const Eigen::Vector3d c3(closing.x(), closing.y(), 0.0);
+      top_pinch(c3, down, width);
+      top_pinch(-c3, down, width);
+      // Leaning: the closing axis the box's narrow axis made orthogonal to the approach, kept
+      // when that leaves the pinch within max_pinch_incline_deg of horizontal. Besides the
+      // lean azimuths about the outward direction, leans square to the closing axis (the
+      // pinch stays horizontal), on its outward side, and 25 deg either way of it.
+      std::vector<Eigen::Vector3d> leans;
+      for (double lean_deg : options_.lean_azimuths_deg) leans.push_back(lean_direction(lean_deg));
+      Eigen::Vector3d square = Eigen::Vector3d::UnitZ().cross(c3).normalized();
+      if (square.head<2>().dot(radial) < 0.0) square = -square;
+      for (double d : {0.0, 25.0, -25.0}) leans.push_back(Eigen::AngleAxisd(d * kPi / 180.0, Eigen::Vector3d::UnitZ()) * square);
+      for (double tilt : options_.top_tilts_deg) {
+        if (tilt <= 0.0) continue;
+        for (const Eigen::Vector3d& lean : leans) {
+          const Eigen::Vector3d approach = leaning(lean, tilt);
+          const Eigen::Vector3d x = (c3 - c3.dot(approach) * approach);
+          if (x.norm() < 1e-6 || std::abs(x.normalized().z()) > std::sin(options_.max_pinch_incline_deg * kPi / 180.0))
+            continue;
+          // Leans already listed (within 5 deg) are not repeated.
+          bool repeated = false;
+          for (const auto& k : out)
+            if (k.kind == GraspKind::kTopPinch && k.T_world_ee_grasp.linear().col(2).dot(approach) > std::cos(5.0 * kPi / 180.0) &&
+                k.T_world_ee_grasp.linear().col(0).dot(x.normalized()) > 0.99)
+              repeated = true;
+          if (repeated) continue;
+          top_pinch(x.normalized(), approach, width);
+          top_pinch(-x.normalized(), approach, width);
+        }
       }
     }
   }
@@ -241,40 +276,128 @@ bool GraspPlanner::reach_free(const slam::Isometry3& T_world_ee, const arm::Join
   return true;
 }
 
-bool GraspPlanner::straight_free(const slam::Isometry3& from, const slam::Isometry3& to,
-                                 const arm::JointVector& q_from, bool check_target, arm::JointVector* q_to,
-                                 std::string* why) {
-  const double length = (to.translation() - from.translation()).norm();
-  const int n = std::max(1, static_cast<int>(std::ceil(length / options_.straight_step_m)));
-  arm::JointVector q = q_from;
-  for (int i = 1; i <= n; ++i) {
-    const double s = static_cast<double>(i) / n;
-    slam::Isometry3 T = from;
-    T.translation() = (1.0 - s) * from.translation() + s * to.translation();
-    arm::JointVector qi;
-    if (!reach_free(T, q, *current_->without_target, &qi, why)) return false;
-    if (check_target) {
-      const arm::CollisionReport c = current_->target_only->check(qi);
-      if (c.collides) {
-        *why = "the hand would hit the target: " + c.str();
-        return false;
-      }
-    }
-    // A straight line of the hand needs small joint steps; a jump means IK changed branch.
-    if (model_.distance(q, qi) > 0.35) {
-      *why = "the straight line needs a joint jump (IK branch change)";
+bool GraspPlanner::straight_step(const slam::Isometry3& T, const arm::JointVector& q_from, bool check_target,
+                                 arm::JointVector* q_to, std::string* why, const arm::ArmCollision* coll) {
+  arm::JointVector qi;
+  if (!reach_free(T, q_from, coll ? *coll : *current_->without_target, &qi, why)) return false;
+  if (check_target) {
+    const arm::CollisionReport c = current_->target_only->check(qi);
+    if (c.collides) {
+      *why = "the hand would hit the target: " + c.str();
       return false;
     }
+  }
+  // A straight line of the hand needs small joint steps; a jump means IK changed branch.
+  if (model_.distance(q_from, qi) > options_.max_step_joint_jump_rad) {
+    *why = "the straight line needs a joint jump (IK branch change)";
+    return false;
+  }
+  *q_to = qi;
+  return true;
+}
+
+bool GraspPlanner::straight_free(const slam::Isometry3& from, const slam::Isometry3& to,
+                                 const arm::JointVector& q_from, bool check_target, arm::JointVector* q_to,
+                                 std::string* why, const arm::ArmCollision* coll) {
+  const double length = (to.translation() - from.translation()).norm();
+  const int n = std::max(1, static_cast<int>(std::ceil(length / options_.straight_step_m)));
+  auto at = [&](double s) {
+    slam::Isometry3 T = from;
+    T.translation() = (1.0 - s) * from.translation() + s * to.translation();
+    return T;
+  };
+  arm::JointVector q = q_from;
+  for (int i = 1; i <= n; ++i) {
+    const double s0 = static_cast<double>(i - 1) / n, s1 = static_cast<double>(i) / n;
+    arm::JointVector qi;
+    bool ok = false;
+    {
+      // Seeded by the last step alone (no random restarts: a restart's answer may sit on
+      // another IK branch); when that misses, the step in smaller pieces, each seeded by
+      // the one before.
+      arm::ScopedIkRestarts seeded_only(ik_, 0);
+      std::string ignored;
+      ok = straight_step(at(s1), q, check_target, &qi, &ignored, coll);
+      for (int pieces = 2; !ok && pieces <= options_.straight_max_subdivision; pieces *= 2) {
+        arm::JointVector qk = q;
+        ok = true;
+        for (int k = 1; k <= pieces && ok; ++k)
+          ok = straight_step(at(s0 + (s1 - s0) * k / pieces), qk, check_target, &qk, &ignored, coll);
+        if (ok) qi = qk;
+      }
+    }
+    // Last resort: IK with its restarts (its why names what failed).
+    if (!ok && !straight_step(at(s1), q, check_target, &qi, why, coll)) return false;
     q = qi;
   }
   *q_to = q;
   return true;
 }
 
+bool GraspPlanner::joint_path_to(const arm::JointVector& q_start, const arm::JointVector& q_pre,
+                                 const slam::Isometry3& T_world_ee_pregrasp, arm::JointPath* path,
+                                 std::string* why) {
+  const arm::PathResult direct = arm::plan_joint_path(model_, current_->with_target.get(), q_start, q_pre);
+  if (direct.ok) {
+    *path = direct.path;
+    return true;
+  }
+  // Through a via pose straight above the pre-grasp (the hand first rises clear of the
+  // objects, then comes down to the pre-grasp in a straight line).
+  for (double up : options_.via_heights_m) {
+    slam::Isometry3 T_via = T_world_ee_pregrasp;
+    T_via.translation().z() += up;
+    arm::JointVector q_via;
+    std::string ignored;
+    if (!straight_free(T_world_ee_pregrasp, T_via, q_pre, false, &q_via, &ignored, current_->with_target.get()))
+      continue;
+    const arm::PathResult first = arm::plan_joint_path(model_, current_->with_target.get(), q_start, q_via);
+    if (!first.ok) continue;
+    // The straight descent, as joint waypoints (checked above), timed by the path options.
+    const arm::PathResult down = arm::plan_joint_path(model_, nullptr, q_via, q_pre);
+    *path = first.path;
+    const double t0 = path->duration_s();
+    for (size_t k = 1; k < down.path.q.size(); ++k) {
+      path->q.push_back(down.path.q[k]);
+      path->t_s.push_back(t0 + down.path.t_s[k]);
+    }
+    path->ee_travel_m += down.path.ee_travel_m;
+    return true;
+  }
+  *why = "no free joint path to the pre-grasp: " + direct.why;
+  return false;
+}
+
+bool GraspPlanner::finish_candidate(GraspCandidate& c, const arm::JointVector& q_start, const arm::JointVector& q_grasp,
+                                    const arm::JointVector& q_pre) {
+  std::string why;
+  if (const arm::CollisionReport t = current_->with_target->check(q_pre); t.collides) {
+    c.why = "pre-grasp in collision: " + t.str();
+    return false;
+  }
+  arm::JointVector q_lift;
+  if (!straight_free(c.T_world_ee_grasp, c.T_world_ee_lift, q_grasp, false, &q_lift, &why)) {
+    c.why = "lift " + why;
+    return false;
+  }
+  arm::JointPath path;
+  if (!joint_path_to(q_start, q_pre, c.T_world_ee_pregrasp, &path, &why)) {
+    c.why = why;
+    return false;
+  }
+  c.q_pregrasp = q_pre;
+  c.q_grasp = q_grasp;
+  c.q_lift = q_lift;
+  c.approach = std::move(path);
+  c.feasible = true;
+  c.why.clear();
+  return true;
+}
+
 void GraspPlanner::check_candidate(GraspCandidate& c, const arm::JointVector& q_start) {
   current_ = &preshapes_.at(static_cast<size_t>(c.preshape));
   std::string why;
-  arm::JointVector q_pre, q_grasp, q_lift;
+  arm::JointVector q_pre, q_grasp;
   // The grasp first (the farthest pose, by IK with restarts), then the straight line back
   // to the pre-grasp, each step seeded by the last: the hand's hardest pose decides.
   if (!reach_free(c.T_world_ee_grasp, q_start, *current_->without_target, &q_grasp, &why)) {
@@ -285,28 +408,19 @@ void GraspPlanner::check_candidate(GraspCandidate& c, const arm::JointVector& q_
     c.why = "grasp the hand would hit the target: " + t.str();
     return;
   }
-  if (!straight_free(c.T_world_ee_grasp, c.T_world_ee_pregrasp, q_grasp, true, &q_pre, &why)) {
+  if (!straight_free(c.T_world_ee_grasp, c.T_world_ee_pregrasp, q_grasp, true, &q_pre, &why))
     c.why = "approach " + why;
+  else if (finish_candidate(c, q_start, q_grasp, q_pre))
     return;
-  }
-  if (const arm::CollisionReport t = current_->with_target->check(q_pre); t.collides) {
-    c.why = "pre-grasp in collision: " + t.str();
+  // The IK answer at the grasp may sit on a branch that cannot rise to the pre-grasp (a
+  // joint limit or a wrist flip on the way): the pre-grasp first, then down to the grasp.
+  const std::string first_why = c.why;
+  arm::JointVector q_pre2, q_grasp2;
+  if (reach_free(c.T_world_ee_pregrasp, q_start, *current_->with_target, &q_pre2, &why) &&
+      straight_free(c.T_world_ee_pregrasp, c.T_world_ee_grasp, q_pre2, true, &q_grasp2, &why) &&
+      finish_candidate(c, q_start, q_grasp2, q_pre2))
     return;
-  }
-  if (!straight_free(c.T_world_ee_grasp, c.T_world_ee_lift, q_grasp, false, &q_lift, &why)) {
-    c.why = "lift " + why;
-    return;
-  }
-  const arm::PathResult path = arm::plan_joint_path(model_, current_->with_target.get(), q_start, q_pre);
-  if (!path.ok) {
-    c.why = "no free joint path to the pre-grasp: " + path.why;
-    return;
-  }
-  c.q_pregrasp = q_pre;
-  c.q_grasp = q_grasp;
-  c.q_lift = q_lift;
-  c.approach = path.path;
-  c.feasible = true;
+  c.why = first_why;
 }
 
 GraspPlan GraspPlanner::plan(const slam::ObjectMap& map, size_t target, const arm::JointVector& q_start) {

@@ -80,18 +80,58 @@ PickRun pick_all(const sim::Scene& scene, const arm::ArmModel& model, const slam
 
   PickRun run;
   run.map_after = map;
-  for (size_t m = 0; m < map.objects.size(); ++m) {
+  const size_t n = map.objects.size();
+  // Plans by map object (index into `map`), made from the current map; a feasible plan
+  // stays feasible when another object leaves the map (one obstacle fewer), an infeasible
+  // one is made again after each pick.
+  std::vector<GraspPlan> plans(n);
+  std::vector<bool> planned(n, false), done(n, false);
+  auto current_index = [&](size_t m) {
+    size_t idx = 0;
+    while (idx < run.map_after.objects.size() && run.map_after.objects[idx].id != map.objects[m].id) ++idx;
+    return idx;
+  };
+  for (;;) {
+    // The next object: in map order, or the pending one with the best feasible grasp.
+    int next = -1;
+    for (size_t m = 0; m < n; ++m) {
+      if (done[m]) continue;
+      if (!planned[m]) {
+        plans[m] = planner.plan(run.map_after, current_index(m), home);
+        planned[m] = true;
+      }
+      if (!options.best_first) {
+        next = static_cast<int>(m);
+        break;
+      }
+      if (plans[m].ok && (next < 0 || plans[m].chosen().score > plans[static_cast<size_t>(next)].chosen().score))
+        next = static_cast<int>(m);
+    }
+    if (next < 0) {
+      // Nothing left that can be grasped: the rest fail with their planner's reason.
+      for (size_t m = 0; m < n; ++m) {
+        if (done[m]) continue;
+        done[m] = true;
+        PickAttempt a;
+        a.map_id = map.objects[m].id;
+        a.map_class = map.objects[m].class_name;
+        a.true_index = match[m];
+        if (a.true_index >= 0) a.true_name = scene.objects[static_cast<size_t>(a.true_index)].name;
+        a.why = plans[m].why;
+        run.attempts.push_back(std::move(a));
+      }
+      break;
+    }
+    const size_t m = static_cast<size_t>(next);
+    done[m] = true;
     const slam::MapObject& target = map.objects[m];
     PickAttempt a;
     a.map_id = target.id;
     a.map_class = target.class_name;
     a.true_index = match[m];
     if (a.true_index >= 0) a.true_name = scene.objects[static_cast<size_t>(a.true_index)].name;
-    // Its index in the current map (earlier picks removed objects).
-    size_t idx = 0;
-    while (idx < run.map_after.objects.size() && run.map_after.objects[idx].id != target.id) ++idx;
-    const GraspPlan plan = planner.plan(run.map_after, idx, home);
-    if (!plan.ok) {
+    const GraspPlan& plan = plans[m];
+    if (!plan.ok) {  // map order only
       a.why = plan.why;
       run.attempts.push_back(std::move(a));
       continue;
@@ -120,7 +160,10 @@ PickRun pick_all(const sim::Scene& scene, const arm::ArmModel& model, const slam
     a.why = r.why;
     if (r.success) {
       world.remove_object(ti);  // put away
-      run.map_after.objects.erase(run.map_after.objects.begin() + static_cast<std::ptrdiff_t>(idx));
+      run.map_after.objects.erase(run.map_after.objects.begin() + static_cast<std::ptrdiff_t>(current_index(m)));
+      // One obstacle fewer: the objects without a feasible grasp are planned again.
+      for (size_t k = 0; k < n; ++k)
+        if (!done[k] && planned[k] && !plans[k].ok) planned[k] = false;
     } else {
       world.open_fingers(1.0);
       Eigen::Isometry3d up = world.ee_pose();

@@ -37,6 +37,9 @@ struct GraspPlannerOptions {
   double lift_m = 0.10;              // lift above the grasp, m
   double min_margin_m = 0.008;       // the open gripper must exceed the object by this per side, m
   double grip_depth_m = 0.025;       // top pinch: the fingertips this far below the object's top, m
+  double shallow_grip_depth_m = 0.015;   // leaning top pinches also this deep, m (0: not)
+  double shallow_grip_min_tilt_deg = 40.0;  // ... from this lean on
+  double square_tolerance_m = 0.01;  // a box's sides closer than this are both "the narrower", m
   double min_tip_above_desk_m = 0.015;  // the fingertip plane stays this far above the desk, m
   double side_height_fraction = 0.6;  // side grasp at this fraction of the cylinder's height
   int top_cylinder_directions = 8;   // closing directions of a cylinder top pinch (over 180 deg)
@@ -49,14 +52,22 @@ struct GraspPlannerOptions {
   double tilt_penalty_per_45deg = 0.15;  // subtracted from the score per 45 deg of tilt
   std::vector<double> side_azimuths_deg{0.0, -30.0, 30.0, -60.0, 60.0};  // about the base-to-object direction
   double straight_step_m = 0.01;     // approach and lift checked this often, m
+  int straight_max_subdivision = 8;
+  // When the straight joint path from the start to the pre-grasp collides: through a pose
+  // this far (m) straight above the pre-grasp.
+  std::vector<double> via_heights_m{0.10, 0.20};  // a step IK misses from its seed is retried in up to this many pieces
+  double max_step_joint_jump_rad = 0.35;  // a joint step above this on a straight line is an IK branch change
   double clearance_cap_m = 0.05;     // clearances beyond this score the same, m
   double margin_cap_m = 0.03;        // opening margins beyond this score the same, m
   double clearance_weight = 0.5;     // score = w_c * min(c, cap)/cap + w_m * min(m, cap)/cap
   double margin_weight = 0.5;
   double side_penalty = 0.1;         // subtracted from side grasps (top pinches are steadier)
   int ik_restarts = 32;
+  int ik_max_iterations = 150;       // LMA iterations per attempt
   double ik_position_tolerance_m = 0.002;       // a grasp needs 2 mm ...
-  double ik_orientation_tolerance_rad = 0.0175;  // ... and 1 deg, not the camera's 0.2 mm / 0.02 deg
+  // ... and 2 deg, not the camera's 0.2 mm / 0.02 deg (1 deg missed tall objects' pre-grasps
+  // at the top of the workspace by 0.01 deg; the executed hand is FK of the joints found)
+  double ik_orientation_tolerance_rad = 0.035;
   double target_margin_m = 0.003;    // the hand, camera and finger links keep this off the target
   // Pre-shaped openings (m) besides the full one: a grasp opens the fingers to the smallest
   // that exceeds the object by min_margin_m per side (open fingers span 21 cm at their tips).
@@ -114,8 +125,21 @@ class GraspPlanner {
   // IK from seed, the reach check and the collision check; false with why.
   bool reach_free(const slam::Isometry3& T_world_ee, const arm::JointVector& seed, const arm::ArmCollision& coll,
                   arm::JointVector* q, std::string* why);
+  // One step of a straight line: IK seeded by q_from, collision, target and jump checks.
+  // `coll` null: against the desk and the neighbours.
+  bool straight_step(const slam::Isometry3& T, const arm::JointVector& q_from, bool check_target,
+                     arm::JointVector* q_to, std::string* why, const arm::ArmCollision* coll = nullptr);
   bool straight_free(const slam::Isometry3& from, const slam::Isometry3& to, const arm::JointVector& q_from,
-                     bool check_target, arm::JointVector* q_to, std::string* why);
+                     bool check_target, arm::JointVector* q_to, std::string* why,
+                     const arm::ArmCollision* coll = nullptr);
+  // The pre-grasp check, the lift and the joint path for a candidate whose grasp (q_grasp)
+  // and pre-grasp (q_pre) joints are found; sets c feasible, or c.why.
+  bool finish_candidate(GraspCandidate& c, const arm::JointVector& q_start, const arm::JointVector& q_grasp,
+                        const arm::JointVector& q_pre);
+  // A collision-free joint path from q_start to q_pre: straight in joint space, or through
+  // a pose straight above the pre-grasp (via_heights_m).
+  bool joint_path_to(const arm::JointVector& q_start, const arm::JointVector& q_pre,
+                     const slam::Isometry3& T_world_ee_pregrasp, arm::JointPath* path, std::string* why);
 
   const arm::ArmModel& model_;
   GripperGeometry gripper_;

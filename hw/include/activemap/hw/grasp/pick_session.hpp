@@ -1,6 +1,7 @@
 #pragma once
-// Picking every object of a map on the simulated desk (issue 8): for each map object in
-// turn (map order), the grasp planner works from the current map (the arm at home), the
+// Picking every object of a map on the simulated desk (issue 8): one object at a time,
+// the pending one whose best feasible grasp scores highest (or in map order), the grasp
+// planner working from the current map (the arm at home); the
 // planned grasp runs in the physics grasp world built from the scene's true objects (true
 // shapes, masses, friction), with the planned joints perturbed by the arm's joint noise
 // (seeded) and the hand at FK of those joints. After each pick the map and the world are
@@ -26,6 +27,10 @@ struct PickOptions {
   double joint_noise_rad = -1.0;    // execution noise per joint (sigma); < 0: the scene's encoder noise
   double match_gate_m = 0.10;       // map object -> true object, centre distance in x-y, m
   uint64_t seed = 1;                // joint noise
+  // Pick order: true - always the pending object with the best-scored feasible grasp next
+  // (the most accessible first; picks free the cluttered ones, which are planned again);
+  // false - map order.
+  bool best_first = true;
 };
 
 struct PickAttempt {
@@ -42,7 +47,7 @@ struct PickAttempt {
 };
 
 struct PickRun {
-  std::vector<PickAttempt> attempts;  // one per map object, in the order tried
+  std::vector<PickAttempt> attempts;  // one per map object, in the order tried (those no grasp was found for last)
   slam::ObjectMap map_after;          // picked objects removed
 };
 
