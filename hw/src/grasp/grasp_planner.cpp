@@ -470,7 +470,9 @@ GraspPlan GraspPlanner::plan(const slam::ObjectMap& map, size_t target, const ar
     c.score = options_.clearance_weight * std::min(c.clearance_m, options_.clearance_cap_m) / options_.clearance_cap_m +
               options_.margin_weight * std::min(c.margin_m, options_.margin_cap_m) / options_.margin_cap_m -
               (c.kind == GraspKind::kSide ? options_.side_penalty : 0.0) -
-              options_.tilt_penalty_per_45deg * std::abs(c.tilt_rad) / (0.25 * kPi);
+              options_.tilt_penalty_per_45deg * std::abs(c.tilt_rad) / (0.25 * kPi) -
+              options_.incline_penalty_per_10deg * std::asin(std::min(1.0, std::abs(c.T_world_ee_grasp.linear()(2, 0)))) /
+                  (kPi / 18.0);
   }
   // Check the best-scored first; stop at the first feasible one (it is the best feasible).
   std::vector<size_t> order;

@@ -60,6 +60,18 @@ std::vector<int> match_map_to_scene(const slam::ObjectMap& map, const sim::Scene
   return match;
 }
 
+namespace {
+
+// Whether some candidate of a failed plan failed on a collision (with the desk or a
+// neighbour): only then can a pick elsewhere make it feasible.
+bool blocked_by_neighbours(const GraspPlan& plan) {
+  for (const auto& c : plan.candidates)
+    if (c.why.find("collision") != std::string::npos || c.why.find("joint path") != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
 PickRun pick_all(const sim::Scene& scene, const arm::ArmModel& model, const slam::ObjectMap& map,
                  const PickOptions& options) {
   const GripperGeometry g = gripper_geometry(model);
@@ -161,9 +173,13 @@ PickRun pick_all(const sim::Scene& scene, const arm::ArmModel& model, const slam
     if (r.success) {
       world.remove_object(ti);  // put away
       run.map_after.objects.erase(run.map_after.objects.begin() + static_cast<std::ptrdiff_t>(current_index(m)));
-      // One obstacle fewer: the objects without a feasible grasp are planned again.
-      for (size_t k = 0; k < n; ++k)
-        if (!done[k] && planned[k] && !plans[k].ok) planned[k] = false;
+      // One obstacle fewer: the objects without a feasible grasp that a neighbour blocked,
+      // and those near the picked one (a better grasp may be free now), are planned again.
+      for (size_t k = 0; k < n; ++k) {
+        if (done[k] || !planned[k]) continue;
+        const double d = (map.objects[k].centre.head<2>() - target.centre.head<2>()).norm();
+        if (plans[k].ok ? d <= options.replan_radius_m : blocked_by_neighbours(plans[k])) planned[k] = false;
+      }
     } else {
       world.open_fingers(1.0);
       Eigen::Isometry3d up = world.ee_pose();

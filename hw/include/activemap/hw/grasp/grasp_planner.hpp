@@ -50,6 +50,8 @@ struct GraspPlannerOptions {
   std::vector<double> lean_azimuths_deg{0.0, 45.0, -45.0, 90.0, -90.0};
   double max_pinch_incline_deg = 30.0;  // a box's pinch axis may leave the horizontal by this
   double tilt_penalty_per_45deg = 0.15;  // subtracted from the score per 45 deg of tilt
+  double incline_penalty_per_10deg = 0.1;  // ... and per 10 deg of the closing axis off horizontal (pads on
+                                           // vertical faces slip when inclined)
   std::vector<double> side_azimuths_deg{0.0, -30.0, 30.0, -60.0, 60.0};  // about the base-to-object direction
   double straight_step_m = 0.01;     // approach and lift checked this often, m
   int straight_max_subdivision = 8;

@@ -31,6 +31,7 @@ struct PickOptions {
   // (the most accessible first; picks free the cluttered ones, which are planned again);
   // false - map order.
   bool best_first = true;
+  double replan_radius_m = 0.25;    // after a pick, objects this near it are planned again (x-y, m)
 };
 
 struct PickAttempt {
