@@ -122,6 +122,59 @@ TEST(GraspPlanner, BlockedByNeighboursOnBothSides) {
   EXPECT_NE(plan.why.find("collision"), std::string::npos) << plan.why;
 }
 
+TEST(GraspPlanner, SquareBoxIsTriedAcrossEitherSideALongBoxAcrossItsNarrowSideOnly) {
+  // A 5 x 5.5 cm box (square up to the map's error): both horizontal axes close; a 5 x 7 cm
+  // box: only its 5 cm side. Either way the vertical pinches close level.
+  GraspPlanner& planner = test::planner();
+  for (double wide : {0.055, 0.07}) {
+    const auto box = test::standing(1, "block", ObjectShape::cuboid, 0.40, 0.0, 0.0, {0.05, wide, 0.05});
+    bool across_x = false, across_y = false;
+    for (const auto& c : planner.candidate_poses(box, 0.0)) {
+      if (c.tilt_rad > 1e-6) continue;
+      const Eigen::Vector3d closing = c.T_world_ee_grasp.linear().col(0);
+      if (std::abs(closing.x()) > 0.95) across_x = true;
+      if (std::abs(closing.y()) > 0.95) across_y = true;
+      EXPECT_NEAR(c.width_m, std::abs(closing.y()) > 0.95 ? wide : 0.05, 1e-9);
+    }
+    EXPECT_TRUE(across_x) << wide;
+    EXPECT_EQ(across_y, wide < 0.06) << wide;
+  }
+}
+
+TEST(GraspPlanner, FarBlockIsReachedWithTheHandLeaningOutward) {
+  // 63 cm from the base (scene4's block1): no straight-down pinch reaches it, a level pinch
+  // leaning outward does (the lean square to the closing axis).
+  const auto block = test::standing(1, "block", ObjectShape::cuboid, 0.627, -0.049, 20 * test::kDeg, {0.05, 0.05, 0.05});
+  GraspPlanner& planner = test::planner();
+  const GraspPlan plan = planner.plan(map_of({block}), 0, test::mico().home());
+  ASSERT_TRUE(plan.ok) << plan.why;
+  const GraspCandidate& c = plan.chosen();
+  EXPECT_GE(c.tilt_rad, 39 * test::kDeg);
+  const Eigen::Vector3d approach = c.T_world_ee_grasp.linear().col(2);
+  EXPECT_GT(approach.head<2>().dot(Eigen::Vector2d(0.627, -0.049).normalized()), 0.0);  // leaning away from the base
+  EXPECT_LT(std::abs(c.T_world_ee_grasp.linear()(2, 0)), std::sin(10 * test::kDeg));  // the pinch about level
+  for (const auto& k : plan.candidates)
+    if (k.kind == GraspKind::kTopPinch && k.tilt_rad < 1e-6 && !k.why.empty()) {
+      EXPECT_NE(k.why.find("unreachable"), std::string::npos) << k.why;
+    }
+}
+
+TEST(GraspPlanner, TallBottleBetweenNeighboursIsPickedFromAbove) {
+  // Scene7's bottle: 22 cm tall, a tall box 1 cm to one side; its pre-grasp 10 cm above the
+  // top is at the edge of the MICO's workspace (the straight line up from the grasp needs
+  // the step-by-step IK; 1 deg of IK tolerance missed it).
+  const auto bottle = test::standing(2, "bottle", ObjectShape::cylinder, 0.42, 0.08, 0.0, {0.07, 0.07, 0.22});
+  const auto box = test::standing(1, "box", ObjectShape::cuboid, 0.42, 0.0, 0.0, {0.16, 0.07, 0.22});
+  GraspPlanner& planner = test::planner();
+  const GraspPlan plan = planner.plan(map_of({box, bottle}), 1, test::mico().home());
+  ASSERT_TRUE(plan.ok) << plan.why;
+  const GraspCandidate& c = plan.chosen();
+  EXPECT_EQ(c.kind, GraspKind::kTopPinch);
+  // The fingers close along world x, away from the box.
+  EXPECT_GT(std::abs(c.T_world_ee_grasp.linear()(0, 0)), 0.95);
+  EXPECT_LT((test::mico().T_world_ee(c.q_pregrasp).translation() - c.T_world_ee_pregrasp.translation()).norm(), 0.002);
+}
+
 TEST(GraspPlanner, BadTargetIndexThrows) {
   GraspPlanner& planner = test::planner();
   EXPECT_THROW(planner.plan(slam::ObjectMap{}, 0, test::mico().home()), std::out_of_range);

@@ -84,6 +84,30 @@ TEST(PickSession, MapUpdatesAfterEachPickAndFalsePositivesAreReported) {
   EXPECT_EQ(run.map_after.objects[0].id, 3);
 }
 
+TEST(PickSession, TheMostAccessibleObjectFirstFreesACrowdedOne) {
+  // Scene7's row: a tall box with a bottle and a cup 1 cm off its long sides. First in the
+  // map, the box has no room for level fingers; picked best-first, the bottle and the cup
+  // go first and the box after them, from straight above.
+  const auto box = true_object("box", sim::Shape::kCuboid, 0.42, 0.0, 0.0, {0.16, 0.07, 0.22}, 0.4);
+  const auto bottle = true_object("bottle", sim::Shape::kCylinder, 0.42, 0.08, 0.0, {0.07, 0.07, 0.22}, 0.5);
+  const auto cup = true_object("cup", sim::Shape::kCylinder, 0.42, -0.085, 0.0, {0.08, 0.08, 0.10}, 0.3);
+  const sim::Scene scene = scene_of({box, bottle, cup});
+  slam::ObjectMap map;
+  map.objects = {as_map_object(box, 1), as_map_object(bottle, 2), as_map_object(cup, 3)};
+  PickOptions in_map_order;
+  in_map_order.best_first = false;
+  const PickRun first = pick_all(scene, test::mico(), map, in_map_order);
+  ASSERT_EQ(first.attempts.size(), 3u);
+  EXPECT_EQ(first.attempts[0].true_name, "box");
+  EXPECT_FALSE(first.attempts[0].success);  // its only free grasps lean and tilt the pinch: it drops
+
+  const PickRun best = pick_all(scene, test::mico(), map);
+  ASSERT_EQ(best.attempts.size(), 3u);
+  EXPECT_EQ(best.attempts.back().true_name, "box");
+  for (const auto& a : best.attempts) EXPECT_TRUE(a.success) << a.true_name << ": " << a.why;
+  EXPECT_TRUE(best.map_after.objects.empty());
+}
+
 TEST(PickSession, MatchesMapObjectsToTheNearestTrueObject) {
   const sim::Scene scene = scene_of({true_object("a", sim::Shape::kCuboid, 0.4, 0.0, 0, {0.05, 0.05, 0.05}, 0.1),
                                      true_object("b", sim::Shape::kCuboid, 0.5, 0.0, 0, {0.05, 0.05, 0.05}, 0.1)});
