@@ -156,10 +156,16 @@ std::vector<GraspCandidate> GraspPlanner::candidate_poses(const slam::MapObject&
   };
   // Top pinches at grip_depth_m; leaning ones also at the shallower depth (the palm, which
   // leans over the object's top, keeps clear of it).
+  // First gripped deeper (more pad on the object: a small block slipped from leaning
+  // 2.5 cm grips; and the pre-grasp lower: above a 22 cm bottle it is at the top of the
+  // MICO's workspace), as deep as the desk margin allows; then at grip_depth_m.
   auto top_pinch = [&](const Eigen::Vector3d& closing, const Eigen::Vector3d& approach, double width) {
+    if (options_.deep_grip_depth_m > options_.grip_depth_m)
+      top_pinch_at(closing, approach, width, options_.deep_grip_depth_m);
     top_pinch_at(closing, approach, width, options_.grip_depth_m);
     const double tilt_deg = std::acos(std::clamp(-approach.z(), -1.0, 1.0)) * 180.0 / kPi;
     if (tilt_deg >= options_.shallow_grip_min_tilt_deg && options_.shallow_grip_depth_m > 0.0 &&
+        2.0 * solid.half_height >= options_.shallow_grip_min_height_m &&
         options_.shallow_grip_depth_m < options_.grip_depth_m)
       top_pinch_at(closing, approach, width, options_.shallow_grip_depth_m);
   };

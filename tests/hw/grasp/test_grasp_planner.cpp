@@ -41,9 +41,9 @@ TEST(GraspPlanner, BoxGraspIsCentredAndAcrossTheNarrowSide) {
   const Eigen::Vector3d mid = pad_centre(c, planner.gripper());
   EXPECT_NEAR(mid.x(), 0.40, 1e-6);
   EXPECT_NEAR(mid.y(), 0.10, 1e-6);
-  // The fingertips 2.5 cm below the top (6 cm): at 3.5 cm.
+  // The fingertips 3.5 cm below the top (6 cm; the deep grip comes first): at 2.5 cm.
   const Eigen::Vector3d tip = c.T_world_ee_grasp * Eigen::Vector3d(0, 0, c.pad_front_z_m);
-  EXPECT_NEAR(tip.z(), 0.035, 1e-6);
+  EXPECT_NEAR(tip.z(), 0.025, 1e-6);
   EXPECT_NEAR(c.width_m, 0.05, 1e-9);
   EXPECT_NEAR(c.margin_m, 0.5 * (planner.gripper().max_opening_m - 0.05), 1e-9);
   // Pre-grasp 10 cm straight above, lift 10 cm above the grasp.

@@ -1,21 +1,26 @@
 #pragma once
 // Grasps from a map object (issue 8). Candidates:
 //   cuboid   - a top pinch across its narrower horizontal side, at its centre (the two
-//              ways round the approach axis);
+//              ways round the approach axis; a square footprint, sides within 1 cm, both);
 //   cylinder - a top pinch across the diameter (8 closing directions), and a side grasp
 //              at 60 % of its height (the approach axis horizontal, 5 azimuths facing the
 //              arm's base), both only when the diameter fits the gripper.
 // Top pinches come straight down and also leaning (up to 75 deg from vertical, mostly
-// outward from the arm's base, scored a little lower). Every candidate has a pre-grasp 10 cm back along its approach axis (above the object for
-// a top pinch) and a lift pose 10 cm above the grasp. It is feasible when IK reaches the
-// pre-grasp, grasp and lift poses within the joint limits, the arm (links, open fingers,
-// camera) is free of the desk and the other objects at every pose and every 1 cm on the
-// straight approach and lift, the hand and the finger links stay 3 mm off the target itself
-// on the approach and at the grasp, and a joint path from the start joints to the pre-grasp is
-// free (the target counts as an obstacle there). Feasible candidates are scored by the
-// clearance of the open fingers from the neighbours and the opening margin; the best one
-// wins. Objects wider than the gripper, and objects with no feasible candidate, get a
-// reason a person can read.
+// outward from the arm's base, a box's also square to its closing axis, scored lower),
+// first 3.5 cm deep, then 2.5 cm (leaning on objects 8 cm tall or more, also 1.5 cm).
+// Every candidate has a pre-grasp 10 cm back along its approach axis (above the object
+// for a top pinch) and a lift pose 10 cm above the grasp. It is feasible when IK reaches
+// the grasp, the pre-grasp and the lift poses within the joint limits (the straight lines
+// between them step by step from the grasp, or else from the pre-grasp down), the arm
+// (links, pre-shaped fingers, camera) is free of the desk and the other objects at every
+// pose and every 1 cm on the straight approach and lift, the hand and the finger links
+// stay 3 mm off the target itself on the approach and at the grasp, and a joint path from
+// the start joints to the pre-grasp is free (straight in joint space, or through a pose
+// above the pre-grasp; the target counts as an obstacle there). Candidates are scored by
+// the clearance of the fingers from the neighbours and the opening margin, less for lean,
+// a tilted pinch and side grasps; checked best first, the first feasible one wins.
+// Objects wider than the gripper, and objects with no feasible candidate, get a reason a
+// person can read.
 // Not thread-safe (owns an IK solver): one planner per thread.
 #include <memory>
 #include <string>
@@ -36,9 +41,11 @@ struct GraspPlannerOptions {
   double pregrasp_m = 0.10;          // pre-grasp distance back along the approach axis, m
   double lift_m = 0.10;              // lift above the grasp, m
   double min_margin_m = 0.008;       // the open gripper must exceed the object by this per side, m
-  double grip_depth_m = 0.025;       // top pinch: the fingertips this far below the object's top, m
+  double grip_depth_m = 0.025;       // top pinch: the fingertips this far below the object's top, m (after deep_grip_depth_m)
+  double deep_grip_depth_m = 0.035;  // top pinches are first tried this deep (0: not), m
   double shallow_grip_depth_m = 0.015;   // leaning top pinches also this deep, m (0: not)
   double shallow_grip_min_tilt_deg = 40.0;  // ... from this lean on
+  double shallow_grip_min_height_m = 0.08;  // ... on objects this tall (a small block slips from a shallow grip)
   double square_tolerance_m = 0.01;  // a box's sides closer than this are both "the narrower", m
   double min_tip_above_desk_m = 0.015;  // the fingertip plane stays this far above the desk, m
   double side_height_fraction = 0.6;  // side grasp at this fraction of the cylinder's height
