@@ -93,9 +93,9 @@ PickRun pick_all(const sim::Scene& scene, const arm::ArmModel& model, const slam
   PickRun run;
   run.map_after = map;
   const size_t n = map.objects.size();
-  // Plans by map object (index into `map`), made from the current map; a feasible plan
-  // stays feasible when another object leaves the map (one obstacle fewer), an infeasible
-  // one is made again after each pick.
+  // Plans by map object (index into `map`), made from the current map. A feasible plan
+  // stays feasible when another object leaves the map (one obstacle fewer); after a pick,
+  // the plans near it and the ones a collision made infeasible are made again.
   std::vector<GraspPlan> plans(n);
   std::vector<bool> planned(n, false), done(n, false);
   auto current_index = [&](size_t m) {
