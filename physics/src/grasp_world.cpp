@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hollow_cup_shape.hpp"
+
 namespace activemap::physics {
 namespace {
 
@@ -159,7 +161,9 @@ GraspWorld::GraspWorld(double desk_z, const std::vector<GraspObject>& objects, c
 
   for (const auto& o : objects) {
     std::unique_ptr<btCollisionShape> shape;
-    if (o.shape == slam::ObjectShape::cylinder)
+    if (o.shape == slam::ObjectShape::cylinder && o.hollow)
+      shape = std::make_unique<HollowCupShape>(HollowCupSize{o.size.x(), o.size.z()}, options.collision_margin_m);
+    else if (o.shape == slam::ObjectShape::cylinder)
       shape = std::make_unique<btCylinderShapeZ>(btVector3(0.5 * o.size.x(), 0.5 * o.size.x(), 0.5 * o.size.z()));
     else
       shape = std::make_unique<btBoxShape>(bt(0.5 * o.size));

@@ -26,6 +26,9 @@ struct GraspObject {
   Eigen::Vector3d size{0.05, 0.05, 0.05};  // full extents, m (cylinder: d, d, h along its z)
   double mass_kg = 0.1;
   double friction = 0.6;
+  // A cylinder only: a hollow cup open at the top (a bottom disc and wall segments, 6 mm
+  // walls, 8 mm bottom; physics/src/hollow_cup_shape), so that objects dropped in stay in.
+  bool hollow = false;
 };
 
 struct GripperBodies {  // all in the end-effector frame, m
