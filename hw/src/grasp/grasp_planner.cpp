@@ -309,7 +309,8 @@ void GraspPlanner::check_candidate(GraspCandidate& c, const arm::JointVector& q_
   c.feasible = true;
 }
 
-GraspPlan GraspPlanner::plan(const slam::ObjectMap& map, size_t target, const arm::JointVector& q_start) {
+GraspPlan GraspPlanner::plan(const slam::ObjectMap& map, size_t target, const arm::JointVector& q_start,
+                             const std::function<bool(GraspCandidate&)>& accept) {
   if (target >= map.objects.size()) throw std::out_of_range("grasp planner: no map object " + std::to_string(target));
   const slam::MapObject& o = map.objects[target];
   GraspPlan plan;
@@ -366,6 +367,10 @@ GraspPlan GraspPlanner::plan(const slam::ObjectMap& map, size_t target, const ar
                    [&](size_t a, size_t b) { return plan.candidates[a].score > plan.candidates[b].score; });
   for (size_t i : order) {
     check_candidate(plan.candidates[i], q_start);
+    if (plan.candidates[i].feasible && accept && !accept(plan.candidates[i])) {
+      plan.candidates[i].feasible = false;
+      if (plan.candidates[i].why.empty()) plan.candidates[i].why = "rejected by the caller";
+    }
     if (plan.candidates[i].feasible) {
       plan.best = static_cast<int>(i);
       plan.ok = true;

@@ -17,6 +17,7 @@
 // wins. Objects wider than the gripper, and objects with no feasible candidate, get a
 // reason a person can read.
 // Not thread-safe (owns an IK solver): one planner per thread.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -98,8 +99,11 @@ class GraspPlanner {
   ~GraspPlanner();
 
   // Grasps for map.objects[target] (the rest are neighbours and obstacles) from the
-  // joints q_start. Throws std::out_of_range on a bad index.
-  GraspPlan plan(const slam::ObjectMap& map, size_t target, const arm::JointVector& q_start);
+  // joints q_start. Throws std::out_of_range on a bad index. With `accept`, a feasible
+  // candidate is chosen only when accept(candidate) also says yes (e.g. it can be placed);
+  // accept may set the candidate's why when it says no.
+  GraspPlan plan(const slam::ObjectMap& map, size_t target, const arm::JointVector& q_start,
+                 const std::function<bool(GraspCandidate&)>& accept = {});
 
   const GripperGeometry& gripper() const { return gripper_; }
   const GraspPlannerOptions& options() const { return options_; }
