@@ -1,0 +1,8 @@
+# Placement (issue 8): task goals from the map's classes and sizes (not the truth), and the
+# place planner with the real KDL IK and FCL arm collision of the MICO.
+activemap_add_test(hw_place_tests
+  SOURCES
+    test_place_tasks.cpp
+    test_place_planner.cpp
+  LIBS activemap_hw)
+target_include_directories(hw_place_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/hw/grasp)
