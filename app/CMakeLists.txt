@@ -20,6 +20,8 @@ add_executable(activemap
   explore_command.cpp
   bench_command.cpp
   grasp_command.cpp
+  place_command.cpp
+  place_video.cpp
   ar_model.cpp
   ar_command.cpp
 )

@@ -208,6 +208,23 @@ int run_cli(int argc, char** argv) {
   grasp_cmd->add_option("--force", grasp.force_n, "Finger force limit, N")->capture_default_str();
   grasp_cmd->add_option("--out", grasp.out, "Output folder (created)")->required();
 
+  // place
+  PlaceOptions place;
+  auto* place_cmd = cli.add_subcommand(
+      "place",
+      "Run a placement task on the simulated desk from an object map: blocks-into-cup, sort-cups or\n"
+      "sort-bottles; goals from the map's classes and sizes, grasps and places checked with IK and collision,\n"
+      "run in a Bullet world of the true objects (hollow cups), the goals checked there. Writes place.json\n"
+      "(task, success, per goal), place.md, run.json and place.mp4 (or place.avi). Exit 0 on success");
+  place_cmd->add_option("--scene", place.scene, "Scene YAML file (the truth the task runs against)")->required();
+  place_cmd->add_option("--task", place.task, "blocks-into-cup | sort-cups | sort-bottles")->required();
+  place_cmd->add_option("--map", place.map, "Object map (RUN/map.json of explore or map)");
+  place_cmd->add_option("--explore", place.explore, "Explore first for the map: object or init");
+  place_cmd->add_option("--seed", place.seed, "Seed of the joint noise (and the exploration)")->capture_default_str();
+  place_cmd->add_option("--force", place.force_n, "Finger force limit, N")->capture_default_str();
+  place_cmd->add_option("--fps", place.fps, "Video frames per simulated second")->capture_default_str();
+  place_cmd->add_option("--out", place.out, "Output folder (created)")->required();
+
   // ar
   ArCommandOptions arc;
   auto* ar_cmd = cli.add_subcommand(
@@ -279,6 +296,7 @@ int run_cli(int argc, char** argv) {
   if (*expl_cmd) return run_explore(expl);
   if (*bench_cmd) return run_bench(bench);
   if (*grasp_cmd) return run_grasp(grasp);
+  if (*place_cmd) return run_place(place);
   if (*ar_cmd) return run_ar(arc);
   return kExitBadInput;
 }

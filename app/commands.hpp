@@ -126,6 +126,21 @@ struct GraspOptions {
 };
 int run_grasp(const GraspOptions& o);
 
+// activemap place --scene FILE --task NAME (--map RUN/map.json | --explore object|init)
+// --out DIR: one placement task in the physics grasp world (app/place_command.cpp);
+// place.json, place.md, run.json, place.mp4 (or .avi). Exit 0 when the task succeeds.
+struct PlaceOptions {
+  std::filesystem::path scene;
+  std::string task;                // blocks-into-cup | sort-cups | sort-bottles
+  std::filesystem::path map;       // an object map (map.json) ...
+  std::string explore;             // ... or explore first: object | init
+  uint64_t seed = 1;               // joint noise (and the exploration)
+  double force_n = 20.0;           // finger force limit, N
+  double fps = 15.0;               // video frames per simulated second
+  std::filesystem::path out;
+};
+int run_place(const PlaceOptions& o);
+
 // activemap ar (--run DIR | --scene FILE --map map.json) --model FILE.glb --drop "x y z"
 // --out ar.mp4: virtual glTF models dropped, placed or fixed in the mapped desk, hidden by
 // and colliding with the map's objects (app/ar_command.cpp); MP4 (or MJPG .avi), a contact

@@ -1,0 +1,207 @@
+// activemap place: one placement task of issue 8 (blocks-into-cup, sort-cups, sort-bottles)
+// on the simulated desk from an object map (hw/grasp/place_session): place.json, place.md,
+// run.json and the video of the physics world (place.mp4, or place.avi with MJPG).
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "activemap/hw/arm/scene_arm.hpp"
+#include "activemap/hw/grasp/place_session.hpp"
+#include "activemap/render/render_error.hpp"
+#include "activemap/slam/io/atomic_file.hpp"
+#include "activemap/slam/map/map_json.hpp"
+#include "commands.hpp"
+#include "explore_session.hpp"
+#include "map_outputs.hpp"
+#include "map_session.hpp"
+#include "place_video.hpp"
+#include "run_info.hpp"
+#include "scene_input.hpp"
+
+namespace activemap::app {
+namespace {
+
+std::string task_list() {
+  std::string s;
+  for (const auto& n : hw::grasp::place_task_names()) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+nlohmann::json xyz(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+int run_place(const PlaceOptions& o) {
+  const auto t0 = Clock::now();
+  const auto task = hw::grasp::parse_place_task(o.task);
+  if (!task) {
+    std::fprintf(stderr, "activemap place: unknown task '%s' (tasks: %s)\n", o.task.c_str(), task_list().c_str());
+    return kExitBadInput;
+  }
+  if (o.map.empty() == o.explore.empty()) {
+    std::fprintf(stderr, "activemap place: give exactly one of --map FILE or --explore object|init\n");
+    return kExitBadInput;
+  }
+  if (!o.explore.empty() && o.explore != "object" && o.explore != "init") {
+    std::fprintf(stderr, "activemap place: --explore must be object or init (got '%s')\n", o.explore.c_str());
+    return kExitBadInput;
+  }
+  if (!(o.force_n > 0.0) || !(o.fps > 0.0)) {
+    std::fprintf(stderr, "activemap place: --force and --fps must be > 0\n");
+    return kExitBadInput;
+  }
+  const auto scene = load_scene_for_command(o.scene);
+  if (!scene) return kExitBadInput;
+
+  slam::ObjectMap map;
+  std::string map_source;
+  double explore_s = 0.0;
+  if (!o.map.empty()) {
+    try {
+      map = slam::read_object_map(o.map);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "activemap place: %s\n", e.what());
+      return kExitBadInput;
+    }
+    map_source = o.map.string();
+  } else {
+    ExploreConfig cfg;
+    cfg.strategy = o.explore;
+    cfg.seed = o.seed;
+    try {
+      spdlog::info("exploring {} ({}) for the map", scene->file.filename().string(), o.explore);
+      const auto te = Clock::now();
+      ExploreResult r = run_exploration(*scene, cfg);
+      explore_s = seconds_since(te);
+      map = std::move(r.map);
+    } catch (const render::RenderError& e) {
+      std::fprintf(stderr, "activemap place: the renderer failed: %s\n", e.what());
+      return kExitFailure;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "activemap place: exploration failed: %s\n", e.what());
+      return kExitFailure;
+    }
+    map_source = "explore --strategy " + o.explore;
+    std::filesystem::create_directories(o.out);
+    slam::write_object_map(o.out / "map.json", map);
+  }
+
+  std::optional<hw::arm::ArmModel> model;
+  try {
+    model.emplace(hw::arm::load_arm_model(scene->arm));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "activemap place: %s\n", e.what());
+    return kExitBadInput;
+  }
+  const hw::grasp::TaskGoals goals = hw::grasp::plan_task_goals(*task, map);
+  if (!goals.ok) {
+    std::fprintf(stderr, "activemap place: %s\n", goals.why.c_str());
+    return kExitFailure;
+  }
+  std::filesystem::create_directories(o.out);
+  hw::grasp::PlaceSessionOptions popt;
+  popt.pick.finger_force_n = o.force_n;
+  popt.pick.seed = o.seed;
+  popt.frame_dt_s = 1.0 / o.fps;
+  std::unique_ptr<PlaceVideo> video;
+  hw::grasp::PlaceRun run;
+  const auto tp = Clock::now();
+  try {
+    video = std::make_unique<PlaceVideo>(*scene, hw::grasp::gripper_geometry(*model), o.out / "place.mp4", o.fps);
+    spdlog::info("{}: {} goal(s) from the map", o.task, goals.goals.size());
+    run = hw::grasp::run_place_task(*scene, *model, map, *task, popt,
+                                    [&](const physics::GraspWorld& w, double pad_front_z_m) {
+                                      video->add_frame(w, pad_front_z_m);
+                                      if (video->writer().frames_written() % 150 == 0)
+                                        spdlog::info("  sim {:.1f} s", w.time_s());
+                                    });
+    video->close();
+    write_png_atomic(o.out / "place_sheet.png", video->contact_sheet());
+  } catch (const render::RenderError& e) {
+    std::fprintf(stderr, "activemap place: the renderer or the video writer failed: %s\n", e.what());
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "activemap place: %s\n", e.what());
+    return kExitFailure;
+  }
+  const double place_s = seconds_since(tp);
+
+  int done = 0;
+  nlohmann::json goals_json = nlohmann::json::array();
+  for (const auto& g : run.goals) {
+    done += g.success ? 1 : 0;
+    nlohmann::json j = {{"map_id", g.goal.map_id},
+                        {"map_class", g.goal.map_class},
+                        {"true_name", g.true_name},
+                        {"goal", g.goal.into_cup ? "into cup" : "slot " + std::to_string(g.goal.slot)},
+                        {"goal_xy", {g.goal.goal_xy.x(), g.goal.goal_xy.y()}},
+                        {"key", g.goal.key},
+                        {"grasp_kind", g.grasp_kind},
+                        {"grasped", g.grasped},
+                        {"placed", g.placed},
+                        {"success", g.success},
+                        {"final_centre", xyz(g.final_centre)},
+                        {"error_m", g.error_m},
+                        {"why", g.why}};
+    if (g.goal.into_cup) {
+      j["cup_map_id"] = g.goal.cup_map_id;
+      j["cup_true_name"] = g.cup_true_index >= 0 ? scene->objects[static_cast<size_t>(g.cup_true_index)].name : "";
+    }
+    goals_json.push_back(j);
+    spdlog::info("  {} {} ({}): {}{}", g.goal.map_class, g.goal.map_id, g.true_name, g.success ? "ok" : "failed",
+                 g.success ? "" : ": " + g.why);
+  }
+  nlohmann::json j;
+  j["task"] = o.task;
+  j["success"] = run.success;
+  j["why"] = run.success ? "" : (!run.why.empty() ? run.why : !run.order_ok && done == static_cast<int>(run.goals.size()) ? "the order is wrong" : "a goal failed");
+  j["scene"] = scene->file.string();
+  j["map"] = map_source;
+  j["seed"] = o.seed;
+  j["goals_met"] = done;
+  j["goals_total"] = run.goals.size();
+  j["order_ok"] = run.order_ok;
+  j["sim_s"] = run.sim_s;
+  j["goals"] = goals_json;
+  j["video"] = video->writer().path().filename().string();
+  slam::io::write_file_atomic(o.out / "place.json", j.dump(2) + "\n");
+
+  std::ostringstream md;
+  md << "# " << o.task << " on " << scene->file.filename().string() << "\n\nMap: " << map_source << "; seed " << o.seed
+     << ". **" << (run.success ? "Success" : "Failed") << "**: " << done << " / " << run.goals.size()
+     << " goals met" << (*task == hw::grasp::PlaceTask::kBlocksIntoCup ? "" : run.order_ok ? ", order right" : ", order wrong")
+     << "; " << run.sim_s << " s simulated. Video: " << video->writer().path().filename().string() << ".\n\n";
+  md << "| map object | true object | goal | grasp | met | error (cm) | why |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& g : run.goals) {
+    char err[32];
+    std::snprintf(err, sizeof err, "%.1f", 100.0 * g.error_m);
+    md << "| " << g.goal.map_class << " " << g.goal.map_id << " | " << g.true_name << " | "
+       << (g.goal.into_cup ? "into cup " + std::to_string(g.goal.cup_map_id) : "slot " + std::to_string(g.goal.slot))
+       << " | " << g.grasp_kind << " | " << (g.success ? "yes" : "no") << " | " << (g.error_m >= 0 ? err : "-") << " | "
+       << g.why << " |\n";
+  }
+  slam::io::write_file_atomic(o.out / "place.md", md.str());
+
+  RunInfo info;
+  info.command = "place";
+  info.seed = std::to_string(o.seed);
+  info.wall_s = seconds_since(t0);
+  info.timings_s = {{"explore", explore_s}, {"place", place_s}};
+  info.results = {{"success", run.success ? 1.0 : 0.0},
+                  {"goals_met", static_cast<double>(done)},
+                  {"goals_total", static_cast<double>(run.goals.size())},
+                  {"sim_s", run.sim_s}};
+  write_run_info(o.out, info);
+  std::printf("place: %s on %s: %s (%d / %zu goals met%s), %.0f s\n", o.task.c_str(), scene->file.filename().c_str(),
+              run.success ? "success" : "failed", done, run.goals.size(),
+              *task == hw::grasp::PlaceTask::kBlocksIntoCup ? "" : run.order_ok ? ", order right" : ", order wrong",
+              info.wall_s);
+  std::printf("wrote %s/{place.json, place.md, run.json, %s, place_sheet.png}\n", o.out.c_str(),
+              video->writer().path().filename().c_str());
+  return run.success ? kExitOk : kExitFailure;
+}
+
+}  // namespace activemap::app
