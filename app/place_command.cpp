@@ -96,7 +96,10 @@ int run_place(const PlaceOptions& o) {
     std::fprintf(stderr, "activemap place: %s\n", e.what());
     return kExitBadInput;
   }
-  const hw::grasp::TaskGoals goals = hw::grasp::plan_task_goals(*task, map);
+  hw::grasp::TaskLayoutOptions layout;
+  layout.desk_min = scene->desk.min_corner();
+  layout.desk_max = scene->desk.max_corner();
+  const hw::grasp::TaskGoals goals = hw::grasp::plan_task_goals(*task, map, layout);
   if (!goals.ok) {
     std::fprintf(stderr, "activemap place: %s\n", goals.why.c_str());
     return kExitFailure;

@@ -37,8 +37,8 @@ PlaceVideo::PlaceVideo(const hw::sim::Scene& scene, const hw::grasp::GripperGeom
   renderer_.set_lights(lights, static_cast<float>(scene.ambient));
   renderer_.set_background({0.08f, 0.08f, 0.1f});
   // Behind and above the arm's base, looking at the desk's centre (OpenCV axes).
-  const Eigen::Vector3d eye(-0.30, 0.0, 0.70);
-  const Eigen::Vector3d target(scene.desk.centre.x(), scene.desk.centre.y(), scene.desk.height);
+  const Eigen::Vector3d eye(-0.45, 0.0, 0.80);
+  const Eigen::Vector3d target(scene.desk.centre.x(), scene.desk.centre.y(), scene.desk.height + 0.12);
   const Eigen::Vector3d z = (target - eye).normalized();
   const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
   camera_.T_world_camera.linear().col(0) = x;
@@ -47,7 +47,7 @@ PlaceVideo::PlaceVideo(const hw::sim::Scene& scene, const hw::grasp::GripperGeom
   camera_.T_world_camera.translation() = eye;
   camera_.K.width = 640;
   camera_.K.height = 480;
-  camera_.K.fx = camera_.K.fy = 560.0;
+  camera_.K.fx = camera_.K.fy = 520.0;
   camera_.K.cx = 319.5;
   camera_.K.cy = 239.5;
   writer_ = std::make_unique<render::VideoWriter>(requested, cv::Size(camera_.K.width, camera_.K.height), fps);

@@ -93,8 +93,7 @@ TaskGoals line_up(const slam::ObjectMap& map, const std::vector<size_t>& members
     g.key = keys[static_cast<size_t>(j)];
     out.goals.push_back(g);
   }
-  // Carry the objects whose slot is farthest from the others first? Any order works: every
-  // slot is clear of every other object. Keep left to right.
+  // Any order works (every slot is clear of every other object): left to right.
   out.ok = true;
   return out;
 }
