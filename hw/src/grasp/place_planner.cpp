@@ -167,7 +167,7 @@ PlacePlan PlacePlanner::plan(const slam::ObjectMap& map, size_t held, const Gras
     const double carry_z = std::max({T_lift.translation().z(), T_above.translation().z(), need_z});
     const slam::Isometry3 T_lift_up = raised_to(T_lift, carry_z), T_above_up = raised_to(T_above, carry_z);
     // The descent from above, checked upwards from the place.
-    arm::JointVector q_above, q_above_up, q_retreat;
+    arm::JointVector q_above, q_retreat;
     if (!line_free(T_place, T_above, r.q, coll, &q_above, &why)) {
       fail("descent " + why);
       continue;
@@ -176,57 +176,82 @@ PlacePlan PlacePlanner::plan(const slam::ObjectMap& map, size_t held, const Gras
       fail("retreat " + why);
       continue;
     }
-    // Over to above the goal by a collision-checked joint path (a straight line of the hand
-    // can cross a wrist singularity), the held object above what it passes over: first
-    // straight from the lift to above the place pose; else up to the carry height, over,
-    // and down.
-    auto sweep_hit = [&](const arm::JointPath& jp, std::vector<slam::Isometry3>* poses) {
-      for (size_t k = 1; k < jp.q.size(); ++k) {
-        const slam::Isometry3 T = model_.T_world_ee(jp.q[k]);
-        const Eigen::Vector2d xy = (T * T_object_ee.inverse()).translation().head<2>();
+    // Over to above the goal, the held object above what it passes over and kept upright
+    // (a hand that turns on the way lets a pinched object swing round the closing axis, and
+    // it stays swung). First straight lines of the hand (its orientation slerped: an upright
+    // object stays upright): straight over when nothing near the way is taller, else up to
+    // the carry height, over and down. Where those meet a wrist singularity (IK branch
+    // change), a collision-checked joint path, straight or raised, with the checks on its
+    // poses.
+    const double up_tilt_limit =
+        std::max(std::acos(std::clamp((T_lift * T_object_ee.inverse()).linear()(2, 2), -1.0, 1.0)),
+                 std::acos(std::clamp(T_goal.linear()(2, 2), -1.0, 1.0))) +
+        options_.max_carry_tilt_deg * kPi / 180.0;
+    auto poses_hit = [&](const std::vector<slam::Isometry3>& poses) {
+      for (const slam::Isometry3& T : poses) {
+        const slam::Isometry3 T_world_held = T * T_object_ee.inverse();
+        const double up_tilt = std::acos(std::clamp(T_world_held.linear()(2, 2), -1.0, 1.0));
+        if (up_tilt > up_tilt_limit)
+          return "the held object would tilt by " + std::to_string(static_cast<int>(std::lround(up_tilt * 180.0 / kPi))) +
+                 " deg";
+        const Eigen::Vector2d xy = T_world_held.translation().head<2>();
         const double bottom = T.translation().z() - bottom_below_ee;
         for (size_t i = 0; i < map.objects.size(); ++i) {
           if (i == held || !slam::valid_object(map.objects[i])) continue;
           if (distance_to_footprint(xy, footprint_of(map.objects[i])) < r_held + 0.5 * options_.carry_corridor_m &&
               bottom < upright_solid(map.objects[i]).top_z + 0.5 * options_.carry_clearance_m)
-            return map.objects[i].class_name + " " + std::to_string(map.objects[i].id);
+            return "the held object would pass through " + map.objects[i].class_name + " " +
+                   std::to_string(map.objects[i].id);
         }
-        poses->push_back(T);
       }
       return std::string();
     };
-    std::vector<slam::Isometry3> carry{T_lift};
-    bool carried = false;
-    {
-      const arm::PathResult direct = arm::plan_joint_path(model_, &coll, grasp.q_lift, q_above);
-      std::vector<slam::Isometry3> poses = carry;
-      if (direct.ok && sweep_hit(direct.path, &poses).empty()) {
-        carry = std::move(poses);
-        carried = true;
+    const bool raise = need_z > std::min(T_lift.translation().z(), T_above.translation().z()) + 1e-4;
+    std::vector<slam::Isometry3> carry;
+    std::string carry_why;
+    {  // straight lines
+      std::vector<slam::Isometry3> lines{T_lift};
+      if (raise) {
+        lines.push_back(T_lift_up);
+        lines.push_back(T_above_up);
       }
+      lines.push_back(T_above);
+      arm::JointVector q = grasp.q_lift;
+      bool ok = true;
+      for (size_t k = 1; k < lines.size() && ok; ++k) ok = line_free(lines[k - 1], lines[k], q, coll, &q, &carry_why);
+      if (ok && model_.distance(q, q_above) > options_.max_joint_step_rad) {
+        ok = false;
+        carry_why = "the straight carry ends on another IK branch than the descent starts";
+      }
+      if (ok) carry = lines;
     }
-    if (!carried) {
-      arm::JointVector q_lift_up;
-      if (!line_free(T_above, T_above_up, q_above, coll, &q_above_up, &why)) {
-        fail("descent from the carry height " + why);
-        continue;
+    for (int raised = 0; raised < 2 && carry.empty(); ++raised) {  // joint paths
+      std::vector<slam::Isometry3> poses{T_lift};
+      arm::JointVector q_from = grasp.q_lift, q_to = q_above;
+      if (raised) {
+        if (!line_free(T_lift, T_lift_up, grasp.q_lift, coll, &q_from, &carry_why) ||
+            !line_free(T_above, T_above_up, q_above, coll, &q_to, &carry_why))
+          break;
+        poses.push_back(T_lift_up);
       }
-      if (!line_free(T_lift, T_lift_up, grasp.q_lift, coll, &q_lift_up, &why)) {
-        fail("carry up " + why);
-        continue;
-      }
-      const arm::PathResult path = arm::plan_joint_path(model_, &coll, q_lift_up, q_above_up);
+      const arm::PathResult path = arm::plan_joint_path(model_, &coll, q_from, q_to);
       if (!path.ok) {
-        fail("carry no free joint path: " + path.why);
+        carry_why = "no free joint path: " + path.why;
         continue;
       }
-      carry.push_back(T_lift_up);
-      if (const std::string hit = sweep_hit(path.path, &carry); !hit.empty()) {
-        fail("carry the held object would pass through: " + hit);
+      for (size_t k = 1; k < path.path.q.size(); ++k) poses.push_back(model_.T_world_ee(path.path.q[k]));
+      if (const std::string hit = poses_hit(poses); !hit.empty()) {
+        carry_why = "joint path: " + hit;
         continue;
       }
-      carry.push_back(T_above_up);
+      if (raised) poses.push_back(T_above_up);
+      carry = std::move(poses);
     }
+    if (carry.empty()) {
+      fail("carry " + carry_why);
+      continue;
+    }
+    carry.pop_back();  // T_above (or the FK of the joints there), pushed below
     carry.push_back(T_above);
     plan.ok = true;
     plan.yaw_offset_rad = yaw;

@@ -65,13 +65,17 @@ TEST(PlacePlanner, CarriesOverATallObjectInTheWay) {
   // The block's bottom clears the bottle's top by the carry clearance.
   const double bottom_below_ee = h.grasp.T_world_ee_grasp.translation().z();  // block bottom at z = 0
   EXPECT_GE(p.carry_z_m - bottom_below_ee, 0.25 + 0.03 - 1e-9);
-  // Wherever the hand passes over the bottle, the block's bottom is above its top.
+  // Wherever the hand passes over the bottle (the carry's poses joined by straight lines,
+  // as the physics moves it), the block's bottom is above its top.
   int over = 0;
-  for (const auto& T : p.T_world_ee_carry) {
-    if ((T.translation().head<2>() - Eigen::Vector2d(0.33, 0.02)).norm() > 0.05) continue;
-    ++over;
-    EXPECT_GT(T.translation().z() - bottom_below_ee, 0.25 + 0.015);
-  }
+  for (size_t k = 1; k < p.T_world_ee_carry.size(); ++k)
+    for (int i = 0; i <= 20; ++i) {
+      const Eigen::Vector3d t = p.T_world_ee_carry[k - 1].translation() +
+                                (p.T_world_ee_carry[k].translation() - p.T_world_ee_carry[k - 1].translation()) * (i / 20.0);
+      if ((t.head<2>() - Eigen::Vector2d(0.33, 0.02)).norm() > 0.05) continue;
+      ++over;
+      EXPECT_GT(t.z() - bottom_below_ee, 0.25 + 0.015);
+    }
   EXPECT_GT(over, 0);
 }
 

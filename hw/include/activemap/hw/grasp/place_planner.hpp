@@ -1,10 +1,12 @@
 #pragma once
 // Placing a grasped object (issue 8): from the lift pose of its grasp, the hand carries it
-// straight up to a carry height (its bottom clears, by carry_clearance_m, every map object
-// whose footprint comes near the straight way), over to above the goal by a collision-checked
-// joint path (a straight line of the hand there can cross a wrist singularity; the held
-// object must stay above what it passes over), straight down to the place pose, where the
-// fingers open; then the hand retreats straight up. The place pose keeps the grasp: the
+// over to above the goal: by straight lines (straight over, or when a map object near the
+// way is taller, up to a carry height where the object's bottom clears it by
+// carry_clearance_m, over and down), else by a collision-checked joint path (straight lines
+// can cross a wrist singularity) on which the held object stays above what it passes over
+// and within max_carry_tilt_deg of upright (a turning hand lets a pinched object swing round
+// the closing axis); then straight down to the place pose, where the fingers open; then the
+// hand retreats straight up. The place pose keeps the grasp: the
 // object at the goal, its grasp-to-object transform as at the grasp; its yaw at the goal
 // may turn by yaw_offsets_deg (upright cylinders and blocks dropped into a cup look the same
 // any way round). Feasible when IK (KDL, as the grasp planner) reaches the place pose and
@@ -30,6 +32,7 @@ struct PlacePlannerOptions {
   double retreat_m = 0.10;          // straight up after the release, m
   double carry_clearance_m = 0.03;  // the held object's bottom above what it passes over, m
   double carry_corridor_m = 0.03;   // objects within this of the held footprint's way count, m
+  double max_carry_tilt_deg = 8.0;  // the held object's up axis turns at most this beyond its ends' on the carry
   double straight_step_m = 0.01;    // lines checked this often, m
   double max_joint_step_rad = 0.35;
   std::vector<double> yaw_offsets_deg{0, 30, -30, 60, -60, 90, -90, 120, -120, 150, -150, 180};
