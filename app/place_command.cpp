@@ -109,6 +109,7 @@ int run_place(const PlaceOptions& o) {
   popt.pick.finger_force_n = o.force_n;
   popt.pick.seed = o.seed;
   popt.frame_dt_s = 1.0 / o.fps;
+  popt.progress = [](const std::string& line) { spdlog::info("  {}", line); };
   std::unique_ptr<PlaceVideo> video;
   hw::grasp::PlaceRun run;
   const auto tp = Clock::now();

@@ -121,11 +121,19 @@ PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, con
     motion.move(up, 0.1);
   };
 
+  auto say = [&](const std::string& line) {
+    if (options.progress) options.progress(line);
+  };
   for (const TaskGoal& goal : goals.goals) {
     GoalResult gr;
     gr.goal = goal;
     gr.true_index = match[goal.map_index];
     if (gr.true_index >= 0) gr.true_name = scene.objects[static_cast<size_t>(gr.true_index)].name;
+    const std::string label = goal.map_class + " " + std::to_string(goal.map_id) + " (" +
+                              (gr.true_name.empty() ? "no true object" : gr.true_name) + ") -> " +
+                              (goal.into_cup ? "cup " + std::to_string(goal.cup_map_id)
+                                             : "slot " + std::to_string(goal.slot));
+    say(label + ": planning");
     if (goal.into_cup) gr.cup_true_index = match[goal.cup_map_index];
     const size_t idx = index_of(run.map_after, goal.map_id);
     if (gr.true_index < 0 || (goal.into_cup && gr.cup_true_index < 0)) {
@@ -163,11 +171,14 @@ PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, con
     });
     if (!plan.ok) {
       gr.why = place_why.empty() ? "grasp: " + plan.why : "no grasp that can be placed: " + plan.why;
+      say(label + ": " + gr.why);
       run.goals.push_back(gr);
       continue;
     }
     const GraspCandidate& c = plan.chosen();
     gr.grasp_kind = grasp_kind_name(c.kind);
+    say(label + ": " + gr.grasp_kind + " grasp, carry over " + std::to_string(pp.T_world_ee_carry.size()) +
+        " poses; executing");
     // Grasp.
     const size_t ti = static_cast<size_t>(gr.true_index);
     world.set_open_gap(c.open_gap_m > 0.0 ? c.open_gap_m : 1e9);
@@ -183,6 +194,7 @@ PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, con
     if (!world.between_fingers(ti) || lifted < 0.5 * po.planner.lift_m) {
       gr.why = "the grasp did not hold: the object is " + cm(lifted) + " above the desk after the lift" +
                (world.between_fingers(ti) ? "" : ", not between the fingers");
+      say(label + ": " + gr.why);
       retreat_up();
       run.goals.push_back(gr);
       continue;
@@ -194,6 +206,7 @@ PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, con
     motion.open(1.0);
     motion.move(executed(pp.q_retreat), po.trial.approach_speed_mps);
     gr.placed = true;
+    say(label + ": released");
     slam::MapObject& moved = run.map_after.objects[idx];
     moved.centre = Eigen::Vector3d(pg.centre_world.x(), pg.centre_world.y(), rest_z);
     moved.rpy.z() += pp.yaw_offset_rad;

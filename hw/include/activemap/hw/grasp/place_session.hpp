@@ -31,6 +31,7 @@ struct PlaceSessionOptions {
   double cup_bottom_m = 0.008;
   double settle_s = 1.0;             // the world runs this long before the final check
   double frame_dt_s = 1.0 / 15.0;    // a frame every this many sim seconds (sink only)
+  std::function<void(const std::string&)> progress;  // a line per step of each goal, for a person (optional)
 };
 
 struct GoalResult {
