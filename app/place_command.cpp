@@ -170,6 +170,7 @@ int run_place(const PlaceOptions& o) {
   j["order_ok"] = run.order_ok;
   j["sim_s"] = run.sim_s;
   j["goals"] = goals_json;
+  j["true_left_out"] = run.true_left_out;  // true objects of the task's class no goal moved (map misses)
   j["video"] = video->writer().path().filename().string();
   slam::io::write_file_atomic(o.out / "place.json", j.dump(2) + "\n");
 
@@ -178,6 +179,11 @@ int run_place(const PlaceOptions& o) {
      << ". **" << (run.success ? "Success" : "Failed") << "**: " << done << " / " << run.goals.size()
      << " goals met" << (*task == hw::grasp::PlaceTask::kBlocksIntoCup ? "" : run.order_ok ? ", order right" : ", order wrong")
      << "; " << run.sim_s << " s simulated. Video: " << video->writer().path().filename().string() << ".\n\n";
+  if (!run.true_left_out.empty()) {
+    md << "True objects of the task's class that no goal moved (not in the map as that class):";
+    for (const auto& n : run.true_left_out) md << " " << n;
+    md << ".\n\n";
+  }
   md << "| map object | true object | goal | grasp | met | error (cm) | why |\n|---|---|---|---|---|---|---|\n";
   for (const auto& g : run.goals) {
     char err[32];
@@ -199,6 +205,8 @@ int run_place(const PlaceOptions& o) {
                   {"goals_total", static_cast<double>(run.goals.size())},
                   {"sim_s", run.sim_s}};
   write_run_info(o.out, info);
+  for (const auto& n : run.true_left_out)
+    spdlog::warn("{}: the true {} is not in the map as one (no goal moved it)", o.task, n);
   std::printf("place: %s on %s: %s (%d / %zu goals met%s), %.0f s\n", o.task.c_str(), scene->file.filename().c_str(),
               run.success ? "success" : "failed", done, run.goals.size(),
               *task == hw::grasp::PlaceTask::kBlocksIntoCup ? "" : run.order_ok ? ", order right" : ", order wrong",

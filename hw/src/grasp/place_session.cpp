@@ -256,6 +256,13 @@ PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, con
     for (size_t j = 0; j < by_y.size(); ++j) run.order_ok = run.order_ok && by_y[j]->goal.slot == static_cast<int>(j);
   }
   run.success = all && run.order_ok;
+  const std::string cls = task == PlaceTask::kBlocksIntoCup ? "block" : task == PlaceTask::kSortCups ? "cup" : "bottle";
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    if (scene.objects[i].class_name != cls) continue;
+    bool moved = false;
+    for (const auto& gr : run.goals) moved = moved || gr.true_index == static_cast<int>(i);
+    if (!moved) run.true_left_out.push_back(scene.objects[i].name);
+  }
   run.sim_s = world.time_s() - t0;
   return run;
 }

@@ -48,6 +48,8 @@ TEST(PlaceCli, OneBlockIntoTheLargeCup) {
   EXPECT_EQ(j["goals"][0]["true_name"], "block_a");
   EXPECT_EQ(j["goals"][0]["cup_true_name"], "cup_large");
   EXPECT_TRUE(j["goals"][0]["success"].get<bool>());
+  // The map has one of the scene's two blocks: the other is reported, not moved.
+  EXPECT_EQ(j["true_left_out"], nlohmann::json::array({"block_b"}));
   // Inside: its centre within the cup's inner radius (3.65 cm).
   EXPECT_LT(j["goals"][0]["error_m"].get<double>(), 0.0365);
   EXPECT_TRUE(std::filesystem::exists(out / "place.md"));

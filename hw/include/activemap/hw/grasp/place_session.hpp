@@ -53,6 +53,10 @@ struct PlaceRun {
   std::string why;                   // a task-level failure (the map lacks classes, no line fits)
   std::vector<GoalResult> goals;
   bool order_ok = false;             // sort tasks: the true objects' final y order is the planned one
+  // True objects of the task's class (block / cup / bottle) that no goal moves: the map
+  // missed them or gave them another class. Reported, not counted in success (the goals
+  // are the map's).
+  std::vector<std::string> true_left_out;
   slam::ObjectMap map_after;
   double sim_s = 0.0;                // simulated seconds
 };
