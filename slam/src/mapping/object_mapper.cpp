@@ -218,7 +218,12 @@ struct ObjectMapper::Impl {
         bool same = false;
         bool confused = false;
         if (a.class_name == b.class_name && !co_visible && a.box_valid && b.box_valid) {
-          same = eval::iou_3d(solid_of(a), solid_of(b)) >= 0.3 || objects::welch_t_test(a.points(), b.points()).pass;
+          // Beyond SPEC 2.2, as for the class confusion below: a part of an object mapped on
+          // its own (a fragment from views that saw only that part) lies mostly inside it.
+          const eval::ObjectSolid sa = solid_of(a), sb = solid_of(b);
+          const double smaller = std::min(sa.volume(), sb.volume());
+          same = eval::iou_3d(sa, sb) >= 0.3 || objects::welch_t_test(a.points(), b.points()).pass ||
+                 (smaller > 0.0 && eval::intersection_volume(sa, sb) >= options.confusion_overlap * smaller);
         } else if (a.class_name != b.class_name && a.box_valid && b.box_valid) {
           // Beyond SPEC 2.2: a detector that confuses classes now and then makes a second
           // object of another class in the same place. Two solid objects cannot share

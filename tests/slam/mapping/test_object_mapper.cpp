@@ -191,6 +191,31 @@ TEST(ObjectMapper, ClassConfusionIsMergedIntoTheClassSeenMoreOften) {
   EXPECT_EQ(m.objects[0].class_name, "box");
 }
 
+// A view whose detection covers only one end of a flat book-like box (the rest hidden)
+// overlaps the object's projected box too little to be associated and starts a new
+// object; lying inside the first one, that fragment is merged into it (beyond SPEC 2.2).
+TEST(ObjectMapper, AFragmentInsideAnObjectOfItsClassIsMerged) {
+  ObjectMapper mapper(shapes());
+  mapper.set_table_plane(TablePlane{});
+  const std::vector<TrueSolid> solids = {{"box", ObjectShape::cuboid, {0.45, 0.0, 0.02}, {0.06, 0.085, 0.02}}};
+  int created = 0;
+  for (size_t k = 0; k < kEyes.size(); ++k) {
+    Isometry3 T;
+    RgbdFrame f = render(solids, kEyes[k], kTarget, &T, k);
+    ASSERT_EQ(f.detections.size(), 1u);
+    if (k == 2) {  // only the far end's last fifth
+      Detection& d = f.detections[0];
+      d.y2 = d.y1 + 0.2 * (d.y2 - d.y1);
+    }
+    const auto rep = mapper.add_keyframe(f, T, {});
+    created += rep.created;
+  }
+  EXPECT_EQ(created, 2) << "the cut-off view starts an object of its own";
+  const ObjectMap m = mapper.map();
+  ASSERT_EQ(m.objects.size(), 1u);
+  EXPECT_GT(eval::iou_3d(solid_of(m.objects[0]), solid_of(solids[0])), 0.7);
+}
+
 TEST(ObjectMapper, UnknownClassGetsAGeometricShape) {
   ObjectMapper mapper(shapes());
   mapper.set_table_plane(TablePlane{});

@@ -14,7 +14,8 @@
 //      refinement, joint optimisation in Ceres; cylinders: circle fit on the top view,
 //      height from the table to the top disc's median (or the 99th height percentile);
 //   4. duplicates are merged: same class, never seen in the same keyframe, 3D IoU >= 0.3
-//      or the two-sample (Welch) t test on their points passing; objects of different
+//      or the two-sample (Welch) t test on their points passing or (beyond SPEC) half the
+//      smaller one's volume inside the other (a fragment from a cut-off view); objects of different
 //      classes merge when most of the smaller lies inside the other (class confusion),
 //      keeping the class seen more often.
 // Deterministic: every random choice is seeded from options.seed and the object id.
