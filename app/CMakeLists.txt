@@ -21,6 +21,7 @@ add_executable(activemap
   bench_command.cpp
   grasp_command.cpp
   place_command.cpp
+  map_for_manipulation.cpp
   place_video.cpp
   ar_model.cpp
   ar_command.cpp

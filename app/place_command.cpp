@@ -12,9 +12,8 @@
 #include "activemap/hw/grasp/place_session.hpp"
 #include "activemap/render/render_error.hpp"
 #include "activemap/slam/io/atomic_file.hpp"
-#include "activemap/slam/map/map_json.hpp"
 #include "commands.hpp"
-#include "explore_session.hpp"
+#include "map_for_manipulation.hpp"
 #include "map_outputs.hpp"
 #include "map_session.hpp"
 #include "place_video.hpp"
@@ -41,14 +40,7 @@ int run_place(const PlaceOptions& o) {
     std::fprintf(stderr, "activemap place: unknown task '%s' (tasks: %s)\n", o.task.c_str(), task_list().c_str());
     return kExitBadInput;
   }
-  if (o.map.empty() == o.explore.empty()) {
-    std::fprintf(stderr, "activemap place: give exactly one of --map FILE or --explore object|init\n");
-    return kExitBadInput;
-  }
-  if (!o.explore.empty() && o.explore != "object" && o.explore != "init") {
-    std::fprintf(stderr, "activemap place: --explore must be object or init (got '%s')\n", o.explore.c_str());
-    return kExitBadInput;
-  }
+  if (const int rc = check_map_options("place", o.map, o.explore)) return rc;
   if (!(o.force_n > 0.0) || !(o.fps > 0.0)) {
     std::fprintf(stderr, "activemap place: --force and --fps must be > 0\n");
     return kExitBadInput;
@@ -56,38 +48,11 @@ int run_place(const PlaceOptions& o) {
   const auto scene = load_scene_for_command(o.scene);
   if (!scene) return kExitBadInput;
 
-  slam::ObjectMap map;
-  std::string map_source;
-  double explore_s = 0.0;
-  if (!o.map.empty()) {
-    try {
-      map = slam::read_object_map(o.map);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "activemap place: %s\n", e.what());
-      return kExitBadInput;
-    }
-    map_source = o.map.string();
-  } else {
-    ExploreConfig cfg;
-    cfg.strategy = o.explore;
-    cfg.seed = o.seed;
-    try {
-      spdlog::info("exploring {} ({}) for the map", scene->file.filename().string(), o.explore);
-      const auto te = Clock::now();
-      ExploreResult r = run_exploration(*scene, cfg);
-      explore_s = seconds_since(te);
-      map = std::move(r.map);
-    } catch (const render::RenderError& e) {
-      std::fprintf(stderr, "activemap place: the renderer failed: %s\n", e.what());
-      return kExitFailure;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "activemap place: exploration failed: %s\n", e.what());
-      return kExitFailure;
-    }
-    map_source = "explore --strategy " + o.explore;
-    std::filesystem::create_directories(o.out);
-    slam::write_object_map(o.out / "map.json", map);
-  }
+  MapForManipulation source;
+  if (const int rc = map_for_manipulation("place", *scene, o.map, o.explore, o.seed, o.out, &source)) return rc;
+  slam::ObjectMap& map = source.map;
+  const std::string& map_source = source.source;
+  const double explore_s = source.explore_s;
 
   std::optional<hw::arm::ArmModel> model;
   try {

@@ -1,0 +1,65 @@
+#include "map_for_manipulation.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "activemap/render/render_error.hpp"
+#include "activemap/slam/map/map_json.hpp"
+#include "commands.hpp"
+#include "explore_session.hpp"
+#include "map_session.hpp"
+
+namespace activemap::app {
+
+int check_map_options(const std::string& command, const std::filesystem::path& map_file, const std::string& explore) {
+  if (map_file.empty() == explore.empty()) {
+    std::fprintf(stderr, "activemap %s: give exactly one of --map FILE or --explore object|init\n", command.c_str());
+    return kExitBadInput;
+  }
+  if (!explore.empty() && explore != "object" && explore != "init") {
+    std::fprintf(stderr, "activemap %s: --explore must be object or init (got '%s')\n", command.c_str(),
+                 explore.c_str());
+    return kExitBadInput;
+  }
+  return 0;
+}
+
+int map_for_manipulation(const std::string& command, const hw::sim::Scene& scene,
+                         const std::filesystem::path& map_file, const std::string& explore, uint64_t seed,
+                         const std::filesystem::path& out, MapForManipulation* result) {
+  if (const int rc = check_map_options(command, map_file, explore)) return rc;
+  if (!map_file.empty()) {
+    try {
+      result->map = slam::read_object_map(map_file);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "activemap %s: %s\n", command.c_str(), e.what());
+      return kExitBadInput;
+    }
+    result->source = map_file.string();
+    return 0;
+  }
+  ExploreConfig cfg;
+  cfg.strategy = explore;
+  cfg.seed = seed;
+  try {
+    spdlog::info("exploring {} ({}) for the map", scene.file.filename().string(), explore);
+    const auto te = Clock::now();
+    ExploreResult r = run_exploration(scene, cfg);
+    result->explore_s = seconds_since(te);
+    result->map = std::move(r.map);
+  } catch (const render::RenderError& e) {
+    std::fprintf(stderr, "activemap %s: the renderer failed: %s\n", command.c_str(), e.what());
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "activemap %s: exploration failed: %s\n", command.c_str(), e.what());
+    return kExitFailure;
+  }
+  result->source = "explore --strategy " + explore;
+  std::filesystem::create_directories(out);
+  slam::write_object_map(out / "map.json", result->map);
+  return 0;
+}
+
+}  // namespace activemap::app
