@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "activemap/hw/arm/joint_path.hpp"
+#include "format_cm.hpp"
 #include "object_footprint.hpp"
 
 namespace activemap::hw::grasp {
@@ -13,13 +14,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string fmt_cm(double m) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(1);
-  s << 100.0 * m << " cm";
-  return s.str();
-}
 
 // Ee orientation with the approach axis `z` and the closing axis `x` (both unit, orthogonal).
 Eigen::Matrix3d ee_rotation(const Eigen::Vector3d& x, const Eigen::Vector3d& z) {
@@ -445,8 +439,8 @@ GraspPlan GraspPlanner::plan(const slam::ObjectMap& map, size_t target, const ar
   for (const auto& c : plan.candidates) min_width = std::min(min_width, c.width_m);
   const double usable = gripper_.max_opening_m - 2.0 * options_.min_margin_m;
   if (min_width > usable) {
-    plan.why = "too wide for the gripper: " + fmt_cm(min_width) + " across its narrowest grasp, the gripper opens " +
-               fmt_cm(gripper_.max_opening_m) + " (at most " + fmt_cm(usable) + " with the margin)";
+    plan.why = "too wide for the gripper: " + format_cm(min_width) + " across its narrowest grasp, the gripper opens " +
+               format_cm(gripper_.max_opening_m) + " (at most " + format_cm(usable) + " with the margin)";
     for (auto& c : plan.candidates) c.why = "too wide";
     return plan;
   }

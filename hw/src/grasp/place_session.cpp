@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 
+#include "format_cm.hpp"
 #include "object_footprint.hpp"
 
 namespace activemap::hw::grasp {
@@ -12,13 +13,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string cm(double m) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(1);
-  s << 100.0 * m << " cm";
-  return s.str();
-}
 
 Eigen::Isometry3d lerp(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -137,7 +131,7 @@ PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, con
     if (goal.into_cup) gr.cup_true_index = match[goal.cup_map_index];
     const size_t idx = index_of(run.map_after, goal.map_id);
     if (gr.true_index < 0 || (goal.into_cup && gr.cup_true_index < 0)) {
-      gr.why = "no true object within " + cm(po.match_gate_m) + " of the map object (a false positive)";
+      gr.why = "no true object within " + format_cm(po.match_gate_m) + " of the map object (a false positive)";
       run.goals.push_back(gr);
       continue;
     }
@@ -192,7 +186,7 @@ PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, con
     motion.wait(0.3);
     const double lifted = world.lowest_z(ti) - world.desk_z();
     if (!world.between_fingers(ti) || lifted < 0.5 * po.planner.lift_m) {
-      gr.why = "the grasp did not hold: the object is " + cm(lifted) + " above the desk after the lift" +
+      gr.why = "the grasp did not hold: the object is " + format_cm(lifted) + " above the desk after the lift" +
                (world.between_fingers(ti) ? "" : ", not between the fingers");
       say(label + ": " + gr.why);
       retreat_up();
@@ -231,8 +225,8 @@ PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, con
       const bool inside = radial < inner_r && p.z() < 0.5 * cup.size.z() && p.z() > -0.5 * cup.size.z();
       gr.success = inside;
       if (!inside)
-        gr.why = "not inside " + cup.name + ": " + cm(radial) + " from its axis (inner radius " + cm(inner_r) + "), " +
-                 cm(p.z() - 0.5 * cup.size.z()) + " from its rim";
+        gr.why = "not inside " + cup.name + ": " + format_cm(radial) + " from its axis (inner radius " + format_cm(inner_r) + "), " +
+                 format_cm(p.z() - 0.5 * cup.size.z()) + " from its rim";
     } else {
       const double err = (T.translation().head<2>() - gr.goal.goal_xy).norm();
       const double tilt = std::acos(std::clamp(T.linear()(2, 2), -1.0, 1.0)) * 180.0 / kPi;
@@ -240,7 +234,7 @@ PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, con
       gr.success = err <= options.goal_tolerance_m && tilt <= options.max_tilt_deg;
       if (!gr.success)
         gr.why = err > options.goal_tolerance_m
-                     ? cm(err) + " from its goal (tolerance " + cm(options.goal_tolerance_m) + ")"
+                     ? format_cm(err) + " from its goal (tolerance " + format_cm(options.goal_tolerance_m) + ")"
                      : "fell over (" + std::to_string(static_cast<int>(std::lround(tilt))) + " deg from upright)";
     }
   }

@@ -9,22 +9,12 @@
 
 #include "activemap/slam/map/map_json.hpp"
 #include "common/run_activemap.hpp"
+#include "common/standing_object.hpp"
 #include "common/temp_dir.hpp"
 
 namespace activemap {
 namespace {
 
-slam::MapObject standing(int id, const char* cls, slam::ObjectShape shape, double x, double y, double yaw_deg,
-                         const Eigen::Vector3d& size) {
-  slam::MapObject o;
-  o.id = id;
-  o.class_name = cls;
-  o.shape = shape;
-  o.centre = Eigen::Vector3d(x, y, 0.5 * size.z());
-  o.rpy = Eigen::Vector3d(0, 0, yaw_deg * 3.14159265358979323846 / 180.0);
-  o.half_extents = 0.5 * size;
-  return o;
-}
 
 const nlohmann::json* find_object(const nlohmann::json& j, const std::string& name) {
   for (const auto& o : j["objects"])
@@ -35,8 +25,8 @@ const nlohmann::json* find_object(const nlohmann::json& j, const std::string& na
 TEST(GraspCli, HandMadeMapOfSceneOne) {
   testing::TempDir dir;
   slam::ObjectMap map;
-  map.objects = {standing(1, "book", slam::ObjectShape::cuboid, 0.368, 0.119, 10, {0.15, 0.21, 0.03}),
-                 standing(2, "can", slam::ObjectShape::cylinder, 0.257, -0.160, 0, {0.066, 0.066, 0.12})};
+  map.objects = {test::standing_object(1, "book", slam::ObjectShape::cuboid, 0.368, 0.119, 10, {0.15, 0.21, 0.03}),
+                 test::standing_object(2, "can", slam::ObjectShape::cylinder, 0.257, -0.160, 0, {0.066, 0.066, 0.12})};
   slam::write_object_map(dir.path() / "map.json", map);
   const auto out = dir.path() / "run";
   const auto r = testing::run_activemap("-q grasp --scene assets/scenes/paper/scene1.yaml --map " +

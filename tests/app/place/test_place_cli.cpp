@@ -10,30 +10,20 @@
 
 #include "activemap/slam/map/map_json.hpp"
 #include "common/run_activemap.hpp"
+#include "common/standing_object.hpp"
 #include "common/temp_dir.hpp"
 
 namespace activemap {
 namespace {
 
-slam::MapObject standing(int id, const char* cls, slam::ObjectShape shape, double x, double y, double yaw_deg,
-                         const Eigen::Vector3d& size) {
-  slam::MapObject o;
-  o.id = id;
-  o.class_name = cls;
-  o.shape = shape;
-  o.centre = Eigen::Vector3d(x, y, 0.5 * size.z());
-  o.rpy = Eigen::Vector3d(0, 0, yaw_deg * 3.14159265358979323846 / 180.0);
-  o.half_extents = 0.5 * size;
-  return o;
-}
 
 const std::string kScene = "--scene assets/scenes/placement.yaml";
 
 TEST(PlaceCli, OneBlockIntoTheLargeCup) {
   testing::TempDir dir;
   slam::ObjectMap map;
-  map.objects = {standing(1, "block", slam::ObjectShape::cuboid, 0.28, 0.32, 20, Eigen::Vector3d::Constant(0.035)),
-                 standing(2, "cup", slam::ObjectShape::cylinder, 0.45, 0.165, 0, {0.085, 0.085, 0.12})};
+  map.objects = {test::standing_object(1, "block", slam::ObjectShape::cuboid, 0.28, 0.32, 20, Eigen::Vector3d::Constant(0.035)),
+                 test::standing_object(2, "cup", slam::ObjectShape::cylinder, 0.45, 0.165, 0, {0.085, 0.085, 0.12})};
   slam::write_object_map(dir.path() / "map.json", map);
   const auto out = dir.path() / "run";
   const auto r = testing::run_activemap("-q place " + kScene + " --task blocks-into-cup --fps 5 --map " +
@@ -66,7 +56,7 @@ TEST(PlaceCli, BadInput) {
   EXPECT_NE(unknown.output.find("blocks-into-cup, sort-cups, sort-bottles"), std::string::npos) << unknown.output;
   EXPECT_EQ(testing::run_activemap("place " + kScene + " --task sort-cups" + out).status, 2);  // no map
   slam::ObjectMap map;
-  map.objects = {standing(1, "block", slam::ObjectShape::cuboid, 0.28, 0.32, 20, Eigen::Vector3d::Constant(0.035))};
+  map.objects = {test::standing_object(1, "block", slam::ObjectShape::cuboid, 0.28, 0.32, 20, Eigen::Vector3d::Constant(0.035))};
   slam::write_object_map(dir.path() / "map.json", map);
   const auto no_cup = testing::run_activemap("place " + kScene + " --task blocks-into-cup --map " +
                                              (dir.path() / "map.json").string() + out);
