@@ -29,7 +29,6 @@ int check_map_options(const std::string& command, const std::filesystem::path& m
 int map_for_manipulation(const std::string& command, const hw::sim::Scene& scene,
                          const std::filesystem::path& map_file, const std::string& explore, uint64_t seed,
                          const std::filesystem::path& out, MapForManipulation* result) {
-  if (const int rc = check_map_options(command, map_file, explore)) return rc;
   if (!map_file.empty()) {
     try {
       result->map = slam::read_object_map(map_file);

@@ -18,9 +18,11 @@ struct MapForManipulation {
 };
 
 // Checks that exactly one of map_file / explore is given and that explore is object or
-// init (kExitBadInput otherwise), then reads or explores. Returns 0, kExitBadInput (bad
-// option, unreadable map) or kExitFailure (the renderer or the exploration failed).
+// init: 0, or kExitBadInput with the message printed. Call it before loading anything.
 int check_map_options(const std::string& command, const std::filesystem::path& map_file, const std::string& explore);
+// Reads map_file, or (map_file empty) explores the scene with `explore`; the options must
+// have passed check_map_options. Returns 0, kExitBadInput (unreadable map) or kExitFailure
+// (the renderer or the exploration failed).
 int map_for_manipulation(const std::string& command, const hw::sim::Scene& scene,
                          const std::filesystem::path& map_file, const std::string& explore, uint64_t seed,
                          const std::filesystem::path& out, MapForManipulation* result);

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <limits>
-#include <random>
+
+#include "noisy_execution.hpp"
 
 namespace activemap::hw::grasp {
 
@@ -82,13 +83,7 @@ PickRun pick_all(const sim::Scene& scene, const arm::ArmModel& model, const slam
                                 Eigen::Translation3d(0, 0, -0.05));
   const std::vector<int> match = match_map_to_scene(map, scene, options.match_gate_m);
   const double sigma = options.joint_noise_rad >= 0.0 ? options.joint_noise_rad : scene.arm.encoder_noise_rad;
-  std::mt19937_64 rng(options.seed);
-  std::normal_distribution<double> noise(0.0, 1.0);
-  auto executed = [&](const arm::JointVector& q) {
-    arm::JointVector n = q;
-    for (Eigen::Index i = 0; i < n.size(); ++i) n[i] += sigma * noise(rng);
-    return model.T_world_ee(n);
-  };
+  NoisyExecution executed(model, sigma, options.seed);
 
   PickRun run;
   run.map_after = map;

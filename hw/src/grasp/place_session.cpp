@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <sstream>
 
 #include "format_cm.hpp"
+#include "noisy_execution.hpp"
 #include "object_footprint.hpp"
 
 namespace activemap::hw::grasp {
@@ -101,13 +101,7 @@ PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, con
   motion.frame();
   const std::vector<int> match = match_map_to_scene(map, scene, po.match_gate_m);
   const double sigma = po.joint_noise_rad >= 0.0 ? po.joint_noise_rad : scene.arm.encoder_noise_rad;
-  std::mt19937_64 rng(po.seed);
-  std::normal_distribution<double> noise(0.0, 1.0);
-  auto executed = [&](const arm::JointVector& q) {
-    arm::JointVector n = q;
-    for (Eigen::Index i = 0; i < n.size(); ++i) n[i] += sigma * noise(rng);
-    return model.T_world_ee(n);
-  };
+  NoisyExecution executed(model, sigma, po.seed);
   auto retreat_up = [&] {
     motion.open(0.8);
     Eigen::Isometry3d up = world.ee_pose();
