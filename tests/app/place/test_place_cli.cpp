@@ -55,6 +55,11 @@ TEST(PlaceCli, BadInput) {
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.output.find("blocks-into-cup, sort-cups, sort-bottles"), std::string::npos) << unknown.output;
   EXPECT_EQ(testing::run_activemap("place " + kScene + " --task sort-cups" + out).status, 2);  // no map
+  EXPECT_EQ(testing::run_activemap("place " + kScene + " --task sort-cups --explore sideways" + out).status, 2);
+  EXPECT_EQ(testing::run_activemap("place " + kScene + " --task sort-cups --map /nonexistent/map.json" + out).status, 2);
+  EXPECT_EQ(testing::run_activemap("place " + kScene + " --task sort-cups --explore object --force 0" + out).status, 2);
+  EXPECT_EQ(testing::run_activemap("place " + kScene + " --task sort-cups --explore object --fps -1" + out).status, 2);
+  EXPECT_EQ(testing::run_activemap("place --scene /nonexistent.yaml --task sort-cups --map x.json" + out).status, 2);
   slam::ObjectMap map;
   map.objects = {test::standing_object(1, "block", slam::ObjectShape::cuboid, 0.28, 0.32, 20, Eigen::Vector3d::Constant(0.035))};
   slam::write_object_map(dir.path() / "map.json", map);
