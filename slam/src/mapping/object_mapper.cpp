@@ -21,6 +21,7 @@
 #include "activemap/slam/objects/motion_iou.hpp"
 #include "activemap/slam/objects/optimise_object.hpp"
 #include "activemap/slam/objects/projected_iou.hpp"
+#include "activemap/slam/objects/robust_faces.hpp"
 #include "activemap/slam/objects/slice_refinement.hpp"
 #include "activemap/slam/objects/tight_box.hpp"
 #include "activemap/slam/objects/welch_t_test.hpp"
@@ -116,7 +117,7 @@ struct ObjectMapper::Impl {
     if (t.shape == ObjectShape::unknown) t.shape = ObjectShape::cuboid;
     if (t.shape == ObjectShape::cylinder) {
       const Eigen::Hyperplane<double, 3> plane(table.normal, table.d);
-      const objects::CylinderFit c = objects::fit_upright_cylinder(pts, &plane, options.cylinder_top);
+      const objects::CylinderFit c = objects::fit_upright_cylinder(pts, &plane, options.cylinder_top, options.cylinder_wall_circle);
       if (c.status != objects::Status::ok || !(c.radius > 0.0) || !(c.half_height > 0.0)) return std::nullopt;
       OrientedBox b;
       b.centre = c.centre;
@@ -183,6 +184,7 @@ struct ObjectMapper::Impl {
     // The refinement and the optimisation may lift the bottom face off the table (no
     // points within 1 cm of it survive the background filter): objects stand on it.
     extend_to_table(b);
+    if (options.robust_cuboid_faces) b = objects::robust_cuboid_faces(b, pts).box;
     if (b.half_extents.minCoeff() > 0.0 && b.centre.allFinite()) {
       t.box = b;
       t.box_valid = true;

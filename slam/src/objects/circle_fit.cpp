@@ -133,10 +133,30 @@ CircleFit fit_circle(const std::vector<Eigen::Vector2d>& input, int max_iteratio
   return f;
 }
 
+namespace {
+constexpr double kMaxRadiusPerDiagonal = 0.75;
+}  // namespace
+
 CircleFit fit_circle_boundary(const std::vector<Eigen::Vector2d>& input, double inside_margin_m, int rounds,
                               int min_kept) {
   CircleFit f = fit_circle(input);
   if (f.status != Status::ok) return f;
+  // A circle through the points spans at least an 80 deg arc of it (a wall seen from one
+  // side, the top disc): a radius beyond 0.75 of their bounding box's diagonal (1.03 r for
+  // an 80 deg arc, 1.7 r for a half circle) is no circle of theirs. From a short or nearly
+  // straight arc a plain fit can come out at 30 cm for a 4.5 cm mug (and the mug's solid
+  // then swallows its neighbours); a boundary round beyond it kept one side of the cloud
+  // only, and from there the rounds run off.
+  Eigen::Vector2d lo = input.front(), hi = input.front();
+  for (const auto& p : input) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double max_radius = kMaxRadiusPerDiagonal * (hi - lo).norm() + inside_margin_m;
+  if (f.radius > max_radius) {
+    f.status = Status::degenerate;
+    return f;
+  }
   size_t kept_before = input.size();
   for (int round = 0; round < rounds; ++round) {
     std::vector<Eigen::Vector2d> outer;
@@ -144,7 +164,7 @@ CircleFit fit_circle_boundary(const std::vector<Eigen::Vector2d>& input, double 
       if ((p - f.centre).norm() >= f.radius - inside_margin_m) outer.push_back(p);
     if (outer.size() == kept_before || static_cast<int>(outer.size()) < min_kept) break;
     const CircleFit g = fit_circle(outer);
-    if (g.status != Status::ok) break;
+    if (g.status != Status::ok || g.radius > max_radius) break;
     f = g;
     kept_before = outer.size();
   }
@@ -152,6 +172,11 @@ CircleFit fit_circle_boundary(const std::vector<Eigen::Vector2d>& input, double 
 }
 
 namespace {
+constexpr double kWallBottomGap_m = 0.005;  // wall points: above the table by this, m
+constexpr double kWallTopGap_m = 0.008;     // ... and below the top by this, m
+constexpr int kMinWallPoints = 30;
+constexpr double kMaxWallCorrection_m = 0.004;  // the wall circle may move the radius and centre this far, m
+
 double quantile(std::vector<double> v, double q) {
   const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())));
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
@@ -174,7 +199,7 @@ double robust_cylinder_top(const std::vector<double>& heights, const std::vector
 }
 
 CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
-                                 const Eigen::Hyperplane<double, 3>* table, CylinderTop top_rule) {
+                                 const Eigen::Hyperplane<double, 3>* table, CylinderTop top_rule, bool wall_circle) {
   CylinderFit out;
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
   double bottom_plane = 0.0;
@@ -203,7 +228,7 @@ CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_worl
     zmax = std::max(zmax, q.z());
     heights.push_back(q.z());
   }
-  const CircleFit c = fit_circle_boundary(top);
+  CircleFit c = fit_circle_boundary(top);
   out.status = c.status;
   if (c.status != Status::ok) return out;
   if (top_rule == CylinderTop::robust && !heights.empty())
@@ -212,6 +237,21 @@ CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_worl
   if (!(zmax > z0)) {
     out.status = Status::degenerate;
     return out;
+  }
+  if (wall_circle) {
+    // The wall alone: the top disc's rim lies up to the boundary margin inside the circle
+    // and pulls it in (1-2 mm of radius), and towards the wall the camera saw.
+    std::vector<Eigen::Vector2d> wall;
+    for (size_t i = 0; i < heights.size(); ++i)
+      if (heights[i] > z0 + kWallBottomGap_m && heights[i] < zmax - kWallTopGap_m) wall.push_back(top[i]);
+    if (static_cast<int>(wall.size()) >= kMinWallPoints) {
+      const CircleFit w = fit_circle_boundary(wall);
+      // A correction of the rim's pull, not a new circle: a wall fit on a short or stray arc
+      // can run far (and a larger circle gathers more points at the next association).
+      if (w.status == Status::ok && std::abs(w.radius - c.radius) <= kMaxWallCorrection_m &&
+          (w.centre - c.centre).norm() <= kMaxWallCorrection_m)
+        c = w;
+    }
   }
   out.radius = c.radius;
   out.rms = c.rms;

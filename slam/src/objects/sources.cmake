@@ -13,6 +13,7 @@ target_sources(activemap_slam PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/object_parameters.cpp
   ${CMAKE_CURRENT_LIST_DIR}/optimise_object.cpp
   ${CMAKE_CURRENT_LIST_DIR}/projected_iou.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/robust_faces.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shape_fallback.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shape_table.cpp
   ${CMAKE_CURRENT_LIST_DIR}/slice_refinement.cpp

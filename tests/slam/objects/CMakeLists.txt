@@ -9,6 +9,7 @@ activemap_add_test(slam_objects_tests
     test_background_filters.cpp
     test_initial_pose.cpp
     test_circle_fit.cpp
+    test_robust_faces.cpp
     test_cost_functors.cpp
     test_optimise_object.cpp
     test_shape_table.cpp

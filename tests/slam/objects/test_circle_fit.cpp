@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <random>
+#include <string>
 
 #include "activemap/slam/objects/circle_fit.hpp"
 
@@ -134,4 +136,69 @@ TEST(CylinderFit, RobustTopOfClosedAndOpenCylinders) {
   // a few mm under the rim.
   EXPECT_NEAR(2.0 * cup.half_height, top, 0.005);
   EXPECT_TRUE(std::isnan(robust_cylinder_top({}, {}, Eigen::Vector2d::Zero(), 0.1)));
+}
+
+// A camera on the arm's side sees a closed cylinder's top disc and the near half of its
+// wall. The boundary fit keeps the disc's rim (up to its 2 mm margin inside the circle),
+// which pulls the circle in and towards the seen wall; on the wall points alone the circle
+// is the true one.
+TEST(CylinderFit, WallCircleIsNotPulledInByTheTopRim) {
+  std::mt19937_64 rng(41);
+  std::normal_distribution<double> n(0.0, 0.0012);
+  std::uniform_real_distribution<double> u(0.0, 1.0), z(0.012, 0.09), near_half(M_PI / 2, 3 * M_PI / 2);
+  const Eigen::Vector2d c(0.5, -0.05);
+  const double r = 0.04, top = 0.10;
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 800; ++i) {
+    const double t = near_half(rng), rr = r + n(rng);
+    pts.emplace_back(c.x() + rr * std::cos(t), c.y() + rr * std::sin(t), z(rng));
+  }
+  for (int i = 0; i < 2500; ++i) {
+    const double rr = r * std::sqrt(u(rng)), t = 2.0 * M_PI * u(rng);
+    pts.emplace_back(c.x() + rr * std::cos(t), c.y() + rr * std::sin(t), top + n(rng));
+  }
+  const Eigen::Hyperplane<double, 3> table(Eigen::Vector3d::UnitZ(), 0.0);
+  const auto boundary = fit_upright_cylinder(pts, &table, CylinderTop::robust, false);
+  const auto wall = fit_upright_cylinder(pts, &table, CylinderTop::robust, true);
+  ASSERT_EQ(boundary.status, Status::ok);
+  ASSERT_EQ(wall.status, Status::ok);
+  EXPECT_LT(boundary.radius, r - 0.0007);  // the rim's pull
+  EXPECT_LT(boundary.centre.x(), c.x() - 0.0005);
+  EXPECT_NEAR(wall.radius, r, 0.0005);
+  EXPECT_NEAR((wall.centre.head<2>() - c).norm(), 0.0, 0.0005);
+  EXPECT_NEAR(2.0 * wall.half_height, top, 0.0005);  // the top is the disc's either way
+  // Too few wall points (a cylinder seen from straight above): the boundary fit stays.
+  std::vector<Eigen::Vector3d> disc_only(pts.begin() + 800, pts.end());
+  for (int i = 0; i < 10; ++i) disc_only.push_back(pts[static_cast<size_t>(i)]);
+  const auto a = fit_upright_cylinder(disc_only, &table, CylinderTop::robust, false);
+  const auto b = fit_upright_cylinder(disc_only, &table, CylinderTop::robust, true);
+  ASSERT_EQ(b.status, Status::ok);
+  EXPECT_EQ(a.radius, b.radius);
+}
+
+// A regression case from the simulator (scene 7, object strategy, seed 3): 117 points of a
+// 9 cm mug's near wall, over 8 x 3 cm. The plain fit is an 8.3 cm circle, and the boundary
+// rounds from it ran off to over 30 cm; that mug's solid then covered a cup, the class-confusion merge gave the cup its
+// points, and the cup's circle grew to 13 cm and swallowed the book. Such a circle is now
+// degenerate: no solid until the points say more.
+TEST(CircleFit, ACircleFarLargerThanItsPointsIsDegenerate) {
+  std::ifstream in(std::string(ACTIVEMAP_SOURCE_DIR) + "/tests/slam/objects/data/mug_arc_top_view.txt");
+  ASSERT_TRUE(in.good());
+  std::vector<Eigen::Vector2d> pts;
+  double x, y;
+  while (in >> x >> y) pts.emplace_back(x, y);
+  ASSERT_EQ(pts.size(), 117u);
+  EXPECT_GT(fit_circle(pts).radius, 0.08);  // above 0.75 of the 8.7 cm diagonal
+  EXPECT_EQ(fit_circle_boundary(pts).status, Status::degenerate);
+  // A clean 90 deg arc and a half circle still fit.
+  for (double span : {M_PI / 2, M_PI}) {
+    std::vector<Eigen::Vector2d> arc;
+    for (int i = 0; i <= 60; ++i) {
+      const double t = -0.5 * span + span * i / 60.0;
+      arc.emplace_back(0.5 + 0.045 * std::cos(t), 0.08 + 0.045 * std::sin(t));
+    }
+    const auto f = fit_circle_boundary(arc);
+    ASSERT_EQ(f.status, Status::ok) << span;
+    EXPECT_NEAR(f.radius, 0.045, 1e-6);
+  }
 }

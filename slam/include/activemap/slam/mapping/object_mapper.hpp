@@ -47,6 +47,11 @@ struct ObjectMapperOptions {
   // A cylinder's top (objects/circle_fit.hpp): robust (the median of a closed top disc, or
   // the 99th height percentile) or the highest point, which depth noise puts 2-5 mm high.
   objects::CylinderTop cylinder_top = objects::CylinderTop::robust;
+  // Beyond SPEC: a cylinder's circle from its wall points alone (objects/circle_fit.hpp),
+  // and a fitted cuboid's well-sampled faces moved to their points' median
+  // (objects/robust_faces.hpp); both remove a 1-3 mm bias of the noisy points' extremes.
+  bool cylinder_wall_circle = true;
+  bool robust_cuboid_faces = true;
   int max_line_views = 12;          // most recent views kept per object for yaw and Ceres
   uint64_t seed = 1;
 };

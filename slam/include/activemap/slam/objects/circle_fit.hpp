@@ -28,6 +28,9 @@ CircleFit fit_circle(const std::vector<Eigen::Vector2d>& points, int max_iterati
 // drops the points more than `inside_margin_m` inside the current circle and refits
 // (at most `rounds` times; stops when the kept set no longer changes or fewer than
 // `min_kept` points would stay). On points that all lie on a circle it equals fit_circle.
+// A circle must span at least an 80 deg arc of the points: a radius above 0.75 of their
+// bounding box's diagonal is Status::degenerate from the first fit, and ends the rounds
+// after it (a round beyond it has kept one side of the cloud only).
 CircleFit fit_circle_boundary(const std::vector<Eigen::Vector2d>& points, double inside_margin_m = 0.002,
                               int rounds = 20, int min_kept = 12);
 
@@ -48,9 +51,13 @@ enum class CylinderTop {
             // 1 cm of the 99th height percentile): their median; otherwise (an open top, a
             // top not seen) the 99th percentile of the heights
 };
+// wall_circle: the circle is then refitted (boundary fit) on the wall points alone, those
+// 5 mm above the bottom to 8 mm below the top, when there are at least 30 and the fit
+// moves the radius and the centre by at most 4 mm: the top disc's rim, up to the boundary
+// margin inside the circle, otherwise pulls it 1-2 mm in.
 CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
                                  const Eigen::Hyperplane<double, 3>* table = nullptr,
-                                 CylinderTop top = CylinderTop::highest);
+                                 CylinderTop top = CylinderTop::highest, bool wall_circle = false);
 
 // The robust top height of points (heights along the axis, top-view positions), given the
 // fitted circle: see CylinderTop::robust. NaN when there are no points.
