@@ -185,34 +185,41 @@ std::vector<GraspCandidate> GraspPlanner::candidate_poses(const slam::MapObject&
     if (towards.norm() < 1e-6) towards = Eigen::Vector2d(1, 0);
     const double az0 = std::atan2(towards.y(), towards.x());
     const double bottom_z = top_z - 2.0 * solid.half_height;
-    const double grasp_z = bottom_z + options_.side_height_fraction * 2.0 * solid.half_height;
-    for (double az_deg : options_.side_azimuths_deg) {
-      const double az = az0 + az_deg * kPi / 180.0;
-      const Eigen::Vector3d dir(std::cos(az), std::sin(az), 0.0);
-      const Eigen::Vector3d x = Eigen::Vector3d::UnitZ().cross(dir).normalized();
-      const Eigen::Matrix3d R = ee_rotation(x, dir);
-      // The axis at the pads' middle, but the palm face (ee z = palm_max.z) 5 mm clear of
-      // the cylinder's near side.
-      const double front = preshapes_[static_cast<size_t>(preshape_for(d))].geometry.pad_front_z_m;
-      const double axis_ee_z = std::max(front - 0.5 * gripper_.pad_length_m,
-                                        gripper_.palm_max.z() + o.radius() + 0.005);
-      const Eigen::Vector3d axis_point(o.centre.x(), o.centre.y(), grasp_z);
-      const Eigen::Vector3d p = axis_point - R * Eigen::Vector3d(0.0, pad_y, axis_ee_z);
-      GraspCandidate c;
-      c.kind = GraspKind::kSide;
-      c.preshape = preshape_for(d);
-      c.open_gap_m = preshapes_[static_cast<size_t>(c.preshape)].opening_m;
-      c.pad_front_z_m = preshapes_[static_cast<size_t>(c.preshape)].geometry.pad_front_z_m;
-      c.T_world_ee_grasp.linear() = R;
-      c.T_world_ee_grasp.translation() = p;
-      c.T_world_ee_pregrasp = c.T_world_ee_grasp;
-      c.T_world_ee_pregrasp.translation() = p - options_.pregrasp_m * dir;
-      c.T_world_ee_lift = c.T_world_ee_grasp;
-      c.T_world_ee_lift.translation() = p + Eigen::Vector3d(0, 0, options_.lift_m);
-      c.width_m = d;
-      c.margin_m = 0.5 * (gripper_.max_opening_m - d);
-      out.push_back(std::move(c));
-    }
+    // At 60 % of the height, level; then also pitched down (the wrist higher: a level hand
+    // far from the base brings the forearm down onto low neighbours) and higher up.
+    std::vector<double> heights{options_.side_height_fraction};
+    heights.insert(heights.end(), options_.side_extra_height_fractions.begin(), options_.side_extra_height_fractions.end());
+    for (double fraction : heights)
+      for (double pitch_deg : options_.side_pitches_deg)
+        for (double az_deg : options_.side_azimuths_deg) {
+          const double az = az0 + az_deg * kPi / 180.0, pitch = pitch_deg * kPi / 180.0;
+          const Eigen::Vector3d level(std::cos(az), std::sin(az), 0.0);
+          const Eigen::Vector3d dir = std::cos(pitch) * level - std::sin(pitch) * Eigen::Vector3d::UnitZ();
+          const Eigen::Vector3d x = Eigen::Vector3d::UnitZ().cross(level).normalized();
+          const Eigen::Matrix3d R = ee_rotation(x, dir);
+          // The axis at the pads' middle, but the palm face (ee z = palm_max.z) 5 mm clear
+          // of the cylinder's near side (farther along a pitched axis).
+          const double front = preshapes_[static_cast<size_t>(preshape_for(d))].geometry.pad_front_z_m;
+          const double axis_ee_z = std::max(front - 0.5 * gripper_.pad_length_m,
+                                            gripper_.palm_max.z() + o.radius() + 0.005);
+          const Eigen::Vector3d axis_point(o.centre.x(), o.centre.y(), bottom_z + fraction * 2.0 * solid.half_height);
+          const Eigen::Vector3d p = axis_point - R * Eigen::Vector3d(0.0, pad_y, axis_ee_z);
+          GraspCandidate c;
+          c.kind = GraspKind::kSide;
+          c.tilt_rad = pitch;
+          c.preshape = preshape_for(d);
+          c.open_gap_m = preshapes_[static_cast<size_t>(c.preshape)].opening_m;
+          c.pad_front_z_m = preshapes_[static_cast<size_t>(c.preshape)].geometry.pad_front_z_m;
+          c.T_world_ee_grasp.linear() = R;
+          c.T_world_ee_grasp.translation() = p;
+          c.T_world_ee_pregrasp = c.T_world_ee_grasp;
+          c.T_world_ee_pregrasp.translation() = p - options_.pregrasp_m * dir;
+          c.T_world_ee_lift = c.T_world_ee_grasp;
+          c.T_world_ee_lift.translation() = p + Eigen::Vector3d(0, 0, options_.lift_m);
+          c.width_m = d;
+          c.margin_m = 0.5 * (gripper_.max_opening_m - d);
+          out.push_back(std::move(c));
+        }
   } else {
     // Cuboid: across the narrower horizontal side, both ways round the approach axis. A
     // box whose two horizontal sides differ by less than square_tolerance_m (a square

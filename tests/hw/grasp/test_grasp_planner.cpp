@@ -66,15 +66,20 @@ TEST(GraspPlanner, CylinderTopPinchClosesAcrossTheDiameter) {
   EXPECT_NEAR(c.width_m, 0.066, 1e-9);
   const Eigen::Vector3d mid = pad_centre(c, planner.gripper());
   EXPECT_NEAR(std::hypot(mid.x() - 0.45, mid.y() + 0.10), 0.0, 1e-6);
-  // Side candidates exist, at 60 % of the height (7.2 cm) with a horizontal approach.
-  int sides = 0;
-  for (const auto& k : plan.candidates) {
-    if (k.kind != GraspKind::kSide) continue;
-    ++sides;
-    EXPECT_NEAR(std::abs(k.T_world_ee_grasp.linear().col(2).z()), 0.0, 1e-9);
-    EXPECT_NEAR(pad_centre(k, planner.gripper()).z(), 0.072, 1e-6);
+  // Side candidates exist: first 5 at 60 % of the height (7.2 cm) with a horizontal
+  // approach, then the same pitched 25 deg down, then both at 80 % (9.6 cm).
+  std::vector<const GraspCandidate*> sides;
+  for (const auto& k : plan.candidates)
+    if (k.kind == GraspKind::kSide) sides.push_back(&k);
+  ASSERT_EQ(sides.size(), 20u);
+  for (size_t i = 0; i < sides.size(); ++i) {
+    const bool pitched = (i / 5) % 2 == 1;
+    const double approach_z = sides[i]->T_world_ee_grasp.linear().col(2).z();
+    EXPECT_NEAR(approach_z, pitched ? -std::sin(25 * test::kDeg) : 0.0, 1e-9) << i;
+    EXPECT_NEAR(sides[i]->tilt_rad, pitched ? 25 * test::kDeg : 0.0, 1e-9) << i;
+    // The pads on the axis at that height when level; a pitched hand's pads sit within 1.5 cm.
+    EXPECT_NEAR(pad_centre(*sides[i], planner.gripper()).z(), i < 10 ? 0.072 : 0.096, pitched ? 0.015 : 1e-6) << i;
   }
-  EXPECT_EQ(sides, 5);
 }
 
 TEST(GraspPlanner, NeighbourClearanceRanksTheClosingDirection) {
@@ -173,6 +178,29 @@ TEST(GraspPlanner, TallBottleBetweenNeighboursIsPickedFromAbove) {
   // The fingers close along world x, away from the box.
   EXPECT_GT(std::abs(c.T_world_ee_grasp.linear()(0, 0)), 0.95);
   EXPECT_LT((test::mico().T_world_ee(c.q_pregrasp).translation() - c.T_world_ee_pregrasp.translation()).norm(), 0.002);
+}
+
+TEST(GraspPlanner, FarMugBehindALowBookIsTakenByAHigherSideGrasp) {
+  // Scene4's mug1, 63 cm from the base, with the flat book (3 cm) between it and the arm:
+  // the level side grasp at 60 % of its height brings the forearm down onto the book; a
+  // side grasp higher up (80 %) or pitched down clears it.
+  const auto mug = test::standing(1, "mug", ObjectShape::cylinder, 0.576, -0.26, 0.0, {0.09, 0.09, 0.095});
+  const auto book = test::standing(2, "book", ObjectShape::cuboid, 0.356, -0.183, 45 * test::kDeg, {0.15, 0.21, 0.03});
+  GraspPlanner& planner = test::planner();
+  const GraspPlan plan = planner.plan(map_of({mug, book}), 0, test::mico().home());
+  ASSERT_TRUE(plan.ok) << plan.why;
+  const GraspCandidate& c = plan.chosen();
+  ASSERT_EQ(c.kind, GraspKind::kSide);
+  const double pad_z = pad_centre(c, test::mico_gripper()).z();
+  const bool higher = pad_z > 0.7 * 0.095, pitched = c.tilt_rad > 10 * test::kDeg;
+  EXPECT_TRUE(higher || pitched) << "pads at " << pad_z << " m, pitch " << c.tilt_rad;
+  // The level ones at 60 % were tried and failed.
+  int level_60 = 0;
+  for (const auto& k : plan.candidates)
+    if (k.kind == GraspKind::kSide && k.tilt_rad < 1e-9 && std::abs(pad_centre(k, test::mico_gripper()).z() - 0.057) < 0.003 &&
+        !k.why.empty())
+      ++level_60;
+  EXPECT_GT(level_60, 0);
 }
 
 TEST(GraspPlanner, BadTargetIndexThrows) {

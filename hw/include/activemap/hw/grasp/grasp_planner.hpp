@@ -4,7 +4,8 @@
 //              ways round the approach axis; a square footprint, sides within 1 cm, both);
 //   cylinder - a top pinch across the diameter (8 closing directions), and a side grasp
 //              at 60 % of its height (the approach axis horizontal, 5 azimuths facing the
-//              arm's base), both only when the diameter fits the gripper.
+//              arm's base; then also pitched 25 deg down, and at 80 % of the height), both
+//              only when the diameter fits the gripper.
 // Top pinches come straight down and also leaning (up to 75 deg from vertical, mostly
 // outward from the arm's base, a box's also square to its closing axis, scored lower),
 // first 3.5 cm deep, then 2.5 cm (leaning on objects 8 cm tall or more, also 1.5 cm).
@@ -50,6 +51,10 @@ struct GraspPlannerOptions {
   double square_tolerance_m = 0.01;  // a box's sides closer than this are both "the narrower", m
   double min_tip_above_desk_m = 0.015;  // the fingertip plane stays this far above the desk, m
   double side_height_fraction = 0.6;  // side grasp at this fraction of the cylinder's height
+  std::vector<double> side_extra_height_fractions{0.8};  // ... and, scored the same but tried after, these
+  // Side grasps level and pitched down by these (the wrist higher; scored lower by the tilt
+  // penalty): far from the base a level hand brings the forearm down onto low neighbours.
+  std::vector<double> side_pitches_deg{0.0, 25.0};
   int top_cylinder_directions = 8;   // closing directions of a cylinder top pinch (over 180 deg)
   // Top pinches also leaning: the MICO reaches few straight-down poses far from its base.
   // The approach leans by each tilt towards each lean azimuth (about the base-to-object
@@ -92,7 +97,7 @@ struct GraspCandidate {
   double width_m = 0.0;              // the object's extent across the fingers, m
   double margin_m = 0.0;             // (max opening - width) / 2, m
   double clearance_m = 0.0;          // open fingers to the nearest neighbour, m (capped at 1 m)
-  double tilt_rad = 0.0;             // top pinch: lean of the approach axis from vertical
+  double tilt_rad = 0.0;             // top pinch: lean of the approach axis from vertical; side grasp: its pitch down
   double open_gap_m = 0.0;           // the fingers' pre-shaped opening for this grasp, m
   int preshape = 0;                  // index of that opening (0: fully open)
   double pad_front_z_m = 0.0;        // ee z of the pre-shaped fingertips (they curl forward as they close)
