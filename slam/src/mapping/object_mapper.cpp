@@ -12,6 +12,7 @@
 #include "activemap/slam/geometry/voxel_key.hpp"
 #include "activemap/slam/mapping/detection_points.hpp"
 #include "activemap/slam/mapping/object_lines.hpp"
+#include "activemap/slam/mapping/occluded_sides.hpp"
 #include "activemap/slam/objects/centroid_t_test.hpp"
 #include "activemap/slam/objects/circle_fit.hpp"
 #include "activemap/slam/objects/image_box.hpp"
@@ -338,7 +339,15 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
     used[static_cast<size_t>(best)] = 1;
     Track& t = s.tracks[static_cast<size_t>(best)];
     t.centroid_history.push_back(mean_of(dp.points_world));
-    t.observations.push_back({T_wc, frame.K, box});
+    objects::ObjectObservation ob{T_wc, frame.K, box};
+    if (s.options.occlusion_aware_boxes) {
+      const Isometry3 T_cw = T_wc.inverse();
+      std::vector<double> z;
+      z.reserve(dp.points_world.size());
+      for (const auto& p : dp.points_world) z.push_back((T_cw * p).z());
+      ob.occluded = occluded_box_sides(frame.depth, box, std::move(z));
+    }
+    t.observations.push_back(ob);
     t.line_views.push_back({T_wc, frame.K, box, objects::select_object_lines(object_lines, box)});
     if (static_cast<int>(t.line_views.size()) > s.options.max_line_views) t.line_views.erase(t.line_views.begin());
     if (static_cast<int>(t.observations.size()) > 3 * s.options.max_line_views)

@@ -62,13 +62,14 @@ OptimiseObjectResult optimise_object(const OrientedBox& initial,
   ObjectParameters x = object_parameters_from_box(initial);
   ceres::Problem problem;
   for (const ObjectObservation* ob : obs) {
-    problem.AddResidualBlock(
-        CentreProjectionCost::create(ob->T_world_camera, ob->camera, ob->detection.centre(),
-                                     o.centre_sigma_px),
-        new ceres::HuberLoss(o.centre_huber_px / o.centre_sigma_px), x.data());
+    if (!ob->any_occluded())
+      problem.AddResidualBlock(
+          CentreProjectionCost::create(ob->T_world_camera, ob->camera, ob->detection.centre(),
+                                       o.centre_sigma_px),
+          new ceres::HuberLoss(o.centre_huber_px / o.centre_sigma_px), x.data());
     if (o.use_tightness)
       problem.AddResidualBlock(TightnessCost::create(ob->T_world_camera, ob->camera, ob->detection,
-                                                     o.tightness_sigma_px, o.tightness_border_px),
+                                                     o.tightness_sigma_px, o.tightness_border_px, ob->occluded),
                                nullptr, x.data());
   }
   for (const auto& p : pts)

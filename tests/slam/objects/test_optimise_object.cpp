@@ -112,3 +112,39 @@ TEST(OptimiseObject, BadInput) {
   flat.half_extents.z() = 0.0;
   EXPECT_EQ(optimise_object(flat, {}, {{0, 0, 0}}, {}, std::nullopt).status, Status::degenerate);
 }
+
+// An occluder cuts the right side of every detection box by 30 %: the box ends where the
+// occluder begins. Taken at face value, the tightness and centre terms pull the object
+// towards its visible part; with those sides marked occluded they leave it to the points
+// and the other sides.
+TEST(OptimiseObject, OccludedSidesDoNotPullTheBoxIn) {
+  const PinholeCamera cam;
+  const auto truth = test::upright_box({0.42, 0.05, 0.05}, 0.0, {0.06, 0.04, 0.05});
+  // Few points, on the top face only (a flat object seen from above at a distance).
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& p : test::face_points(truth, 40, 0.001, 17))
+    if (p.z() > truth.centre.z() + truth.half_extents.z() - 0.003) pts.push_back(p);
+  auto run = [&](bool mark) {
+    std::vector<ObjectObservation> obs;
+    for (const auto& T : test::views_around(truth.centre, 0.35, 0.3)) {
+      ObjectObservation o;
+      o.T_world_camera = T;
+      o.camera = cam;
+      o.detection = *project_box_corners(truth, T, cam);
+      o.detection.x2 -= 0.3 * o.detection.width();
+      if (mark) o.occluded = {false, false, true, false};
+      obs.push_back(o);
+    }
+    return optimise_object(truth, obs, pts, {}, Eigen::Vector3d::UnitZ());
+  };
+  const auto cut = run(false), marked = run(true);
+  ASSERT_EQ(cut.status, Status::ok) << cut.message;
+  ASSERT_EQ(marked.status, Status::ok) << marked.message;
+  const double v_true = truth.half_extents.prod();
+  // Taken at face value the cut boxes move the object towards its visible part (6 mm) and
+  // distort its size (+21 % of volume here).
+  EXPECT_GT(std::abs(cut.box.half_extents.prod() / v_true - 1.0), 0.1);
+  EXPECT_GT((cut.box.centre - truth.centre).norm(), 0.003);
+  EXPECT_NEAR(marked.box.half_extents.prod() / v_true, 1.0, 0.05);
+  EXPECT_LT((marked.box.centre - truth.centre).norm(), 0.002);
+}

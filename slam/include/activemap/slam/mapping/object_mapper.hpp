@@ -52,6 +52,9 @@ struct ObjectMapperOptions {
   // (objects/robust_faces.hpp); both remove a 1-3 mm bias of the noisy points' extremes.
   bool cylinder_wall_circle = true;
   bool robust_cuboid_faces = true;
+  // Beyond SPEC 2.6: box sides an occluder cuts (mapping/occluded_sides.hpp) give no
+  // tightness residual, and such boxes no centre term.
+  bool occlusion_aware_boxes = true;
   int max_line_views = 12;          // most recent views kept per object for yaw and Ceres
   uint64_t seed = 1;
 };

@@ -3,8 +3,11 @@
 // the 8 projected cuboid corners against the detection box,
 //   r = (min u - x1, min v - y1, max u - x2, max v - y2) / sigma     (4 residuals, px / px)
 // sigma = 4 px. A side of the detection within 10 px of the image border (truncated by
-// the image) gives a zero residual. No robust loss (SPEC gives none).
+// the image), or one an occluder cuts (`occluded`, beyond SPEC), gives a zero residual.
+// No robust loss (SPEC gives none).
 #include <ceres/autodiff_cost_function.h>
+
+#include <array>
 
 #include "activemap/slam/objects/image_box.hpp"
 #include "activemap/slam/objects/object_parameters.hpp"
@@ -13,12 +16,13 @@ namespace activemap::slam::objects {
 
 struct TightnessCost {
   TightnessCost(const Isometry3& T_world_camera, const PinholeCamera& camera,
-                const ImageBox& detection, double sigma_px = 4.0, double border_px = 10.0)
+                const ImageBox& detection, double sigma_px = 4.0, double border_px = 10.0,
+                const std::array<bool, 4>& occluded = {false, false, false, false})
       : cam(T_world_camera, camera), box(detection), sigma(sigma_px) {
-    use[0] = detection.x1 > border_px;
-    use[1] = detection.y1 > border_px;
-    use[2] = detection.x2 < camera.width - 1 - border_px;
-    use[3] = detection.y2 < camera.height - 1 - border_px;
+    use[0] = detection.x1 > border_px && !occluded[0];
+    use[1] = detection.y1 > border_px && !occluded[1];
+    use[2] = detection.x2 < camera.width - 1 - border_px && !occluded[2];
+    use[3] = detection.y2 < camera.height - 1 - border_px && !occluded[3];
   }
 
   template <typename T>
@@ -52,9 +56,10 @@ struct TightnessCost {
 
   static ceres::CostFunction* create(const Isometry3& T_world_camera, const PinholeCamera& camera,
                                      const ImageBox& detection, double sigma_px = 4.0,
-                                     double border_px = 10.0) {
+                                     double border_px = 10.0,
+                                     const std::array<bool, 4>& occluded = {false, false, false, false}) {
     return new ceres::AutoDiffCostFunction<TightnessCost, 4, kObjectParameterCount>(
-        new TightnessCost(T_world_camera, camera, detection, sigma_px, border_px));
+        new TightnessCost(T_world_camera, camera, detection, sigma_px, border_px, occluded));
   }
 
   detail::FixedCamera cam;

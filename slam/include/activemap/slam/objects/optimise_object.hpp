@@ -8,6 +8,7 @@
 //   5. z axis vs the table normal               (sigma 1 deg)
 // capped at 20 iterations.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -25,6 +26,11 @@ struct ObjectObservation {
   Isometry3 T_world_camera = Isometry3::Identity();
   PinholeCamera camera;
   ImageBox detection;
+  // Sides (left, top, right, bottom) an occluder cuts (mapping/occluded_sides.hpp): no
+  // tightness residual there, and no centre term for the box (its centre is not the
+  // object's). Beyond SPEC 2.6.
+  std::array<bool, 4> occluded{false, false, false, false};
+  bool any_occluded() const { return occluded[0] || occluded[1] || occluded[2] || occluded[3]; }
 };
 
 struct OptimiseObjectOptions {
