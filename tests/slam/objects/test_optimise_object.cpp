@@ -16,6 +16,19 @@ double yaw_error_mod90(double a, double b) {
   double d = std::fmod(std::abs(a - b), M_PI / 2);
   return std::min(d, M_PI / 2 - d);
 }
+
+// Exact detections of `truth` from the four views around it.
+std::vector<ObjectObservation> exact_observations(const OrientedBox& truth, const PinholeCamera& cam) {
+  std::vector<ObjectObservation> obs;
+  for (const auto& T : test::views_around(truth.centre, 0.35, 0.3)) {
+    ObjectObservation o;
+    o.T_world_camera = T;
+    o.camera = cam;
+    o.detection = *project_box_corners(truth, T, cam);
+    obs.push_back(o);
+  }
+  return obs;
+}
 }  // namespace
 
 TEST(ObjectParameters, RoundTrip) {
@@ -32,14 +45,7 @@ TEST(ObjectParameters, RoundTrip) {
 TEST(OptimiseObject, FourViewsConvergeToTheTruth) {
   const PinholeCamera cam;
   const auto truth = test::upright_box({0.42, 0.05, 0.05}, 20 * kDeg, {0.06, 0.04, 0.05});
-  std::vector<ObjectObservation> obs;
-  for (const auto& T : test::views_around(truth.centre, 0.35, 0.3)) {
-    ObjectObservation o;
-    o.T_world_camera = T;
-    o.camera = cam;
-    o.detection = *project_box_corners(truth, T, cam);
-    obs.push_back(o);
-  }
+  const std::vector<ObjectObservation> obs = exact_observations(truth, cam);
   const auto pts = test::face_points(truth, 200, 0.001, 17);
   std::vector<double> line_yaws;
   std::mt19937_64 rng(4);
@@ -125,15 +131,10 @@ TEST(OptimiseObject, OccludedSidesDoNotPullTheBoxIn) {
   for (const auto& p : test::face_points(truth, 40, 0.001, 17))
     if (p.z() > truth.centre.z() + truth.half_extents.z() - 0.003) pts.push_back(p);
   auto run = [&](bool mark) {
-    std::vector<ObjectObservation> obs;
-    for (const auto& T : test::views_around(truth.centre, 0.35, 0.3)) {
-      ObjectObservation o;
-      o.T_world_camera = T;
-      o.camera = cam;
-      o.detection = *project_box_corners(truth, T, cam);
+    std::vector<ObjectObservation> obs = exact_observations(truth, cam);
+    for (auto& o : obs) {
       o.detection.x2 -= 0.3 * o.detection.width();
       if (mark) o.occluded = {false, false, true, false};
-      obs.push_back(o);
     }
     return optimise_object(truth, obs, pts, {}, Eigen::Vector3d::UnitZ());
   };
