@@ -78,16 +78,10 @@ TEST(OptimiseObject, RandomStartsConverge) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    std::vector<ObjectObservation> obs;
-    for (const auto& T : test::views_around(truth.centre, 0.35, 0.3)) {
-      ObjectObservation o;
-      o.T_world_camera = T;
-      o.camera = cam;
-      o.detection = *project_box_corners(truth, T, cam);
+    std::vector<ObjectObservation> obs = exact_observations(truth, cam);
+    for (auto& o : obs)
       o.detection = {o.detection.x1 + 2 * u(rng), o.detection.y1 + 2 * u(rng),
                      o.detection.x2 + 2 * u(rng), o.detection.y2 + 2 * u(rng)};
-      obs.push_back(o);
-    }
     const auto pts = test::face_points(truth, 200, 0.001, seed);
     std::vector<double> yaws;
     for (int i = 0; i < 8; ++i)
