@@ -58,12 +58,13 @@ std::string self_exe() {
   return ec ? std::string("activemap") : p.string();
 }
 
-pid_t spawn(const std::string& exe, const Job& j, int steps) {
+pid_t spawn(const std::string& exe, const Job& j, int steps, bool leads) {
   std::filesystem::create_directories(j.dir);
   const std::string log = (j.dir / "log.txt").string();
   std::vector<std::string> args{exe,       "-q",       "explore",           "--scene", j.file.string(),
                                 "--strategy", j.strategy, "--seed", std::to_string(j.seed), "--steps",
                                 std::to_string(steps), "--out", j.dir.string()};
+  if (leads && j.strategy == "object") args.push_back("--leads");
   const pid_t pid = fork();
   if (pid == 0) {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -242,7 +243,7 @@ int run_bench(const BenchOptions& o) {
   size_t next = 0, finished = 0;
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < o.jobs) {
-      const pid_t pid = spawn(exe, jobs[next], o.steps);
+      const pid_t pid = spawn(exe, jobs[next], o.steps, o.leads);
       if (pid < 0) {
         std::fprintf(stderr, "activemap bench: fork failed\n");
         jobs[next].status = -1;
@@ -293,7 +294,8 @@ int run_bench(const BenchOptions& o) {
   std::string md = "# Exploration bench\n\n" + std::to_string(scenes.size()) + " scenes x " +
                    std::to_string(strategies.size()) + " strategies x " + std::to_string(o.seeds) +
                    " seeds, " + std::to_string(o.steps) +
-                   " NBV steps after the four init views; tracked poses, sensor and detector noise on. "
+                   " NBV steps after the four init views; tracked poses, sensor and detector noise on" +
+                   (o.leads ? "; the object strategy follows leads (--leads)" : "") + ". "
                    "Each cell: mean over the seeds.\n\n";
   const std::string head =
       "| scene | strategy | 3D IoU | 2D IoU | CDE (cm) | YAE (deg) | path (m) | views | wall (s) | runs |\n"

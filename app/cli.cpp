@@ -176,6 +176,9 @@ int run_cli(int argc, char** argv) {
                        "object: rank views by f exp(-travel / SCALE), travel the camera's straight-line move, m "
                        "(beyond the paper; 0: by f alone)")
       ->capture_default_str();
+  expl_cmd->add_flag("--leads", expl.leads,
+                     "object: follow leads, detections cut by the image border that started no object: views "
+                     "around them, ranked first, and the stop rule waits for them (beyond SPEC 4 and the paper)");
   expl_cmd->add_flag("--no-noise", expl.no_noise, "Turn the sensor and detector noise off");
   expl_cmd->add_option("--out", expl.out, "Output folder (created)")->required();
 
@@ -190,6 +193,7 @@ int run_cli(int argc, char** argv) {
   bench_cmd->add_option("--seeds", bench.seeds, "Seeds 1..N per scene and strategy")->capture_default_str();
   bench_cmd->add_option("--jobs", bench.jobs, "Child processes at once")->capture_default_str();
   bench_cmd->add_option("--steps", bench.steps, "NBV step budget")->capture_default_str();
+  bench_cmd->add_flag("--leads", bench.leads, "object runs follow leads (explore --leads)");
   bench_cmd->add_option("--out", bench.out, "Output folder (created)")->required();
 
   // grasp

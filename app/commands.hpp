@@ -96,6 +96,7 @@ struct ExploreOptions {
   double frame_spacing_m = 0.035;  // a frame every this much camera travel (or 4 deg of turn)
   bool occlusion_penalty = false;  // the (1 - R_IoU)-weighted utility
   double travel_scale_m = 0.3;     // object: rank by f exp(-travel / scale); 0: by f alone
+  bool leads = false;              // object: follow border leads (beyond SPEC 4: candidates and stop rule)
   bool no_noise = false;
   std::filesystem::path out;
 };
@@ -109,6 +110,7 @@ struct BenchOptions {
   int seeds = 3;                   // seeds 1..N
   int jobs = 2;                    // child processes at once
   int steps = 10;
+  bool leads = false;              // object runs: explore --leads
   std::filesystem::path out;
 };
 int run_bench(const BenchOptions& o);

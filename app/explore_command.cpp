@@ -43,6 +43,7 @@ int run_explore(const ExploreOptions& o) {
   cfg.frame_turn_rad = 2.0 * o.frame_spacing_m;  // rad per m of spacing: 4 deg at 3.5 cm
   cfg.occlusion_penalty = o.occlusion_penalty;
   cfg.travel_scale_m = o.travel_scale_m;
+  cfg.follow_leads = o.leads;
   ExploreResult r;
   try {
     r = run_exploration(*scene, cfg);

@@ -63,6 +63,7 @@ std::string views_json(const ExploreResult& r, const std::string& strategy) {
                      {"true_pose", pose_json(v.T_true)},
                      {"utility", v.utility},
                      {"rank_score", v.rank_score},
+                     {"leads", v.leads},
                      {"candidates", v.candidates},
                      {"skipped", v.skipped},
                      {"path_m", v.path_m},

@@ -283,6 +283,16 @@ struct Loop {
       ro.seed = hw::sim::mix_seed(cfg.seed, 1000 * static_cast<uint64_t>(step) + static_cast<uint64_t>(o.id));
       add(o.centre, ro);
     }
+    int lead_count = 0;
+    if (cfg.follow_leads)
+      for (const auto& l : run.mapper.border_leads()) {
+        ++lead_count;
+        arm::ViewSamplingOptions ro;
+        ro.random = true;
+        ro.random_samples = cfg.object_samples;
+        ro.seed = hw::sim::mix_seed(cfg.seed, 900000 + 1000 * static_cast<uint64_t>(step) + static_cast<uint64_t>(l.id));
+        add(l.centre, ro);
+      }
     for (int round = 0; round < 2 && static_cast<int>(all.size()) < cfg.min_candidates; ++round) {
       arm::ViewSamplingOptions ro;
       ro.random = true;
@@ -292,7 +302,8 @@ struct Loop {
       add(centre, ro);
     }
     candidate_s += seconds_since(t0);
-    spdlog::info("step {}: {} candidate views (cluster centre and {} uncertain objects)", step, all.size(), uncertain);
+    spdlog::info("step {}: {} candidate views (cluster centre, {} uncertain objects, {} open leads)", step, all.size(),
+                 uncertain, lead_count);
     return all;
   }
 
@@ -326,6 +337,7 @@ struct Loop {
     so.desk_z = scene.desk.height;
     so.base_xy = base_xy;
     so.travel_scale_m = cfg.travel_scale_m;
+    so.follow_leads = cfg.follow_leads;
     auto strategy = slam::nbv::make_strategy(cfg.strategy, so);
     if (!strategy) throw std::runtime_error("strategy '" + cfg.strategy + "' is not available in this build");
     result.stop_reason = "step budget spent";
@@ -342,6 +354,8 @@ struct Loop {
         cands = candidates(step + 1);
         for (const auto& c : cands) ctx.candidates.push_back(c.T_world_camera);
         ctx.camera_position = model.T_world_camera(sim_arm->joints()).translation();  // FK of a joint reading
+        if (cfg.follow_leads)
+          for (const auto& l : run.mapper.border_leads()) ctx.leads.push_back({l.id, l.min, l.max});
       }
       const auto ts = Clock::now();
       const slam::nbv::StrategyStep proposal = strategy->propose(ctx);
@@ -362,6 +376,7 @@ struct Loop {
         tryv.T_planned = p.T_world_camera;
         tryv.utility = p.utility;
         tryv.rank_score = p.rank_score;
+        tryv.leads = p.leads;
         tryv.objects = p.objects;
         if (visit(p.T_world_camera, &tryv, &why)) {
           v = std::move(tryv);

@@ -39,6 +39,10 @@ struct ExploreConfig {
   int min_candidates = 100;          // fewer: more random samples around the cluster centre (2 rounds at most)
   // object: rank candidates by f exp(-travel / travel_scale_m) (beyond the paper; 0: by f).
   double travel_scale_m = 0.3;
+  // object: follow leads (beyond SPEC 4 and the paper; --leads): detections cut by the image border that
+  // started no object (slam/mapping/border_leads.hpp) get candidate views around them,
+  // and views that take them in whole come first (slam/nbv/strategy.hpp).
+  bool follow_leads = false;
   // random: views kept per step (each around a uniform random point of the desk, from a
   // uniform cap position); the map is not consulted.
   int random_views = 8;
@@ -52,6 +56,7 @@ struct ExploreView {
   slam::Isometry3 T_true = slam::Isometry3::Identity();      // where the camera truly was
   double utility = 0.0;
   double rank_score = 0.0;            // what the strategy ranked by (f, or f discounted by travel)
+  std::vector<int> leads;             // object: the open leads the view takes in (ids)
   int candidates = 0;                 // candidates the strategy saw
   int skipped = 0;                    // better-ranked views skipped (unreachable / blocked)
   double path_m = 0.0;                // camera travel to this view

@@ -3,7 +3,9 @@
 # closed exploration loop with the object-driven next-best view (`activemap explore
 # --strategy object`): the four init views, then NBV steps until every object is certain
 # or the budget of 10 steps is spent; the arm moves between views and the frames on the
-# way are tracked and mapped (sensor and detector noise on, tracked poses).
+# way are tracked and mapped (sensor and detector noise on, tracked poses). With --leads
+# (beyond SPEC 4): detections cut by the image border that started no object get views
+# of their own, so the default desk's milk carton, which every init view cuts, is mapped.
 set -euo pipefail
 BUILD=${1:-build}
 SCENE=${2:-assets/scenes/default.yaml}
@@ -11,7 +13,7 @@ OUT=${3:-runs/demo}
 BIN="$BUILD/bin/activemap"
 
 "$BIN" scene check "$SCENE"
-"$BIN" explore --scene "$SCENE" --strategy object --out "$OUT/explore"
+"$BIN" explore --scene "$SCENE" --strategy object --leads --out "$OUT/explore"
 echo
 echo "demo results in $OUT/explore/:"
 echo "  map.json map.glb (the object map), overlay.png, metrics.json metrics.md (against the truth)"

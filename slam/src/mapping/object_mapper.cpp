@@ -93,6 +93,7 @@ struct ObjectMapper::Impl {
   ObjectMapperOptions options;
   TablePlane table;
   std::vector<Track> tracks;
+  BorderLeads leads;  // cut-off detections that started no object (mapping/border_leads.hpp)
   int next_id = 1;
   uint64_t keyframe_count = 0;
 
@@ -316,6 +317,7 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
       if (det.x1 < m || det.y1 < m || det.x2 > W - 1 - m || det.y2 > H - 1 - m) {
         ++rep.skipped;
         rep.notes.push_back(det.class_name + ": new object too close to the image border");
+        s.leads.add(det.class_name, dp.points_world);
         continue;
       }
       Track t;
@@ -370,6 +372,8 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
   ++s.keyframe_count;
   return rep;
 }
+
+std::vector<BorderLead> ObjectMapper::border_leads() const { return impl_->leads.open(map()); }
 
 ObjectMap ObjectMapper::map() const {
   ObjectMap m;

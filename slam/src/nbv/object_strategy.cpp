@@ -1,8 +1,10 @@
 // `object`: the object-driven NBV (SPEC 4): every candidate scored by the utility f, best
-// first (optionally discounted by the camera's travel to it, see strategy.hpp); stops when
-// s(x) = 0 for every object of the map, or when the budget is spent.
+// first (optionally discounted by the camera's travel to it, and with open leads first,
+// see strategy.hpp); stops when s(x) = 0 for every object of the map and no lead is left
+// to follow, or when the budget is spent.
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 
 #include "strategies.hpp"
@@ -17,12 +19,13 @@ class ObjectStrategy final : public Strategy {
   StrategyStep propose(const StrategyContext& ctx) override {
     StrategyStep s;
     if (budget_spent(ctx, o_.max_steps, &s)) return s;
-    if (ctx.grids && ctx.map && ctx.volumes && exploration_done(*ctx.grids, *ctx.map, *ctx.volumes)) {
-      s.stop = true;
-      s.why = "every object is certain (s(x) = 0 for all)";
-      return s;
-    }
+    // The leads still worth a step.
+    std::vector<const ViewLead*> leads;
+    if (o_.follow_leads)
+      for (const ViewLead& l : ctx.leads)
+        if (lead_claims_[l.id] < o_.lead_steps) leads.push_back(&l);
     std::vector<ViewProposal> all;
+    size_t most_leads = 0;
     for (size_t i = 0; i < ctx.candidates.size(); ++i) {
       ViewProposal p;
       p.T_world_camera = ctx.candidates[i];
@@ -37,10 +40,27 @@ class ObjectStrategy final : public Strategy {
         p.travel_m = (ctx.candidates[i].translation() - *ctx.camera_position).norm();
         if (o_.travel_scale_m > 0.0) p.rank_score = p.utility * std::exp(-p.travel_m / o_.travel_scale_m);
       }
+      for (const ViewLead* l : leads)
+        if (view_takes_in_lead(*l, ctx.candidates[i], ctx.K, o_.lead_view)) p.leads.push_back(l->id);
+      most_leads = std::max(most_leads, p.leads.size());
       all.push_back(std::move(p));
     }
-    std::stable_sort(all.begin(), all.end(),
-                     [](const ViewProposal& a, const ViewProposal& b) { return a.rank_score > b.rank_score; });
+    const bool certain = ctx.grids && ctx.map && ctx.volumes && exploration_done(*ctx.grids, *ctx.map, *ctx.volumes);
+    if (certain && most_leads == 0) {
+      s.stop = true;
+      s.why = o_.follow_leads && !ctx.leads.empty()
+                  ? "every object is certain (s(x) = 0 for all) and no open lead is left to follow"
+                  : "every object is certain (s(x) = 0 for all)";
+      return s;
+    }
+    // Leads first (most taken in), then the rank score, then the shorter move.
+    std::stable_sort(all.begin(), all.end(), [](const ViewProposal& a, const ViewProposal& b) {
+      if (a.leads.size() != b.leads.size()) return a.leads.size() > b.leads.size();
+      if (a.rank_score != b.rank_score) return a.rank_score > b.rank_score;
+      return a.travel_m < b.travel_m;
+    });
+    if (!all.empty())
+      for (int id : all.front().leads) ++lead_claims_[id];
     s.ranked = std::move(all);
     if (s.ranked.empty()) s.why = "no candidate views";
     return s;
@@ -48,12 +68,12 @@ class ObjectStrategy final : public Strategy {
 
  private:
   StrategyOptions o_;
+  std::map<int, int> lead_claims_;  // lead id -> NBV steps whose best view took it in
 };
 }  // namespace
 
 std::unique_ptr<Strategy> make_object_strategy(const StrategyOptions& o) {
   return std::make_unique<ObjectStrategy>(o);
 }
-
 
 }  // namespace activemap::slam::nbv::detail

@@ -14,3 +14,7 @@ target_sources(activemap_slam PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/view_utility.cpp
   ${CMAKE_CURRENT_LIST_DIR}/volume_history.cpp
 )
+# Leads (beyond the paper): whether a view takes in a cut-off detection's box.
+target_sources(activemap_slam PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/lead_view.cpp
+)

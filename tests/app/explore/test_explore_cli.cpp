@@ -56,3 +56,31 @@ TEST(ExploreCli, TwoCoverageStepsOnASmallSceneWriteTheRunFolder) {
   const auto metrics = read_json(out / "metrics.json");
   EXPECT_EQ(metrics["objects"].size(), 4u);
 }
+
+// The default desk's milk carton stands in its far corner, where every init view cuts it
+// (no object from a box at the image border, SPEC 2.2). Without leads the object strategy
+// (SPEC 4, the default) never looks there; following its lead (--leads), the first NBV step takes it in whole and maps it.
+TEST(ExploreCli, TheObjectStrategyFollowsALeadToTheMilkCartonTheInitViewsCut) {
+  activemap::testing::TempDir dir;
+  const auto with = dir.path() / "leads", without = dir.path() / "no_leads";
+  const std::string common = "explore --scene assets/scenes/default.yaml --strategy object --steps 1 --seed 1 --out ";
+  const CommandResult a = run(common + with.string() + " --leads");
+  ASSERT_EQ(a.status, 0) << a.output;
+  const CommandResult b = run(common + without.string());  // SPEC 4: no leads
+  ASSERT_EQ(b.status, 0) << b.output;
+  const auto milk_matched = [](const std::filesystem::path& out) {
+    const nlohmann::json metrics = read_json(out / "metrics.json");
+    for (const auto& o : metrics["objects"])
+      if (o["name"] == "milk") return o["matched"].get<bool>();
+    ADD_FAILURE() << "no milk in " << out;
+    return false;
+  };
+  EXPECT_TRUE(milk_matched(with));
+  EXPECT_FALSE(milk_matched(without));
+  const auto views = read_json(with / "views.json")["views"];
+  ASSERT_EQ(views.size(), 5u);
+  EXPECT_FALSE(views[4]["leads"].empty()) << "the NBV view takes in a lead";
+  const auto plain = read_json(without / "views.json")["views"];
+  ASSERT_EQ(plain.size(), 5u);
+  EXPECT_TRUE(plain[4]["leads"].empty());
+}

@@ -9,4 +9,5 @@ activemap_add_test(slam_completeness_tests
     test_completeness_predict.cpp
     test_completeness_bad_input.cpp
     test_view_utility.cpp
+    test_object_strategy_leads.cpp
   LIBS activemap_slam)

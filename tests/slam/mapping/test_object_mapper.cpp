@@ -296,3 +296,34 @@ TEST(ObjectLines, TableTextureLinesAreDroppedObjectEdgesKept) {
   empty.depth = cv::Mat();
   EXPECT_TRUE(lines_off_the_table({on_top}, empty, T, TablePlane{}).empty());
 }
+
+// A box cut by the image border starts no object (SPEC 2.2) but leaves a border lead at
+// its visible part; a view that sees it whole maps it, and the lead is then explained.
+TEST(ObjectMapper, ABoxCutByTheBorderLeavesALeadUntilAViewMapsIt) {
+  ObjectMapper mapper(shapes());
+  mapper.set_table_plane(TablePlane{});
+  const std::vector<TrueSolid> solids = {{"box", ObjectShape::cuboid, {0.45, 0.0, 0.05}, {0.05, 0.05, 0.05}}};
+  Isometry3 T;
+  // Looking down 20 cm to the side from 0.45 m up: the box straddles the image's edge.
+  RgbdFrame cut = render(solids, {0.44, 0.20, 0.45}, {0.45, 0.20, 0.0}, &T, 0);
+  ASSERT_EQ(cut.detections.size(), 1u);
+  const Detection& d = cut.detections[0];
+  ASSERT_TRUE(d.x1 <= 10 || d.y1 <= 10 || d.x2 >= cut.K.width - 11 || d.y2 >= cut.K.height - 11);
+  const auto rep = mapper.add_keyframe(cut, T, {});
+  EXPECT_EQ(rep.created, 0);
+  EXPECT_EQ(mapper.object_count(), 0u);
+  auto leads = mapper.border_leads();
+  ASSERT_EQ(leads.size(), 1u);
+  EXPECT_EQ(leads[0].class_name, "box");
+  EXPECT_EQ(leads[0].sightings, 1);
+  // Its points are the box's visible part: inside the true box (1 cm of slack), above the table.
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GE(leads[0].min[k], solids[0].centre[k] - solids[0].half_extents[k] - 0.01) << k;
+    EXPECT_LE(leads[0].max[k], solids[0].centre[k] + solids[0].half_extents[k] + 0.01) << k;
+  }
+  // A view that sees the box whole.
+  const RgbdFrame whole = render(solids, {0.25, 0.0, 0.5}, {0.45, 0.0, 0.0}, &T, 1);
+  mapper.add_keyframe(whole, T, {});
+  EXPECT_EQ(mapper.object_count(), 1u);
+  EXPECT_TRUE(mapper.border_leads().empty());
+}

@@ -5,7 +5,8 @@
 //      box-plot depth rule, 1 cm above the table plane);
 //   2. data association, same class only: projected IoU >= 0.25 AND (motion IoU OR
 //      Mann-Whitney U per axis OR the centroid t test); the best projected IoU wins;
-//      otherwise a new object, unless the box is within 10 px of the image border;
+//      otherwise a new object, unless the box is within 10 px of the image border
+//      (then its points become a border lead, mapping/border_leads.hpp);
 //      an associated detection adds its points within R_max of the object's centroid
 //      (0.9 R_max after 5 observations; R_max = centroid-to-corner distance);
 //   3. every object seen is re-estimated: isolation forest on its points, the shape from
@@ -26,6 +27,7 @@
 #include "activemap/slam/eval/object_solid.hpp"
 #include "activemap/slam/frames/line_segment.hpp"
 #include "activemap/slam/frames/rgbd_frame.hpp"
+#include "activemap/slam/mapping/border_leads.hpp"
 #include "activemap/slam/map/object_map.hpp"
 #include "activemap/slam/objects/circle_fit.hpp"
 #include "activemap/slam/objects/shape_table.hpp"
@@ -88,6 +90,8 @@ class ObjectMapper {
 
   ObjectMap map() const;  // valid objects only
   std::vector<eval::ObjectSolid> solids() const;
+  // Cut-off detections no map object explains (beyond SPEC 2.2; mapping/border_leads.hpp).
+  std::vector<BorderLead> border_leads() const;
   size_t object_count() const;
 
  private:

@@ -11,7 +11,11 @@
 //              the paper (switch, travel_scale_m > 0): ranked by f exp(-d / travel_scale_m),
 //              d the camera's straight-line travel to the candidate, so that of two views
 //              with about the same gain the nearer one wins (the paper's utility has no
-//              path term; 0 ranks by f alone);
+//              path term; 0 ranks by f alone). Also beyond the paper (switch,
+//              follow_leads): while the map has open leads (cut-off detections of
+//              something it does not hold, nbv/lead_view.hpp), views that take in the
+//              most of them come first, each lead for at most lead_steps steps, and the
+//              stop rule waits for them;
 //   random   : the candidates in a seeded uniform random order (the app samples them
 //              without the map: uniform desk points seen from uniform caps);
 //   coverage : a boustrophedon (lawn-mower) sweep over the desk at a fixed height,
@@ -27,6 +31,7 @@
 #include "activemap/slam/geometry/pinhole_camera.hpp"
 #include "activemap/slam/geometry/pose.hpp"
 #include "activemap/slam/map/object_map.hpp"
+#include "activemap/slam/nbv/lead_view.hpp"
 #include "activemap/slam/nbv/view_utility.hpp"
 
 namespace activemap::slam::nbv {
@@ -36,6 +41,9 @@ struct StrategyOptions {
   uint64_t seed = 1;            // random
   UtilityOptions utility;       // object
   double travel_scale_m = 0.0;  // object: rank by f exp(-travel / travel_scale_m); 0: by f
+  bool follow_leads = false;    // object: views that take in open leads first (beyond the paper)
+  int lead_steps = 2;           // object: NBV steps a lead may claim before it is given up
+  LeadViewOptions lead_view;
   // The desk (coverage): its corners on the surface, its height and the arm base (x, y).
   Eigen::Vector2d desk_min{0.1, -0.4}, desk_max{0.7, 0.4};
   double desk_z = 0.0;
@@ -54,6 +62,7 @@ struct StrategyContext {
   PinholeCamera K;
   std::vector<Isometry3> candidates;            // reachable views of this step (T_world_camera)
   std::optional<Eigen::Vector3d> camera_position;  // where the camera is now (world, m)
+  std::vector<ViewLead> leads;                  // open leads of the map (object, follow_leads)
 };
 
 // One proposed view.
@@ -63,6 +72,7 @@ struct ViewProposal {
   double utility = 0.0;                         // object: f; others: 0
   double travel_m = 0.0;                        // object: straight-line camera travel to the view
   double rank_score = 0.0;                      // object: what the ranking sorts by (f, or f discounted by travel)
+  std::vector<int> leads;                       // object: ids of the open leads the view takes in
   std::vector<ObjectViewFeatures> objects;      // object: the per-object features x
 };
 
