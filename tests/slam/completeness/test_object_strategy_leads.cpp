@@ -102,16 +102,17 @@ TEST(ObjectStrategyLeads, AnOpenLeadComesFirstForAtMostLeadStepsSteps) {
   auto s = make_strategy("object", o);
   const std::vector<ViewLead> leads = {lead_at(7, 0.40, 0.30)};
   for (int step = 0; step < 2; ++step) {
-    const StrategyStep p = s->propose(c.context(step, leads));
+    const StrategyContext ctx = c.context(step, leads);
+    const StrategyStep p = s->propose(ctx);
     ASSERT_FALSE(p.stop) << step;
     ASSERT_EQ(p.ranked.size(), 9u);
     // The view over y = 0.3 (candidate 7) takes the lead in; so may its neighbours.
     EXPECT_EQ(p.ranked.front().leads, std::vector<int>{7});
-    const Isometry3& best = c.context(step, leads).candidates[static_cast<size_t>(p.ranked.front().candidate)];
+    const Isometry3& best = ctx.candidates[static_cast<size_t>(p.ranked.front().candidate)];
     EXPECT_NEAR(best.translation().y(), 0.3, 0.11);
     bool seen_without = false;
     for (const auto& v : p.ranked) {
-      const bool in = view_takes_in_lead(leads[0], c.context(step, leads).candidates[static_cast<size_t>(v.candidate)], c.context(step, leads).K, o.lead_view);
+      const bool in = view_takes_in_lead(leads[0], ctx.candidates[static_cast<size_t>(v.candidate)], ctx.K, o.lead_view);
       EXPECT_EQ(!v.leads.empty(), in) << v.candidate;
       if (v.leads.empty()) seen_without = true;
       EXPECT_FALSE(seen_without && !v.leads.empty()) << "views with leads come first";
