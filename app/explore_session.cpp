@@ -15,6 +15,7 @@
 #include "activemap/hw/replay/sim_sequence.hpp"
 #include "activemap/hw/sim/sim_camera.hpp"
 #include "activemap/slam/completeness/completeness_map.hpp"
+#include "activemap/slam/mapping/border_leads.hpp"
 #include "activemap/slam/nbv/init_views.hpp"
 #include "activemap/slam/nbv/strategy.hpp"
 #include "activemap/slam/objects/shape_table.hpp"
@@ -247,12 +248,11 @@ struct Loop {
   }
 
   // Candidate views of an object NBV step: a grid cap around the cluster centre, random
-  // caps around each still-uncertain object.
-  std::vector<arm::CandidateView> candidates(int step) {
+  // caps around each still-uncertain object and each open lead (the step's map and leads).
+  std::vector<arm::CandidateView> candidates(int step, const slam::ObjectMap& map,
+                                             const std::vector<slam::BorderLead>& leads) {
     if (cfg.strategy == "random") return random_candidates(step);
     const auto t0 = Clock::now();
-    const slam::ObjectMap map = run.mapper.map();
-    std::vector<Eigen::Vector3d> targets;
     Eigen::Vector3d centre(scene.desk.centre.x(), scene.desk.centre.y(), scene.desk.height);
     if (!map.objects.empty()) {
       centre.setZero();
@@ -271,28 +271,24 @@ struct Loop {
       auto v = arm::sample_candidate_views(ik, collision, target, q_now, vo, &cs);
       all.insert(all.end(), std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
     };
+    // object_samples random views on the cap around a target, seeded by `key`.
+    auto add_cap = [&](const Eigen::Vector3d& target, uint64_t key) {
+      arm::ViewSamplingOptions ro;
+      ro.random = true;
+      ro.random_samples = cfg.object_samples;
+      ro.seed = hw::sim::mix_seed(cfg.seed, key);
+      add(target, ro);
+    };
     add(centre, grid);
     int uncertain = 0;
     for (const auto& o : map.objects) {
       const auto st = grids.stats(o.id);
       if (st && slam::nbv::object_still_uncertain(*st, volumes) == 0) continue;
       ++uncertain;
-      arm::ViewSamplingOptions ro;
-      ro.random = true;
-      ro.random_samples = cfg.object_samples;
-      ro.seed = hw::sim::mix_seed(cfg.seed, 1000 * static_cast<uint64_t>(step) + static_cast<uint64_t>(o.id));
-      add(o.centre, ro);
+      add_cap(o.centre, 1000 * static_cast<uint64_t>(step) + static_cast<uint64_t>(o.id));
     }
-    int lead_count = 0;
-    if (cfg.follow_leads)
-      for (const auto& l : run.mapper.border_leads()) {
-        ++lead_count;
-        arm::ViewSamplingOptions ro;
-        ro.random = true;
-        ro.random_samples = cfg.object_samples;
-        ro.seed = hw::sim::mix_seed(cfg.seed, 900000 + 1000 * static_cast<uint64_t>(step) + static_cast<uint64_t>(l.id));
-        add(l.centre, ro);
-      }
+    for (const auto& l : leads)
+      add_cap(l.centre, 900000 + 1000 * static_cast<uint64_t>(step) + static_cast<uint64_t>(l.id));
     for (int round = 0; round < 2 && static_cast<int>(all.size()) < cfg.min_candidates; ++round) {
       arm::ViewSamplingOptions ro;
       ro.random = true;
@@ -303,7 +299,7 @@ struct Loop {
     }
     candidate_s += seconds_since(t0);
     spdlog::info("step {}: {} candidate views (cluster centre, {} uncertain objects, {} open leads)", step, all.size(),
-                 uncertain, lead_count);
+                 uncertain, leads.size());
     return all;
   }
 
@@ -351,11 +347,12 @@ struct Loop {
       ctx.K = scene.camera.intrinsics;
       std::vector<arm::CandidateView> cands;
       if (strategy->uses_candidates() && step < cfg.steps) {
-        cands = candidates(step + 1);
+        const std::vector<slam::BorderLead> leads =
+            cfg.follow_leads ? run.mapper.border_leads() : std::vector<slam::BorderLead>{};
+        cands = candidates(step + 1, map, leads);
         for (const auto& c : cands) ctx.candidates.push_back(c.T_world_camera);
         ctx.camera_position = model.T_world_camera(sim_arm->joints()).translation();  // FK of a joint reading
-        if (cfg.follow_leads)
-          for (const auto& l : run.mapper.border_leads()) ctx.leads.push_back({l.id, l.min, l.max});
+        for (const auto& l : leads) ctx.leads.push_back({l.id, l.min, l.max});
       }
       const auto ts = Clock::now();
       const slam::nbv::StrategyStep proposal = strategy->propose(ctx);

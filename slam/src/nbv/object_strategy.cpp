@@ -24,6 +24,16 @@ class ObjectStrategy final : public Strategy {
     if (o_.follow_leads)
       for (const ViewLead& l : ctx.leads)
         if (lead_claims_[l.id] < o_.lead_steps) leads.push_back(&l);
+    const bool certain = ctx.grids && ctx.map && ctx.volumes && exploration_done(*ctx.grids, *ctx.map, *ctx.volumes);
+    const std::string why_certain =
+        o_.follow_leads && !ctx.leads.empty()
+            ? "every object is certain (s(x) = 0 for all) and no open lead is left to follow"
+            : "every object is certain (s(x) = 0 for all)";
+    if (certain && leads.empty()) {  // nothing to score
+      s.stop = true;
+      s.why = why_certain;
+      return s;
+    }
     std::vector<ViewProposal> all;
     size_t most_leads = 0;
     for (size_t i = 0; i < ctx.candidates.size(); ++i) {
@@ -45,12 +55,9 @@ class ObjectStrategy final : public Strategy {
       most_leads = std::max(most_leads, p.leads.size());
       all.push_back(std::move(p));
     }
-    const bool certain = ctx.grids && ctx.map && ctx.volumes && exploration_done(*ctx.grids, *ctx.map, *ctx.volumes);
-    if (certain && most_leads == 0) {
+    if (certain && most_leads == 0) {  // no candidate takes in a lead still worth a step
       s.stop = true;
-      s.why = o_.follow_leads && !ctx.leads.empty()
-                  ? "every object is certain (s(x) = 0 for all) and no open lead is left to follow"
-                  : "every object is certain (s(x) = 0 for all)";
+      s.why = why_certain;
       return s;
     }
     // Leads first (most taken in), then the rank score, then the shorter move.

@@ -15,10 +15,7 @@
 using namespace activemap::slam;
 using namespace activemap::slam::completeness;
 using namespace activemap::slam::nbv;
-using synthetic::box_object;
-using synthetic::look_at;
-using synthetic::render;
-using synthetic::solid_of;
+using namespace synthetic;  // box_object, look_at, render, solid_of
 
 namespace {
 // A 4 cm lead box standing on the table at (x, y).
