@@ -9,6 +9,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache, when installed: a rebuild of unchanged sources (another checkout below the same
+# parent folder included: paths are hashed relative to it) comes from the cache.
+find_program(ACTIVEMAP_CCACHE ccache)
+if(ACTIVEMAP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  get_filename_component(ACTIVEMAP_CCACHE_BASE "${CMAKE_SOURCE_DIR}/.." ABSOLUTE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${ACTIVEMAP_CCACHE_BASE}
+                                  CCACHE_SLOPPINESS=pch_defines,time_macros ${ACTIVEMAP_CCACHE})
+endif()
+
 option(ACTIVEMAP_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(ACTIVEMAP_BUILD_TESTS "Build the test suite" ON)
 option(ACTIVEMAP_BUILD_BENCH "Build the benchmarks" ON)
@@ -56,6 +65,7 @@ add_subdirectory(slam)
 add_subdirectory(render)
 add_subdirectory(physics)
 add_subdirectory(hw)
+add_subdirectory(pipeline)
 add_subdirectory(app)
 
 if(ACTIVEMAP_BUILD_TESTS)

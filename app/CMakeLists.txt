@@ -26,7 +26,7 @@ add_executable(activemap
   ar_model.cpp
   ar_command.cpp
 )
-target_link_libraries(activemap PRIVATE activemap_hw activemap_render activemap_physics activemap_slam
+target_link_libraries(activemap PRIVATE activemap_pipeline activemap_hw activemap_render activemap_physics activemap_slam
                                         CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json
                                         opencv_imgcodecs)
 activemap_target_defaults(activemap)

@@ -1,0 +1,23 @@
+#include "activemap/pipeline/keyframe_gate.hpp"
+
+#include <Eigen/Geometry>
+
+namespace activemap::pipeline {
+
+bool KeyframeGate::admit(const slam::Isometry3& T) {
+  ++frames_since_;
+  bool key = !have_last_ || frames_since_ >= options_.max_frames;
+  if (!key) {
+    const slam::Isometry3 d = T_last_.inverse() * T;
+    key = d.translation().norm() >= options_.max_translation_m ||
+          Eigen::AngleAxisd(d.linear()).angle() >= options_.max_rotation_rad;
+  }
+  if (key) {
+    have_last_ = true;
+    T_last_ = T;
+    frames_since_ = 0;
+  }
+  return key;
+}
+
+}  // namespace activemap::pipeline

@@ -1,0 +1,5 @@
+# Pose sources (tracked, a trajectory, the arm's FK) and their keyframe gate. Included by
+# pipeline/CMakeLists.txt.
+target_sources(activemap_pipeline PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/keyframe_gate.cpp
+)
