@@ -14,8 +14,9 @@ add_executable(activemap
   map_command.cpp
   map_outputs.cpp
   fit_clouds_command.cpp
-  map_session.cpp
-  explore_session.cpp
+  map_results.cpp
+  scene_exploration.cpp
+  pose_choice.cpp
   explore_outputs.cpp
   explore_command.cpp
   bench_command.cpp

@@ -1,6 +1,7 @@
-// activemap bench: `activemap explore` per scene x strategy x seed, in parallel child
-// processes (fork/exec of this binary), then table.csv, table.md (per scene and mean per
-// strategy, the paper's Table 1) and the per-object IoU bar plot of scene 4 (iou_scene4.png).
+// activemap bench: an exploration per scene x strategy x seed, each through the pipeline in
+// a forked worker (fork without exec: the same code in-process, with its own GL context and
+// its own log.txt, and the runs in parallel), then table.csv, table.md (per scene and mean
+// per strategy, the paper's Table 1) and the per-object IoU bar plot of scene 4.
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -15,14 +16,26 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "activemap/pipeline/config_fields.hpp"
+#include "activemap/pipeline/options_io.hpp"
 #include "activemap/slam/io/atomic_file.hpp"
 #include "activemap/slam/nbv/strategy.hpp"
 #include "commands.hpp"
 #include "map_outputs.hpp"
-#include "map_session.hpp"
 #include "run_info.hpp"
 
 namespace activemap::app {
+
+// bench's config (run.json "config", --config): found by ADL from pipeline::write_fields.
+template <class V>
+void visit_fields(BenchOptions& o, V& v) {
+  v("scenes", o.scenes);
+  v("strategies", o.strategies);
+  v("seeds", o.seeds);
+  v("jobs", o.jobs);
+  v("noise", o.noise);
+  v.nested("exploration", o.exploration);
+}
 
 namespace {
 struct Job {
@@ -52,19 +65,34 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-std::string self_exe() {
-  std::error_code ec;
-  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("activemap") : p.string();
+
+// The exploration of one job: the bench's options with the job's strategy and seed
+// (the seed also seeds the sensor noise, as `explore --seed` does).
+ExploreOptions job_options(const BenchOptions& o, const Job& j) {
+  ExploreOptions e;
+  e.scene = j.file;
+  e.exploration = o.exploration;
+  e.exploration.strategy = j.strategy;
+  e.exploration.seed = static_cast<uint64_t>(j.seed);
+  e.exploration.follow_leads = o.exploration.follow_leads && j.strategy == "object";
+  e.noise = o.noise;
+  e.noise_seed = static_cast<uint64_t>(j.seed);
+  e.out = j.dir;
+  return e;
 }
 
-pid_t spawn(const std::string& exe, const Job& j, int steps, bool leads) {
+// Forks a worker that runs the job's exploration in-process (run_explore) with its output
+// in the job's log.txt, as `activemap -q explore ...` would.
+pid_t spawn(const BenchOptions& o, const Job& j) {
   std::filesystem::create_directories(j.dir);
+  const ExploreOptions e = job_options(o, j);
+  std::vector<std::string> argv{"activemap", "-q", "explore", "--scene", j.file.string(), "--strategy", j.strategy,
+                                "--seed", std::to_string(j.seed), "--steps", std::to_string(o.exploration.steps)};
+  if (e.exploration.follow_leads) argv.push_back("--leads");
+  argv.insert(argv.end(), {"--out", j.dir.string()});
   const std::string log = (j.dir / "log.txt").string();
-  std::vector<std::string> args{exe,       "-q",       "explore",           "--scene", j.file.string(),
-                                "--strategy", j.strategy, "--seed", std::to_string(j.seed), "--steps",
-                                std::to_string(steps), "--out", j.dir.string()};
-  if (leads && j.strategy == "object") args.push_back("--leads");
+  std::fflush(stdout);
+  std::fflush(stderr);
   const pid_t pid = fork();
   if (pid == 0) {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -73,13 +101,17 @@ pid_t spawn(const std::string& exe, const Job& j, int steps, bool leads) {
       dup2(fd, 2);
       close(fd);
     }
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    // /proc/self/exe: this very binary, even if the file was rebuilt meanwhile.
-    execv("/proc/self/exe", argv.data());
-    execv(exe.c_str(), argv.data());
-    _exit(127);
+    spdlog::set_level(spdlog::level::warn);
+    set_command_line(argv);
+    int rc = kExitFailure;
+    try {
+      rc = run_explore(e);
+    } catch (const std::exception& ex) {
+      std::fprintf(stderr, "activemap explore: %s\n", ex.what());
+    }
+    std::fflush(stdout);
+    std::fflush(stderr);
+    _exit(rc);
   }
   return pid;
 }
@@ -196,6 +228,14 @@ void write_iou_bars(const std::filesystem::path& file, const std::string& scene,
 }
 }  // namespace
 
+nlohmann::json bench_config_json(const BenchOptions& o) { return pipeline::write_fields(o); }
+
+Status read_bench_config(const std::filesystem::path& file, BenchOptions* o) {
+  auto root = pipeline::load_config_file(file.string());
+  if (!root) return root.status();
+  return pipeline::read_fields(*root, file.string(), o);
+}
+
 int run_bench(const BenchOptions& o) {
   const auto t0 = Clock::now();
   std::vector<std::filesystem::path> scenes;
@@ -235,15 +275,19 @@ int run_bench(const BenchOptions& o) {
         j.dir = o.out / "runs" / (j.scene + "_" + s + "_s" + std::to_string(seed));
         jobs.push_back(j);
       }
+  std::string why;
+  if (!o.exploration.validate(&why)) {
+    std::fprintf(stderr, "activemap bench: %s\n", why.c_str());
+    return kExitBadInput;
+  }
   std::filesystem::create_directories(o.out);
-  const std::string exe = self_exe();
   std::fprintf(stderr, "bench: %zu runs (%zu scenes x %zu strategies x %d seeds), %d at a time\n", jobs.size(),
                scenes.size(), strategies.size(), o.seeds, o.jobs);
   std::map<pid_t, std::pair<size_t, Clock::time_point>> running;
   size_t next = 0, finished = 0;
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < o.jobs) {
-      const pid_t pid = spawn(exe, jobs[next], o.steps, o.leads);
+      const pid_t pid = spawn(o, jobs[next]);
       if (pid < 0) {
         std::fprintf(stderr, "activemap bench: fork failed\n");
         jobs[next].status = -1;
@@ -293,9 +337,9 @@ int run_bench(const BenchOptions& o) {
   // table.md: per scene, then the mean over scenes (of the per-scene means) per strategy.
   std::string md = "# Exploration bench\n\n" + std::to_string(scenes.size()) + " scenes x " +
                    std::to_string(strategies.size()) + " strategies x " + std::to_string(o.seeds) +
-                   " seeds, " + std::to_string(o.steps) +
+                   " seeds, " + std::to_string(o.exploration.steps) +
                    " NBV steps after the four init views; tracked poses, sensor and detector noise on" +
-                   (o.leads ? "; the object strategy follows leads (--leads)" : "") + ". "
+                   (o.exploration.follow_leads ? "; the object strategy follows leads (--leads)" : "") + ". "
                    "Each cell: mean over the seeds.\n\n";
   const std::string head =
       "| scene | strategy | 3D IoU | 2D IoU | CDE (cm) | YAE (deg) | path (m) | views | wall (s) | runs |\n"
@@ -372,6 +416,7 @@ int run_bench(const BenchOptions& o) {
   RunInfo info;
   info.command = "bench";
   info.seed = "1.." + std::to_string(o.seeds);
+  info.config = bench_config_json(o);
   info.wall_s = seconds_since(t0);
   int failed = 0;
   for (const auto& j : jobs) failed += j.status != 0;

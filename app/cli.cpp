@@ -8,6 +8,23 @@
 
 namespace activemap::app {
 
+namespace {
+// --config FILE, added before a command's other options: CLI11 runs the options' callbacks
+// in the order they were added, so the file's fields are set first and the flags given
+// beside it win. A bad file is a parse error (exit 2) with the file's message.
+template <class Options>
+void add_config_option(CLI::App* cmd, Options& options, Status (*read)(const std::filesystem::path&, Options*),
+                       const std::string& help) {
+  cmd->add_option_function<std::string>(
+      "--config",
+      [&options, read](const std::string& file) {
+        const Status st = read(file, &options);
+        if (!st.ok()) throw CLI::ValidationError("--config", st.why());
+      },
+      help);
+}
+}  // namespace
+
 int run_cli(int argc, char** argv) {
   set_command_line(argc, argv);
   CLI::App cli{
@@ -92,6 +109,12 @@ int run_cli(int argc, char** argv) {
   track_cmd->add_flag("--no-prior", track.no_prior,
                       "Simulator: use the arm's FK prior for the first frame only (the world anchor)")->needs(tscene);
   track_cmd->add_flag("--no-ba", track.no_ba, "Turn the local bundle adjustment off");
+  track_cmd->add_option("--poses", track.poses,
+                        "Camera poses: tracked (the tracker, with the arm's FK prior on the simulator), groundtruth "
+                        "(the TUM folder's groundtruth.txt or the simulator's truth, interpolated at the frame times) "
+                        "or arm (the simulated arm's FK alone: the odometry baseline)")
+      ->check(CLI::IsMember({"tracked", "groundtruth", "truth", "arm"}))
+      ->capture_default_str();
   track_cmd->add_option("--seed", track.seed, "Seed of RANSAC and of the simulator's noise");
   track_cmd->add_option("--out", track.out, "Output folder (created)")->required();
   tum->excludes(tscene);
@@ -102,9 +125,9 @@ int run_cli(int argc, char** argv) {
   auto* map_cmd = cli.add_subcommand(
       "map",
       "Build the object map (cuboids and cylinders, 9-DoF poses) from RGB-D frames with detections: the\n"
-      "simulated desk (--scene, ground-truth or tracked poses, metrics against the truth) or a recorded TUM\n"
-      "folder (--tum, tracked poses, FastestDet or detection files). Writes map.json, map.glb, overlay.png,\n"
-      "and on the simulator metrics.json and metrics.md");
+      "simulated desk (--scene, metrics against the truth) or a recorded TUM folder (--tum, FastestDet or\n"
+      "detection files), with tracked, ground-truth or arm (FK) poses. Writes map.json, map.glb, overlay.png,\n"
+      "run.json and on the simulator metrics.json and metrics.md");
   auto* map_scene = map_cmd->add_option("--scene", map.scene, "Scene YAML file (the simulated desk)")
                         ->check(CLI::ExistingFile);
   auto* map_tum = map_cmd->add_option("--tum", map.tum, "TUM RGB-D folder (rgb.txt, depth.txt, ...)")
@@ -117,14 +140,15 @@ int run_cli(int argc, char** argv) {
       ->excludes(map_tum)
       ->capture_default_str();
   map_cmd->add_option("--poses", map.poses,
-                      "Simulator camera poses: truth, or tracked (the tracker with the arm's FK prior, run on "
-                      "every frame of the path)")
-      ->check(CLI::IsMember({"truth", "tracked"}))
-      ->excludes(map_tum)
-      ->capture_default_str();
-  map_cmd->add_option("--map-every", map.map_every, "orbit views: map every n-th frame")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+                      "Camera poses: tracked (the tracker, with the arm's FK prior on the simulator, run on every "
+                      "frame), groundtruth (alias truth: the simulator's truth, or the TUM folder's groundtruth.txt "
+                      "interpolated at the frame times) or arm (the simulated arm's FK). Default: groundtruth on "
+                      "the simulator, tracked on a TUM folder")
+      ->check(CLI::IsMember({"tracked", "groundtruth", "truth", "arm"}));
+  map_cmd->add_option("--map-every", map.map_every,
+                      "Map every n-th frame (default: init views the four views, orbit every 10th; TUM the pose "
+                      "source's keyframes: the tracker's, else every 5 cm / 10 deg of motion)")
+      ->check(CLI::PositiveNumber);
   auto* map_det = map_cmd->add_option("--detector", map.detector,
                                       "TUM: detect with FastestDet through OpenCV DNN: onnx = the shipped "
                                       "assets/detector/FastestDet.onnx, or a path to a model")
@@ -160,40 +184,59 @@ int run_cli(int argc, char** argv) {
   auto* expl_cmd = cli.add_subcommand(
       "explore",
       "Explore a simulated desk in a closed loop: the arm moves to each view along a collision-checked joint\n"
-      "path, frames on the way are tracked and mapped, the strategy picks the next view. Writes map.json,\n"
-      "map.glb, overlay.png, metrics.json, metrics.md, trajectory.tum, views.json, report.md, run.json");
-  expl_cmd->add_option("--scene", expl.scene, "Scene YAML file")->required();
-  expl_cmd->add_option("--strategy", expl.strategy,
+      "path (its collision scene: the desk and the map so far), frames on the way are tracked and mapped, the\n"
+      "strategy picks the next view. Writes map.json, map.glb, overlay.png, metrics.json, metrics.md,\n"
+      "trajectory.tum, views.json, report.md, run.json (its \"config\" repeats the run: --config RUN/run.json)");
+  add_config_option(expl_cmd, expl, read_explore_config,
+                    "YAML file (or a run.json) with explore's config: scene, noise, noise_seed and exploration: "
+                    "{strategy, seed, steps, ...} (docs/pipeline.md); flags given beside it win");
+  expl_cmd->add_option("--scene", expl.scene, "Scene YAML file (required unless --config names one)");
+  expl_cmd->add_option("--strategy", expl.exploration.strategy,
                        "object (next-best view by observation completeness), random, coverage (lawn-mower "
                        "sweep) or init (the four init views only)")
       ->capture_default_str();
-  expl_cmd->add_option("--seed", expl.seed, "Seed of the strategy, tracker, mapper, encoders and sensor noise");
-  expl_cmd->add_option("--steps", expl.steps, "NBV step budget after the four init views")->capture_default_str();
-  expl_cmd->add_option("--frame-spacing", expl.frame_spacing_m, "A frame every this much camera travel, m (or 2 rad per m of it of camera turn)")
+  auto* expl_seed = expl_cmd->add_option("--seed", expl.exploration.seed,
+                                         "Seed of the strategy, tracker, mapper, encoders and sensor noise")
+                        ->check(CLI::NonNegativeNumber);
+  expl_cmd->add_option("--steps", expl.exploration.steps, "NBV step budget after the four init views")
       ->capture_default_str();
-  expl_cmd->add_flag("--occlusion-penalty", expl.occlusion_penalty, "object: the (1 - R_IoU)-weighted utility");
-  expl_cmd->add_option("--travel-scale", expl.travel_scale_m,
+  auto* expl_spacing =
+      expl_cmd->add_option("--frame-spacing", expl.exploration.frame_spacing_m,
+                           "A frame every this much camera travel, m (or 2 rad per m of it of camera turn)")
+          ->capture_default_str();
+  expl_cmd->add_flag("--occlusion-penalty", expl.exploration.occlusion_penalty,
+                     "object: the (1 - R_IoU)-weighted utility");
+  expl_cmd->add_option("--travel-scale", expl.exploration.travel_scale_m,
                        "object: rank views by f exp(-travel / SCALE), travel the camera's straight-line move, m "
                        "(beyond the paper; 0: by f alone)")
       ->capture_default_str();
-  expl_cmd->add_flag("--leads", expl.leads,
+  expl_cmd->add_flag("--leads", expl.exploration.follow_leads,
                      "object: follow leads, detections cut by the image border that started no object: views "
                      "around them, ranked first, and the stop rule waits for them (beyond SPEC 4 and the paper)");
-  expl_cmd->add_flag("--no-noise", expl.no_noise, "Turn the sensor and detector noise off");
+  expl_cmd->add_option("--collision-margin", expl.exploration.collision_margin_m,
+                       "The map's objects grow by this in the arm's collision scene, m")
+      ->capture_default_str();
+  expl_cmd->add_flag("--no-noise", [&expl](int64_t) { expl.noise = false; }, "Turn the sensor and detector noise off");
   expl_cmd->add_option("--out", expl.out, "Output folder (created)")->required();
 
   // bench
   BenchOptions bench;
   auto* bench_cmd = cli.add_subcommand(
       "bench",
-      "Run explore per scene x strategy x seed in parallel child processes: table.csv, table.md (per scene\n"
-      "and mean per strategy) and the per-object IoU bar plot of scene 4");
-  bench_cmd->add_option("--scenes", bench.scenes, "Folder of scene YAML files (or one file)")->required();
+      "Explore per scene x strategy x seed, each run through the pipeline in a forked worker, --jobs at once:\n"
+      "table.csv, table.md (per scene and mean per strategy), the per-object IoU bar plot of scene 4, run.json");
+  add_config_option(bench_cmd, bench, read_bench_config,
+                    "YAML file (or a bench run.json) with bench's config: scenes, strategies, seeds, jobs, noise "
+                    "and exploration: {steps, follow_leads, ...} (each run sets its strategy and seed); flags "
+                    "beside it win");
+  bench_cmd->add_option("--scenes", bench.scenes, "Folder of scene YAML files (or one file; required unless --config "
+                                                  "names them)");
   bench_cmd->add_option("--strategies", bench.strategies, "Comma-separated strategies")->capture_default_str();
   bench_cmd->add_option("--seeds", bench.seeds, "Seeds 1..N per scene and strategy")->capture_default_str();
-  bench_cmd->add_option("--jobs", bench.jobs, "Child processes at once")->capture_default_str();
-  bench_cmd->add_option("--steps", bench.steps, "NBV step budget")->capture_default_str();
-  bench_cmd->add_flag("--leads", bench.leads, "object runs follow leads (explore --leads)");
+  bench_cmd->add_option("--jobs", bench.jobs, "Workers at once")->capture_default_str();
+  bench_cmd->add_option("--steps", bench.exploration.steps, "NBV step budget")->capture_default_str();
+  bench_cmd->add_flag("--leads", bench.exploration.follow_leads, "object runs follow leads (explore --leads)");
+  bench_cmd->add_flag("--no-noise", [&bench](int64_t) { bench.noise = false; }, "Turn the sensor and detector noise off");
   bench_cmd->add_option("--out", bench.out, "Output folder (created)")->required();
 
   // grasp
@@ -297,8 +340,18 @@ int run_cli(int argc, char** argv) {
   }
   if (*map_cmd) return run_map(map);
   if (*fitc_cmd) return run_fit_clouds(fitc);
-  if (*expl_cmd) return run_explore(expl);
-  if (*bench_cmd) return run_bench(bench);
+  if (*expl_cmd) {
+    if (expl_seed->count() > 0) expl.noise_seed = expl.exploration.seed;  // --seed seeds the sensor noise too
+    if (expl_spacing->count() > 0) expl.exploration.frame_turn_rad = 2.0 * expl.exploration.frame_spacing_m;
+    return run_explore(expl);
+  }
+  if (*bench_cmd) {
+    if (bench.scenes.empty()) {
+      std::fprintf(stderr, "activemap bench: give --scenes DIR (or a --config naming them)\n");
+      return kExitBadInput;
+    }
+    return run_bench(bench);
+  }
   if (*grasp_cmd) return run_grasp(grasp);
   if (*place_cmd) return run_place(place);
   if (*ar_cmd) return run_ar(arc);

@@ -7,13 +7,25 @@
 #include <string>
 #include <vector>
 #include <cstdint>
+#include <nlohmann/json.hpp>
+
+#include "activemap/pipeline/exploration_session.hpp"
+#include "activemap/pipeline/timing.hpp"
+#include "activemap/slam/status.hpp"
 
 namespace activemap::app {
+
+using pipeline::Clock;
+using pipeline::seconds_since;
 
 // Exit statuses shared by all commands.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
+// The exit status of an error (docs/pipeline.md, "Errors"): bad input 2, else 1.
+inline int exit_code(const Status& s) {
+  return s.ok() ? kExitOk : s.kind() == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
+}
 
 // activemap scene check FILE...
 struct SceneCheckOptions {
@@ -54,6 +66,7 @@ struct TrackOptions {
   bool no_noise = false;
   bool no_prior = false;            // the arm prior anchors the first frame only
   bool no_ba = false;
+  std::string poses = "tracked";    // tracked | groundtruth (TUM groundtruth.txt, the simulator's truth) | arm (FK)
   std::filesystem::path out;
   std::optional<uint64_t> seed;
 };
@@ -63,8 +76,10 @@ int run_track(const TrackOptions& o);
 struct MapOptions {
   std::filesystem::path scene;   // the simulated desk ...
   std::string views = "init";    // ... its view set: init | orbit
-  std::string poses = "truth";   // ... camera poses: truth | tracked
-  int map_every = 10;            // orbit: map every n-th frame
+  // Camera poses: tracked | groundtruth (alias truth) | arm; empty: groundtruth on the
+  // simulator, tracked on a TUM folder.
+  std::string poses;
+  int map_every = 0;             // every n-th frame; 0: init views 20 (the four views), orbit 10, TUM the keyframes
   std::filesystem::path tum;     // or a recorded TUM RGB-D folder ...
   std::string detector;          // ... with FastestDet ("onnx" = the shipped model, or a .onnx path)
   std::filesystem::path detections;  // ... or detection files (<rgb timestamp>.txt)
@@ -87,33 +102,38 @@ struct FitCloudsOptions {
 int run_fit_clouds(const FitCloudsOptions& o);
 
 // activemap explore --scene FILE --strategy object|random|coverage|init --out DIR: the
-// closed exploration loop (app/explore_session.hpp); map, metrics, views and a report.
+// closed exploration loop (pipeline/exploration_session.hpp) on the simulated rig
+// (pipeline/sim/simulated_rig.hpp); map, metrics, views and a report. Its config (scene,
+// noise, exploration) is what --config reads and run.json's "config" holds.
 struct ExploreOptions {
   std::filesystem::path scene;
-  std::string strategy = "object";
-  std::optional<uint64_t> seed;    // strategy, tracker, mapper, encoders; sensor noise too when given
-  int steps = 10;                  // NBV step budget after the four init views
-  double frame_spacing_m = 0.035;  // a frame every this much camera travel (or 4 deg of turn)
-  bool occlusion_penalty = false;  // the (1 - R_IoU)-weighted utility
-  double travel_scale_m = 0.3;     // object: rank by f exp(-travel / scale); 0: by f alone
-  bool leads = false;              // object: follow border leads (beyond SPEC 4: candidates and stop rule)
-  bool no_noise = false;
+  pipeline::ExplorationOptions exploration;  // strategy, seed, steps, frame spacing, ...
+  std::optional<uint64_t> noise_seed;        // sensor and detector (default: the scene's); --seed sets it too
+  bool noise = true;
   std::filesystem::path out;
 };
 int run_explore(const ExploreOptions& o);
+nlohmann::json explore_config_json(const ExploreOptions& o);
+// Reads explore's config (a YAML file or a run.json) into o: the fields it names.
+Status read_explore_config(const std::filesystem::path& file, ExploreOptions* o);
 
 // activemap bench --scenes DIR --strategies a,b --seeds N --out DIR: explore per scene x
-// strategy x seed in parallel child processes; table.csv, table.md, the IoU bar plot.
+// strategy x seed, each in a forked worker that runs the pipeline in-process; table.csv,
+// table.md, the IoU bar plot.
 struct BenchOptions {
   std::filesystem::path scenes;    // a folder of scene YAML files (or one file)
   std::string strategies = "init,random,coverage,object";
   int seeds = 3;                   // seeds 1..N
-  int jobs = 2;                    // child processes at once
-  int steps = 10;
-  bool leads = false;              // object runs: explore --leads
+  int jobs = 2;                    // workers at once
+  bool noise = true;
+  // Every run's exploration options; each run sets its strategy and seed, and
+  // follow_leads only for the object strategy.
+  pipeline::ExplorationOptions exploration;
   std::filesystem::path out;
 };
 int run_bench(const BenchOptions& o);
+nlohmann::json bench_config_json(const BenchOptions& o);
+Status read_bench_config(const std::filesystem::path& file, BenchOptions* o);
 
 // activemap grasp --scene FILE (--map RUN/map.json | --explore object|init) --trials N --out DIR:
 // pick every map object in the physics grasp world, N times; grasp.json, grasp.md, run.json.

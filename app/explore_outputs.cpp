@@ -60,7 +60,8 @@ std::string views_json(const ExploreResult& r, const std::string& strategy) {
                      {"kind", v.kind},
                      {"pose", pose_json(v.T_planned)},
                      {"tracked_pose", pose_json(v.T_tracked)},
-                     {"true_pose", pose_json(v.T_true)},
+                     {"true_pose", v.T_true ? pose_json(*v.T_true) : nlohmann::json()},
+                     {"arm_hit", v.arm_hit},
                      {"utility", v.utility},
                      {"rank_score", v.rank_score},
                      {"leads", v.leads},
@@ -119,10 +120,11 @@ void write_top_view_png(const std::filesystem::path& file, const hw::sim::Scene&
              cv::Scalar(200, 120, 30), 1, cv::LINE_AA);
   int k = 0;
   for (const auto& v : r.views) {
-    const cv::Point p = tv.px(v.T_true.translation().head<2>());
+    const slam::Isometry3& T = v.T_true ? *v.T_true : v.T_tracked;
+    const cv::Point p = tv.px(T.translation().head<2>());
     cv::circle(img, p, 5, v.step == 0 ? cv::Scalar(0, 160, 255) : cv::Scalar(200, 60, 30), cv::FILLED);
-    const Eigen::Vector3d axis = v.T_true.rotation().col(2);
-    cv::line(img, p, tv.px(v.T_true.translation().head<2>() + 0.06 * axis.head<2>()), cv::Scalar(120, 60, 30), 1);
+    const Eigen::Vector3d axis = T.rotation().col(2);
+    cv::line(img, p, tv.px(T.translation().head<2>() + 0.06 * axis.head<2>()), cv::Scalar(120, 60, 30), 1);
     cv::putText(img, std::to_string(k++), p + cv::Point(6, 12), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1,
                 cv::LINE_AA);
   }

@@ -7,9 +7,12 @@
 
 #include "activemap/hw/sim/scene.hpp"
 #include "activemap/slam/eval/object_metrics.hpp"
-#include "explore_session.hpp"
+#include "activemap/pipeline/exploration_session.hpp"
 
 namespace activemap::app {
+
+using pipeline::ExploreResult;
+using pipeline::ExploreView;
 
 std::string views_json(const ExploreResult& r, const std::string& strategy);
 void write_top_view_png(const std::filesystem::path& file, const hw::sim::Scene& scene, const ExploreResult& r,

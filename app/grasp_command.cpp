@@ -13,7 +13,6 @@
 #include "activemap/slam/io/atomic_file.hpp"
 #include "commands.hpp"
 #include "map_for_manipulation.hpp"
-#include "map_session.hpp"
 #include "run_info.hpp"
 #include "scene_input.hpp"
 

@@ -1,52 +1,53 @@
-// activemap map: builds the object map from frames with poses and detections.
-//   --scene FILE --views init|orbit   the simulated desk with its detector; camera poses
-//                                     from ground truth (--poses truth) or the tracker
-//                                     (--poses tracked, the arm prior on); metrics against
-//                                     the scene's truth.
+// activemap map: builds the object map from frames with poses and detections, through
+// pipeline::MappingSession:
+//   --scene FILE --views init|orbit   the simulated desk along a scripted path (SimSequence)
+//                                     with its detector; metrics against the scene's truth
 //   --tum DIR --detector onnx | --detections DIR
-//                                     a recorded TUM RGB-D folder: tracked poses, the
-//                                     mapper on the tracker's keyframes.
+//                                     a recorded TUM RGB-D folder
+//   --poses tracked|groundtruth|arm   the tracker (with the arm's FK prior where the frames
+//                                     have one), the ground truth (the simulator's, a TUM
+//                                     folder's groundtruth.txt) or the arm's FK alone
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 
-#include "activemap/hw/asset_paths.hpp"
 #include "activemap/hw/replay/detection_source.hpp"
 #include "activemap/hw/replay/sim_sequence.hpp"
-#include "activemap/hw/replay/tum_folder_reader.hpp"
+#include "activemap/hw/replay/tum_frame_source.hpp"
+#include "activemap/pipeline/default_assets.hpp"
+#include "activemap/pipeline/mapping_session.hpp"
+#include "activemap/pipeline/options_io.hpp"
+#include "activemap/pipeline/sim/scene_evaluation.hpp"
 #include "activemap/render/render_error.hpp"
-#include "activemap/slam/io/atomic_file.hpp"
-#include "activemap/slam/mapping/object_mapper.hpp"
-#include "activemap/slam/tracking/tracker.hpp"
 #include "commands.hpp"
-#include "map_outputs.hpp"
-#include "map_session.hpp"
+#include "map_results.hpp"
+#include "pose_choice.hpp"
 #include "run_info.hpp"
-#include "tum_input.hpp"
 #include "scene_input.hpp"
+#include "tum_input.hpp"
 
 namespace activemap::app {
 
 namespace {
-slam::ObjectMapperOptions mapper_options(const MapOptions& o) {
-  slam::ObjectMapperOptions m;
-  m.seed = o.seed.value_or(1);
-  return m;
-}
 
-void log_tracking_problem(const slam::RgbdFrame& f, const slam::tracking::TrackResult& r) {
-  using slam::tracking::TrackingState;
-  if (r.state == TrackingState::kLost || r.state == TrackingState::kLostPrior || r.state == TrackingState::kSkipped)
-    spdlog::warn("frame {}: tracking {}{}{}", f.index, slam::tracking::state_name(r.state), r.note.empty() ? "" : ": ",
-                 r.note);
-}
+// Everything a mapping run reads from: the frames, their poses and detections, the truth.
+struct MapInputs {
+  std::optional<hw::sim::Scene> scene;
+  std::unique_ptr<hw::FrameSource> frames;
+  std::unique_ptr<hw::DetectionSource> detections;
+  std::unique_ptr<pipeline::PoseSource> poses;
+  pipeline::TrackedPoseOptions tracked;
+  std::unique_ptr<pipeline::Evaluation> evaluation;
+  pipeline::MappingOptions options;
+};
 
-// Simulator input. Returns an exit code; fills `run` and `scene`.
-int map_simulated(const MapOptions& o, const hw::sim::Scene& scene, MapRun& run) {
+// The simulator along a scripted path. Returns an exit code.
+int simulated_inputs(const MapOptions& o, const std::string& poses, MapInputs* in) {
+  in->scene = load_scene_for_command(o.scene);
+  if (!in->scene) return kExitBadInput;
   hw::replay::SimSequenceOptions so;
   so.path = o.views;
   so.noise = !o.no_noise;
@@ -54,7 +55,7 @@ int map_simulated(const MapOptions& o, const hw::sim::Scene& scene, MapRun& run)
   so.seed = o.seed;
   std::unique_ptr<hw::replay::SimSequence> seq;
   try {
-    seq = std::make_unique<hw::replay::SimSequence>(scene, so);
+    seq = std::make_unique<hw::replay::SimSequence>(*in->scene, so);
   } catch (const render::RenderError& e) {
     std::fprintf(stderr, "activemap map: the renderer failed: %s\n", e.what());
     return kExitFailure;
@@ -62,83 +63,62 @@ int map_simulated(const MapOptions& o, const hw::sim::Scene& scene, MapRun& run)
     std::fprintf(stderr, "activemap map: %s\n", e.what());
     return kExitBadInput;
   }
-  const bool tracked = o.poses == "tracked";
-  const auto detections = hw::replay::make_frame_detections();
-  std::unique_ptr<slam::tracking::Tracker> tracker;
-  if (tracked) {
-    slam::tracking::TrackerOptions to;
-    if (o.seed) to.seed = *o.seed;
-    tracker = std::make_unique<slam::tracking::Tracker>(to);
-  }
   // init: the path stops at the four views (frames 0, 20, 40, 60 of 61); orbit: every
-  // --map-every-th frame. Without tracking only those frames are rendered.
-  const size_t n = seq->size();
-  auto is_mapped = [&](size_t i) {
-    if (o.views == "init") return (i * 3) % (n - 1) == 0;
-    return i % static_cast<size_t>(std::max(1, o.map_every)) == 0;
-  };
-  spdlog::info("simulator: {} views ({} frames), {} poses, noise {}", o.views, n, o.poses, o.no_noise ? "off" : "on");
-  for (size_t i = 0; i < n; ++i) {
-    if (!tracked && !is_mapped(i)) continue;
-    hw::replay::SimSequenceFrame sf = seq->frame(i);
-    slam::Isometry3 T_wc = sf.T_world_camera_true;
-    const std::vector<slam::LineSegment2>* lines = nullptr;
-    if (tracked) {
-      const auto r = tracker->track(sf.frame);
-      log_tracking_problem(sf.frame, r);
-      T_wc = r.T_world_camera;
-      lines = &tracker->last_features().lines;
+  // 10th frame. Without tracking only those frames are rendered.
+  const size_t n = seq->frames();
+  in->options.map_every = o.map_every > 0 ? o.map_every : o.views == "init" ? static_cast<int>((n - 1) / 3) : 10;
+  in->options.map.up_world = Eigen::Vector3d::UnitZ();  // the arm's base frame
+  std::vector<slam::eval::StampedPose> truth;
+  for (size_t i = 0; i < n; ++i) truth.push_back({seq->timestamp(i), seq->path()[i]});
+  if (poses == "groundtruth") {
+    auto t = pipeline::TrajectoryPoses::make(truth, "groundtruth");
+    if (!t) {
+      std::fprintf(stderr, "activemap map: %s\n", t.why().c_str());
+      return kExitFailure;
     }
-    if (!is_mapped(i)) continue;
-    std::vector<std::string> warnings;
-    detections->detect(sf.frame, &warnings);  // the simulator's detector: already on the frame
-    if (tracked) run.pose_errors_m.push_back((T_wc.translation() - sf.T_world_camera_true.translation()).norm());
-    run.add(sf.frame, T_wc, lines);
+    in->poses = std::make_unique<pipeline::TrajectoryPoses>(std::move(*t));
   }
+  const hw::replay::SimSequence* s = seq.get();
+  in->evaluation = std::make_unique<pipeline::sim::SceneEvaluation>(
+      *in->scene, [s](const slam::RgbdFrame& f) -> std::optional<slam::Isometry3> {
+        if (f.index >= s->frames()) return std::nullopt;
+        return s->path()[f.index];
+      });
+  in->detections = hw::replay::make_frame_detections();
+  spdlog::info("simulator: {} views ({} frames, every {}th mapped), {} poses, noise {}", o.views, n,
+               in->options.map_every, poses, o.no_noise ? "off" : "on");
+  in->frames = std::move(seq);
   return kExitOk;
 }
 
-// TUM input: tracked poses, the mapper on the tracker's keyframes.
-int map_recorded(const MapOptions& o, MapRun& run) {
-  auto reader = open_tum_for_command("map", o.tum, o.intrinsics, o.stride, o.max_frames);
-  if (!reader) return kExitBadInput;
-  std::string error;
-  std::unique_ptr<hw::replay::DetectionSource> detections =
-      o.detector.empty() ? hw::replay::make_detection_folder(o.detections, &error)
-                         : hw::replay::make_fastestdet(o.detector, &error);
+// A recorded TUM folder. Returns an exit code.
+int recorded_inputs(const MapOptions& o, const std::string& poses, MapInputs* in) {
+  auto source = open_tum_source_for_command("map", o.tum, o.intrinsics, o.stride, o.max_frames);
+  if (!source) return kExitBadInput;
+  if (poses == "groundtruth") {
+    auto t = pipeline::TrajectoryPoses::make(source->reader().groundtruth(), "groundtruth");
+    if (!t) {
+      std::fprintf(stderr, "activemap map: --poses groundtruth: %s has no usable groundtruth.txt (%s)\n",
+                   o.tum.c_str(), t.why().c_str());
+      return kExitBadInput;
+    }
+    in->poses = std::make_unique<pipeline::TrajectoryPoses>(std::move(*t));
+  }
+  auto detections = o.detector.empty() ? hw::replay::make_detection_folder(o.detections)
+                                        : hw::replay::make_fastestdet(o.detector);
   if (!detections) {
-    std::fprintf(stderr, "activemap map: %s: %s\n", o.detector.empty() ? "--detections" : "--detector", error.c_str());
+    std::fprintf(stderr, "activemap map: %s: %s\n", o.detector.empty() ? "--detections" : "--detector",
+                 detections.why().c_str());
     return kExitBadInput;
   }
-  slam::tracking::TrackerOptions to;
-  if (o.seed) to.seed = *o.seed;
-  slam::tracking::Tracker tracker(to);
-  run.table_up_is_z = false;
-  spdlog::info("TUM folder {}: {} frames, detections from {}", o.tum.string(), reader->size(), detections->name());
-  int lost = 0;
-  for (size_t i = 0; i < reader->size(); ++i) {
-    std::string why;
-    auto frame = reader->read(i, &why);
-    if (!frame) {
-      spdlog::warn("frame {}: skipped: {}", i, why);
-      continue;
-    }
-    const auto r = tracker.track(*frame);
-    log_tracking_problem(*frame, r);
-    using slam::tracking::TrackingState;
-    if (r.state == TrackingState::kLost || r.state == TrackingState::kSkipped) {
-      ++lost;  // no trustworthy pose: not mapped
-      continue;
-    }
-    if (!r.keyframe) continue;
-    std::vector<std::string> warnings;
-    detections->detect(*frame, &warnings);
-    for (const auto& w : warnings) spdlog::warn("{}", w);
-    run.add(*frame, r.T_world_camera, &tracker.last_features().lines);
-  }
-  if (lost > 0) spdlog::warn("{} frames without a trustworthy pose were not mapped", lost);
+  in->detections = std::move(*detections);
+  in->options.map_every = o.map_every;  // 0: the pose source's keyframes
+  spdlog::info("TUM folder {}: {} frames, {} poses, detections from {}", o.tum.string(), *source->size(), poses,
+               in->detections->name());
+  in->frames = std::make_unique<hw::replay::TumFrameSource>(std::move(*source));
   return kExitOk;
 }
+
 }  // namespace
 
 int run_map(const MapOptions& o) {
@@ -151,62 +131,74 @@ int run_map(const MapOptions& o) {
     std::fprintf(stderr, "activemap map: with --tum give either --detector onnx|MODEL or --detections DIR\n");
     return kExitBadInput;
   }
-  std::string shape_error;
-  const auto shapes = slam::objects::ShapeTable::load((hw::asset_root() / "shapes.yaml").string(), &shape_error);
+  const bool simulated = !o.scene.empty();
+  const auto poses = choose_poses("map", o.poses, simulated ? "groundtruth" : "tracked", simulated);
+  if (!poses) return kExitBadInput;
+  auto shapes = pipeline::default_shape_table();
   if (!shapes) {
-    std::fprintf(stderr, "activemap map: %s\n", shape_error.c_str());
+    std::fprintf(stderr, "activemap map: %s\n", shapes.why().c_str());
     return kExitFailure;
   }
-  MapRun run{slam::ObjectMapper(*shapes, mapper_options(o))};
-  std::optional<hw::sim::Scene> scene;
-  int rc = kExitOk;
-  if (!o.scene.empty()) {
-    scene = load_scene_for_command(o.scene);
-    if (!scene) return kExitBadInput;
-    rc = map_simulated(o, *scene, run);
-  } else {
-    rc = map_recorded(o, run);
+  MapInputs in;
+  in.options.map.mapper.seed = o.seed.value_or(1);
+  if (const int rc = simulated ? simulated_inputs(o, *poses, &in) : recorded_inputs(o, *poses, &in)) return rc;
+  if (*poses == "tracked") {
+    if (o.seed) in.tracked.tracker.seed = *o.seed;
+    in.poses = std::make_unique<pipeline::TrackedPoses>(in.tracked);
+  } else if (*poses == "arm") {
+    in.poses = std::make_unique<pipeline::ArmPoses>();
   }
-  if (rc != kExitOk) return rc;
-  if (run.mapped_frames == 0) {
+  pipeline::MappingSession session(*in.frames, *in.poses, *in.detections, std::move(*shapes), in.options,
+                                   in.evaluation.get());
+  const pipeline::MappingResult result = session.run();
+  if (result.bad_frames > 0) spdlog::warn("{} frames could not be read and were passed over", result.bad_frames);
+  if (result.mapped_frames == 0) {
     std::fprintf(stderr, "activemap map: no frame could be mapped (no table plane found or no usable pose)\n");
     return kExitFailure;
   }
 
-  const slam::ObjectMap map = run.mapper.map();
-  const auto metrics = write_map_results(
-      o.out, map, run.last_frame, run.last_pose, scene ? &*scene : nullptr,
-      scene ? "Object map of " + scene->file.filename().string() + " (" + o.views + " views, " + o.poses + " poses)"
-            : std::string());
+  const slam::ObjectMap& map = result.map;
+  const auto metrics = in.evaluation ? in.evaluation->score(map) : std::nullopt;
+  write_map_results(o.out, map, session.builder().last_frame(), session.builder().last_pose(),
+                    metrics ? &*metrics : nullptr,
+                    in.scene ? "Object map of " + in.scene->file.filename().string() + " (" + o.views + " views, " +
+                                   *poses + " poses)"
+                             : std::string());
   std::string written = "map.json, map.glb, overlay.png";
   RunInfo info;
   info.command = "map";
   info.seed = o.seed ? std::to_string(*o.seed) : "scene";
+  info.config = {{"source", in.frames->name()},
+                 {"poses", *poses},
+                 {"detections", in.detections->name()},
+                 {"mapping", pipeline::to_json(in.options)}};
+  if (*poses == "tracked") info.config["tracking"] = pipeline::to_json(in.tracked);
   if (metrics) {
     written += ", metrics.json, metrics.md";
     std::printf("%zu objects (of %zu true): mean 3D IoU %.3f, 2D IoU %.3f, CDE %.2f cm, YAE %.1f deg, %d missed\n",
-                map.objects.size(), scene->objects.size(), metrics->mean_iou3d, metrics->mean_iou2d,
+                map.objects.size(), in.scene->objects.size(), metrics->mean_iou3d, metrics->mean_iou2d,
                 metrics->mean_cde_cm, metrics->mean_yae_deg, metrics->missed);
   } else {
-    std::printf("%zu objects from %d keyframes\n", map.objects.size(), run.mapped_frames);
+    std::printf("%zu objects from %d keyframes (%s poses)\n", map.objects.size(), result.mapped_frames,
+                poses->c_str());
     for (const auto& obj : map.objects)
       std::printf("  %-12s %-8s centre %.3f %.3f %.3f m, size %.3f x %.3f x %.3f m, %d observations\n",
                   obj.class_name.c_str(), to_string(obj.shape), obj.centre.x(), obj.centre.y(), obj.centre.z(),
                   2 * obj.half_extents.x(), 2 * obj.half_extents.y(), 2 * obj.half_extents.z(), obj.observations);
   }
-  if (!run.pose_errors_m.empty()) {
+  if (*poses != "groundtruth" && !result.pose_errors_m.empty()) {
     double s = 0.0, mx = 0.0;
-    for (double e : run.pose_errors_m) {
+    for (double e : result.pose_errors_m) {
       s += e * e;
       mx = std::max(mx, e);
     }
-    const double rms = std::sqrt(s / static_cast<double>(run.pose_errors_m.size()));
-    std::printf("tracked camera positions at the mapped frames: rms %.2f mm, max %.2f mm off the truth\n", rms * 1e3,
-                mx * 1e3);
+    const double rms = std::sqrt(s / static_cast<double>(result.pose_errors_m.size()));
+    std::printf("%s camera positions at the mapped frames: rms %.2f mm, max %.2f mm off the truth\n", poses->c_str(),
+                rms * 1e3, mx * 1e3);
     info.results = {{"tracked_position_rms_m", rms}, {"tracked_position_max_m", mx}};
   }
   info.wall_s = seconds_since(t0);
-  info.timings_s = run.timings_s();
+  info.timings_s = result.timings_s;
   write_run_info(o.out, info);
   std::printf("wrote %s/{%s, run.json}\n", o.out.c_str(), written.c_str());
   return kExitOk;

@@ -5,11 +5,10 @@
 #include <cstdio>
 #include <exception>
 
-#include "activemap/render/render_error.hpp"
+#include "activemap/pipeline/timing.hpp"
 #include "activemap/slam/map/map_json.hpp"
 #include "commands.hpp"
-#include "explore_session.hpp"
-#include "map_session.hpp"
+#include "scene_exploration.hpp"
 
 namespace activemap::app {
 
@@ -39,22 +38,18 @@ int map_for_manipulation(const std::string& command, const hw::sim::Scene& scene
     result->source = map_file.string();
     return 0;
   }
-  ExploreConfig cfg;
-  cfg.strategy = explore;
-  cfg.seed = seed;
-  try {
-    spdlog::info("exploring {} ({}) for the map", scene.file.filename().string(), explore);
-    const auto te = Clock::now();
-    ExploreResult r = run_exploration(scene, cfg);
-    result->explore_s = seconds_since(te);
-    result->map = std::move(r.map);
-  } catch (const render::RenderError& e) {
-    std::fprintf(stderr, "activemap %s: the renderer failed: %s\n", command.c_str(), e.what());
-    return kExitFailure;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "activemap %s: exploration failed: %s\n", command.c_str(), e.what());
+  ExploreOptions eo;
+  eo.exploration.strategy = explore;
+  eo.exploration.seed = seed;
+  spdlog::info("exploring {} ({}) for the map", scene.file.filename().string(), explore);
+  const auto te = pipeline::Clock::now();
+  auto explored = explore_scene(scene, eo);
+  if (!explored) {
+    std::fprintf(stderr, "activemap %s: %s\n", command.c_str(), explored.why().c_str());
     return kExitFailure;
   }
+  result->explore_s = pipeline::seconds_since(te);
+  result->map = std::move(explored->result.map);
   result->source = "explore --strategy " + explore;
   std::filesystem::create_directories(out);
   slam::write_object_map(out / "map.json", result->map);

@@ -62,34 +62,6 @@ cv::Mat draw_map_overlay(const cv::Mat& bgr, const slam::ObjectMap& map, const s
   return out;
 }
 
-std::vector<slam::eval::ObjectSolid> scene_truth_solids(const hw::sim::Scene& scene) {
-  std::vector<slam::eval::ObjectSolid> out;
-  for (size_t i = 0; i < scene.objects.size(); ++i) {
-    const auto& o = scene.objects[i];
-    const Eigen::Vector3d c = scene.T_world_object(i).translation();
-    if (o.shape == hw::sim::Shape::kCylinder)
-      out.push_back(slam::eval::ObjectSolid::cylinder(o.name, o.class_name, c, 0.5 * o.size.x(), 0.5 * o.size.z()));
-    else
-      out.push_back(slam::eval::ObjectSolid::cuboid(o.name, o.class_name, c, o.yaw, o.half_extents()));
-  }
-  return out;
-}
-
-std::vector<slam::eval::ObjectSolid> map_solids(const slam::ObjectMap& map) {
-  std::vector<slam::eval::ObjectSolid> out;
-  for (const auto& o : map.objects) {
-    slam::eval::ObjectSolid s;
-    s.name = o.class_name + "_" + std::to_string(o.id);
-    s.class_name = o.class_name;
-    s.shape = o.shape;
-    s.centre = o.centre;
-    s.R_world_object = o.T_world_object().linear();
-    s.half_extents = o.half_extents;
-    out.push_back(s);
-  }
-  return out;
-}
-
 std::string metrics_json(const slam::eval::SceneObjectMetrics& m) {
   nlohmann::json j;
   j["mean"] = {{"iou3d", m.mean_iou3d}, {"iou2d", m.mean_iou2d}, {"cde_cm", m.mean_cde_cm},

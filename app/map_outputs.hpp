@@ -16,9 +16,6 @@ namespace activemap::app {
 cv::Mat draw_map_overlay(const cv::Mat& bgr, const slam::ObjectMap& map, const slam::Isometry3& T_world_camera,
                          const slam::PinholeCamera& K);
 
-std::vector<slam::eval::ObjectSolid> scene_truth_solids(const hw::sim::Scene& scene);
-std::vector<slam::eval::ObjectSolid> map_solids(const slam::ObjectMap& map);
-
 std::string metrics_json(const slam::eval::SceneObjectMetrics& m);
 std::string metrics_markdown(const slam::eval::SceneObjectMetrics& m, const std::string& title);
 

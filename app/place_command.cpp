@@ -15,7 +15,6 @@
 #include "commands.hpp"
 #include "map_for_manipulation.hpp"
 #include "map_outputs.hpp"
-#include "map_session.hpp"
 #include "place_video.hpp"
 #include "run_info.hpp"
 #include "scene_input.hpp"

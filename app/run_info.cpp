@@ -18,6 +18,7 @@ std::vector<std::string>& args() {
 void set_command_line(int argc, char** argv) {
   args().assign(argv, argv + argc);
 }
+void set_command_line(std::vector<std::string> argv) { args() = std::move(argv); }
 const std::vector<std::string>& command_line() { return args(); }
 
 void write_run_info(const std::filesystem::path& dir, const RunInfo& info) {
@@ -31,6 +32,7 @@ void write_run_info(const std::filesystem::path& dir, const RunInfo& info) {
   char buf[64];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   j["finished_utc"] = buf;
+  if (!info.config.is_null()) j["config"] = info.config;
   j["wall_s"] = info.wall_s;
   nlohmann::json t = nlohmann::json::object();
   for (const auto& [k, v] : info.timings_s) t[k] = v;

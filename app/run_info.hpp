@@ -1,6 +1,7 @@
 #pragma once
-// run.json of a run folder: the command line, seed, git revision and timings.
+// run.json of a run folder: the command line, seed, git revision, the config and timings.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -13,9 +14,13 @@ struct RunInfo {
   double wall_s = 0.0;
   std::vector<std::pair<std::string, double>> timings_s;
   std::vector<std::pair<std::string, double>> results;  // headline figures of the run ("results")
+  // The options the run was made with (the sessions' options among them): what
+  // `--config RUN/run.json` reads back to repeat it. Null: not written.
+  nlohmann::json config;
 };
 
 void set_command_line(int argc, char** argv);
+void set_command_line(std::vector<std::string> argv);
 const std::vector<std::string>& command_line();
 void write_run_info(const std::filesystem::path& dir, const RunInfo& info);
 

@@ -1,70 +1,55 @@
-// activemap track: camera tracking on a TUM RGB-D folder or on the simulator along a
-// scripted path; writes the trajectory, keyframes, point map and (with truth) the errors.
+// activemap track: the camera's path (pipeline::TrackingSession) on a TUM RGB-D folder or on
+// the simulator along a scripted path, with tracked, ground-truth or arm (FK) poses; writes
+// the trajectory, keyframes and point map (tracked), the per-frame log and, with truth,
+// the errors.
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <cstdio>
 #include <memory>
 
 #include "activemap/hw/replay/sim_sequence.hpp"
-#include "activemap/hw/replay/tum_folder_reader.hpp"
-#include "activemap/hw/sim/scene_loader.hpp"
+#include "activemap/hw/replay/tum_frame_source.hpp"
+#include "activemap/pipeline/options_io.hpp"
+#include "activemap/pipeline/sim/scene_evaluation.hpp"
+#include "activemap/pipeline/tracking_session.hpp"
 #include "activemap/render/render_error.hpp"
 #include "activemap/slam/io/atomic_file.hpp"
 #include "commands.hpp"
+#include "pose_choice.hpp"
 #include "run_info.hpp"
-#include "tum_input.hpp"
+#include "scene_input.hpp"
 #include "track_outputs.hpp"
+#include "tum_input.hpp"
 
 namespace activemap::app {
 
-namespace {
-using Clock = std::chrono::steady_clock;
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
-
-FrameLog log_line(const slam::RgbdFrame& f, const slam::tracking::TrackResult& r) {
-  return {f.timestamp, f.index, slam::tracking::state_name(r.state), r.features, r.matches, r.inliers,
-          r.keyframe, r.track_ms, r.ba_ms, r.note, r.track_cpu_ms};
-}
-}  // namespace
-
 int run_track(const TrackOptions& o) {
   const auto t0 = Clock::now();
-  slam::tracking::TrackerOptions topt;
-  topt.local_ba = !o.no_ba;
-  topt.use_prior = !o.no_prior;
-  if (o.seed) topt.seed = *o.seed;
-  slam::tracking::Tracker tracker(topt);
-  std::vector<FrameLog> log;
-  std::vector<slam::eval::StampedPose> truth;
+  const bool simulated = o.tum.empty();
+  const auto poses = choose_poses("track", o.poses, "tracked", simulated);
+  if (!poses) return kExitBadInput;
+  pipeline::TrackedPoseOptions topt;
+  topt.tracker.local_ba = !o.no_ba;
+  topt.tracker.use_prior = !o.no_prior;
+  if (o.seed) topt.tracker.seed = *o.seed;
+
+  std::unique_ptr<hw::FrameSource> frames;
+  std::optional<hw::sim::Scene> scene;
+  std::unique_ptr<pipeline::Evaluation> evaluation;
+  std::vector<slam::eval::StampedPose> groundtruth;  // TUM: the folder's, in its own world frame
   std::string source;
   bool same_world_frame = false;
-  std::vector<double> frame_times;
-
-  if (!o.tum.empty()) {
-    auto reader = open_tum_for_command("track", o.tum, o.intrinsics, o.stride, o.max_frames);
-    if (!reader) return kExitBadInput;
+  if (!simulated) {
+    auto tum = open_tum_source_for_command("track", o.tum, o.intrinsics, o.stride, o.max_frames);
+    if (!tum) return kExitBadInput;
     spdlog::info("TUM folder {}: {} frames (stride {}), intrinsics {}, {} ground-truth poses", o.tum.string(),
-                 reader->size(), o.stride, reader->intrinsics().name, reader->groundtruth().size());
+                 tum->reader().size(), o.stride, tum->reader().intrinsics().name, tum->reader().groundtruth().size());
     source = "tum:" + o.tum.string() + (o.stride > 1 ? " stride " + std::to_string(o.stride) : "");
-    truth = reader->groundtruth();
-    for (size_t i = 0; i < reader->size(); ++i) {
-      std::string why;
-      auto frame = reader->read(i, &why);
-      if (!frame) {
-        spdlog::warn("frame {}: skipped: {}", i, why);
-        continue;
-      }
-      const auto r = tracker.track(*frame);
-      log.push_back(log_line(*frame, r));
-      spdlog::debug("frame {}: {} ({} inliers, {:.1f} ms)", i, log.back().state, r.inliers, r.track_ms);
-    }
+    groundtruth = tum->reader().groundtruth();
+    frames = std::make_unique<hw::replay::TumFrameSource>(std::move(*tum));
   } else {
-    const hw::sim::SceneLoadResult loaded = hw::sim::load_scene(o.scene);
-    if (!loaded.scene) {
-      for (const auto& e : loaded.errors) std::fprintf(stderr, "error: %s\n", e.str().c_str());
-      return kExitBadInput;
-    }
+    scene = load_scene_for_command(o.scene);
+    if (!scene) return kExitBadInput;
     hw::replay::SimSequenceOptions so;
     so.path = o.path;
     so.frames = o.frames;
@@ -73,7 +58,7 @@ int run_track(const TrackOptions& o) {
     so.seed = o.seed;
     std::unique_ptr<hw::replay::SimSequence> seq;
     try {
-      seq = std::make_unique<hw::replay::SimSequence>(*loaded.scene, so);
+      seq = std::make_unique<hw::replay::SimSequence>(*scene, so);
     } catch (const render::RenderError& e) {
       std::fprintf(stderr, "activemap track: the renderer failed: %s\n", e.what());
       return kExitFailure;
@@ -81,38 +66,57 @@ int run_track(const TrackOptions& o) {
       std::fprintf(stderr, "activemap track: %s\n", e.what());
       return kExitBadInput;
     }
-    spdlog::info("simulator: {} path, {} frames, noise {}, prior {}", o.path, seq->size(), o.no_noise ? "off" : "on",
-                 o.no_prior ? "first frame only" : "on");
+    spdlog::info("simulator: {} path, {} frames, noise {}, prior {}", o.path, seq->frames(),
+                 o.no_noise ? "off" : "on", o.no_prior ? "first frame only" : "on");
     source = "sim:" + o.scene.string() + " path " + o.path + (o.no_prior ? " no prior" : " with prior");
     same_world_frame = true;
-    for (size_t i = 0; i < seq->size(); ++i) {
-      auto sf = seq->frame(i);
-      truth.push_back({sf.frame.timestamp, sf.T_world_camera_true});
-      const auto r = tracker.track(sf.frame);
-      log.push_back(log_line(sf.frame, r));
-      spdlog::debug("frame {}: {} ({} inliers, {:.1f} ms)", i, log.back().state, r.inliers, r.track_ms);
-    }
-    if (seq->reachable_frames() < static_cast<int>(seq->size()))
-      spdlog::warn("the arm reaches {} of {} path poses; the others have no prior", seq->reachable_frames(),
-                   seq->size());
+    for (size_t i = 0; i < seq->frames(); ++i) groundtruth.push_back({seq->timestamp(i), seq->path()[i]});
+    const hw::replay::SimSequence* s = seq.get();
+    evaluation = std::make_unique<pipeline::sim::SceneEvaluation>(
+        *scene, [s](const slam::RgbdFrame& f) -> std::optional<slam::Isometry3> {
+          if (f.index >= s->frames()) return std::nullopt;
+          return s->path()[f.index];
+        });
+    frames = std::move(seq);
   }
+  std::unique_ptr<pipeline::PoseSource> pose_source;
+  const pipeline::TrackedPoses* tracked = nullptr;
+  if (*poses == "tracked") {
+    auto t = std::make_unique<pipeline::TrackedPoses>(topt);
+    tracked = t.get();
+    pose_source = std::move(t);
+  } else if (*poses == "arm") {
+    pose_source = std::make_unique<pipeline::ArmPoses>();
+  } else {
+    auto t = pipeline::TrajectoryPoses::make(groundtruth, "groundtruth");
+    if (!t) {
+      std::fprintf(stderr, "activemap track: --poses groundtruth: %s\n", t.why().c_str());
+      return kExitBadInput;
+    }
+    pose_source = std::make_unique<pipeline::TrajectoryPoses>(std::move(*t));
+  }
+  pipeline::TrackingSession session(*frames, *pose_source, evaluation.get());
+  session.run();
+  if (session.bad_frames() > 0) spdlog::warn("{} frames could not be read and were passed over", session.bad_frames());
   const auto t1 = Clock::now();
 
   // Outputs.
-  std::vector<slam::eval::StampedPose> est, kfs;
-  const auto poses = tracker.final_poses();
-  for (size_t i = 0; i < poses.size(); ++i) {
-    if (tracker.records()[i].state == slam::tracking::TrackingState::kSkipped && tracker.map().empty()) continue;
-    est.push_back({tracker.records()[i].timestamp, poses[i]});
-  }
-  for (const auto& k : tracker.map().keyframes()) kfs.push_back({k.timestamp, k.T_world_camera});
-  const TrackSummary summary = summarise(log, tracker);
+  const std::vector<slam::eval::StampedPose> est = session.trajectory();
+  std::vector<slam::eval::StampedPose> kfs;
+  if (tracked)
+    for (const auto& k : tracked->tracker().map().keyframes()) kfs.push_back({k.timestamp, k.T_world_camera});
+  const std::vector<slam::eval::StampedPose>& truth = simulated ? session.truth() : groundtruth;
+  const TrackSummary summary = summarise(session.log(), tracked ? &tracked->tracker() : nullptr);
+  std::string written = "trajectory.tum, tracking.txt";
   try {
     std::filesystem::create_directories(o.out);
     slam::io::write_file_atomic(o.out / "trajectory.tum", hw::replay::tum_trajectory_text(est));
-    slam::io::write_file_atomic(o.out / "keyframes.tum", hw::replay::tum_trajectory_text(kfs));
-    write_cloud_ply(o.out / "cloud.ply", tracker.map());
-    write_tracking_log(o.out / "tracking.txt", log);
+    if (tracked) {
+      slam::io::write_file_atomic(o.out / "keyframes.tum", hw::replay::tum_trajectory_text(kfs));
+      write_cloud_ply(o.out / "cloud.ply", tracked->tracker().map());
+      written += ", keyframes.tum, cloud.ply";
+    }
+    write_tracking_log(o.out / "tracking.txt", session.log());
     if (!truth.empty()) {
       const auto pair = slam::eval::associate(est, truth);
       if (pair.estimate.size() >= 3) {
@@ -123,6 +127,7 @@ int run_track(const TrackOptions& o) {
                       same_world_frame ? "sim" : "TUM", e.ate_rmse_m * 100, e.ate_unaligned_rmse_m * 100);
         write_trajectory_png(o.out / "trajectory.png", pair,
                              same_world_frame ? slam::Isometry3::Identity() : e.T_truth_estimate, title);
+        written += ", ate.json, trajectory.png";
         spdlog::info("ATE RMSE {:.2f} mm aligned, {:.2f} mm unaligned; RPE {:.2f} mm; {} pairs", e.ate_rmse_m * 1e3,
                      e.ate_unaligned_rmse_m * 1e3, e.rpe_trans_rmse_m * 1e3, e.pairs);
       } else {
@@ -140,12 +145,17 @@ int run_track(const TrackOptions& o) {
   const auto t2 = Clock::now();
   RunInfo info;
   info.command = "track";
-  info.argv = command_line();
-  info.seed = std::to_string(topt.seed);
-  info.wall_s = seconds(t0, t2);
-  info.timings_s = {{"tracking", seconds(t0, t1)}, {"outputs", seconds(t1, t2)},
-                    {"track_ms_median", summary.track_ms_median / 1e3}, {"ba_ms_median", summary.ba_ms_median / 1e3}};
+  info.seed = std::to_string(topt.tracker.seed);
+  info.config = {{"source", frames->name()}, {"poses", *poses}};
+  if (tracked) info.config["tracking"] = pipeline::to_json(topt);
+  info.wall_s = std::chrono::duration<double>(t2 - t0).count();
+  info.timings_s = {{"tracking", std::chrono::duration<double>(t1 - t0).count()},
+                    {"outputs", std::chrono::duration<double>(t2 - t1).count()},
+                    {"track_ms_median", summary.track_ms_median / 1e3},
+                    {"ba_ms_median", summary.ba_ms_median / 1e3}};
   write_run_info(o.out, info);
+  std::printf("%d frames, %d with a pose (%s); wrote %s/{%s, run.json}\n", summary.frames, summary.tracked_frames,
+              poses->c_str(), o.out.c_str(), written.c_str());
   return summary.tracked_frames > 0 ? kExitOk : kExitFailure;
 }
 

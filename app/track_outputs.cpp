@@ -25,18 +25,23 @@ double mean(const std::vector<double>& v) {
 }
 }  // namespace
 
-TrackSummary summarise(const std::vector<FrameLog>& log, const slam::tracking::Tracker& tracker) {
+TrackSummary summarise(const std::vector<FrameLog>& log, const slam::tracking::Tracker* tracker) {
   TrackSummary s;
   std::vector<double> t, c, b;
   for (const auto& f : log) {
     ++s.frames;
-    if (f.state == "tracking" || f.state == "initialised" || f.state == "relocalised") ++s.tracked_frames;
+    // Tracked: the tracker's own pose (not the prior), or a pose source's usable pose.
+    if (f.usable && f.state != "lost_prior") ++s.tracked_frames;
     if (f.state != "skipped") t.push_back(f.track_ms);
     if (f.state != "skipped") c.push_back(f.track_cpu_ms);
     if (f.ba_ms > 0.0) b.push_back(f.ba_ms);
   }
-  s.keyframes = static_cast<int>(tracker.map().keyframes().size());
-  s.points = static_cast<int>(tracker.map().points().size());
+  if (tracker) {
+    s.keyframes = static_cast<int>(tracker->map().keyframes().size());
+    s.points = static_cast<int>(tracker->map().points().size());
+  } else {
+    for (const auto& f : log) s.keyframes += f.keyframe ? 1 : 0;
+  }
   s.track_ms_median = median(t);
   s.track_ms_mean = mean(t);
   s.track_cpu_ms_median = median(c);

@@ -6,21 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "activemap/pipeline/tracking_session.hpp"
 #include "activemap/slam/eval/trajectory_metrics.hpp"
 #include "activemap/slam/tracking/tracker.hpp"
 
 namespace activemap::app {
 
-struct FrameLog {           // one line of tracking.txt
-  double timestamp = 0.0;
-  uint64_t index = 0;
-  std::string state;
-  int features = 0, matches = 0, inliers = 0;
-  bool keyframe = false;
-  double track_ms = 0.0, ba_ms = 0.0;
-  std::string note;
-  double track_cpu_ms = 0.0;  // the tracking thread's CPU time
-};
+using FrameLog = pipeline::TrackedFrame;  // one line of tracking.txt
 
 struct TrackSummary {
   int frames = 0, tracked_frames = 0, keyframes = 0, points = 0;
@@ -29,7 +21,8 @@ struct TrackSummary {
   int ba_runs = 0;
 };
 
-TrackSummary summarise(const std::vector<FrameLog>& log, const slam::tracking::Tracker& tracker);
+// The tracker (keyframes, points) when the poses were tracked, else null.
+TrackSummary summarise(const std::vector<FrameLog>& log, const slam::tracking::Tracker* tracker);
 
 void write_tracking_log(const std::filesystem::path& file, const std::vector<FrameLog>& log);
 void write_cloud_ply(const std::filesystem::path& file, const slam::tracking::LocalMap& map);

@@ -6,10 +6,10 @@
 
 namespace activemap::app {
 
-std::optional<hw::replay::TumFolderReader> open_tum_for_command(const std::string& command,
-                                                                const std::filesystem::path& dir,
-                                                                const std::string& intrinsics, int stride,
-                                                                int max_frames) {
+std::optional<hw::replay::TumFrameSource> open_tum_source_for_command(const std::string& command,
+                                                                      const std::filesystem::path& dir,
+                                                                      const std::string& intrinsics, int stride,
+                                                                      int max_frames) {
   hw::replay::TumReaderOptions ro;
   std::string error;
   if (!intrinsics.empty()) {
@@ -21,13 +21,13 @@ std::optional<hw::replay::TumFolderReader> open_tum_for_command(const std::strin
   }
   ro.stride = stride;
   ro.max_frames = max_frames;
-  auto reader = hw::replay::TumFolderReader::open(dir, ro, &error);
-  if (!reader) {
-    std::fprintf(stderr, "activemap %s: %s\n", command.c_str(), error.c_str());
+  auto source = hw::replay::TumFrameSource::open(dir, ro);
+  if (!source) {
+    std::fprintf(stderr, "activemap %s: %s\n", command.c_str(), source.why().c_str());
     return std::nullopt;
   }
-  for (const auto& w : reader->warnings()) spdlog::warn("{}", w);
-  return reader;
+  for (const auto& w : source->reader().warnings()) spdlog::warn("{}", w);
+  return std::move(*source);
 }
 
 }  // namespace activemap::app

@@ -8,6 +8,7 @@ add_library(activemap_hw STATIC
   src/sim/sensor_noise.cpp
   src/sim/sim_detector.cpp
   src/sim/sim_camera.cpp
+  src/sim/wrist_camera.cpp
   src/sim/ground_truth.cpp
   src/sim/frame_writer.cpp
   src/replay/detection_file.cpp

@@ -6,7 +6,8 @@ add_library(activemap_pipeline STATIC)
 target_include_directories(activemap_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(activemap_pipeline
   PUBLIC activemap_hw activemap_slam activemap_render activemap_physics
-  PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json yaml-cpp)
+  PUBLIC nlohmann_json::nlohmann_json yaml-cpp
+  PRIVATE spdlog::spdlog)
 activemap_target_defaults(activemap_pipeline)
 
 # Each part folder with a sources.cmake (sessions/, sources/, sim/, manipulation/, ...)

@@ -116,11 +116,11 @@ void BM_TrackSimOrbit(benchmark::State& state, bool prior) {
   hw::replay::SimSequenceOptions o;
   o.path = "orbit";
   hw::replay::SimSequence seq(scene, o);
-  std::vector<hw::replay::SimSequenceFrame> frames;
+  std::vector<hw::FrameRead> frames;
   std::vector<slam::eval::StampedPose> truth;
-  for (size_t i = 0; i < seq.size(); ++i) {
-    frames.push_back(seq.frame(i));
-    truth.push_back({frames.back().frame.timestamp, frames.back().T_world_camera_true});
+  for (size_t i = 0; i < seq.frames(); ++i) {
+    frames.push_back(seq.next());
+    truth.push_back({frames.back().frame.timestamp, seq.path()[i]});
   }
   for (auto _ : state) {
     slam::tracking::TrackerOptions to;

@@ -97,27 +97,30 @@ TEST(DetectionSource, ThreeSourcesBehindOneInterface) {
     std::ofstream f(dir.path() / "1305031102.175304.txt");
     f << "cell phone 0.8 10 20 110 220\nbook 0.5 700 10 800 20\n";  // the second is outside
   }
-  std::string error;
-  auto folder = r::make_detection_folder(dir.path(), &error);
-  ASSERT_TRUE(folder) << error;
+  auto folder = r::make_detection_folder(dir.path());
+  ASSERT_TRUE(folder) << folder.why();
   std::vector<std::string> warnings;
-  folder->detect(frame, &warnings);
+  (*folder)->detect(frame, &warnings);
   ASSERT_EQ(frame.detections.size(), 1u);
   EXPECT_EQ(frame.detections[0].class_name, "cell phone");
   EXPECT_EQ(warnings.size(), 1u);
   frame.timestamp += 1.0;  // no file for this frame: no detections, a warning
   warnings.clear();
-  folder->detect(frame, &warnings);
+  (*folder)->detect(frame, &warnings);
   EXPECT_TRUE(frame.detections.empty());
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("no detection file"), std::string::npos);
-  EXPECT_FALSE(r::make_detection_folder(dir.path() / "missing", &error));
-  EXPECT_NE(error.find("missing"), std::string::npos);
+  const auto missing = r::make_detection_folder(dir.path() / "missing");
+  ASSERT_FALSE(missing);
+  EXPECT_EQ(missing.status().kind(), activemap::ErrorKind::kBadInput);
+  EXPECT_NE(missing.why().find("missing"), std::string::npos);
 
-  EXPECT_FALSE(r::make_fastestdet((dir.path() / "none.onnx").string(), &error));
-  EXPECT_FALSE(error.empty());
-  auto onnx = r::make_fastestdet("onnx", &error);
-  ASSERT_TRUE(onnx) << error;
+  const auto none = r::make_fastestdet((dir.path() / "none.onnx").string());
+  ASSERT_FALSE(none);
+  EXPECT_FALSE(none.why().empty());
+  auto onnx_source = r::make_fastestdet("onnx");
+  ASSERT_TRUE(onnx_source) << onnx_source.why();
+  auto& onnx = *onnx_source;
   warnings.clear();
   onnx->detect(frame, &warnings);  // a flat grey image: nothing to find, no warning
   EXPECT_TRUE(warnings.empty());

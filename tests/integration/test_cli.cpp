@@ -4,8 +4,10 @@
 
 #include <array>
 #include <cstdio>
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "common/run_activemap.hpp"
@@ -144,4 +146,72 @@ TEST(Cli, MapOnARecordedTumFolderWithTheOnnxDetector) {
   }
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "overlay.png"));
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "metrics.json"));  // no truth for the objects
+}
+
+// The issue-14 acceptance run: a recorded TUM folder mapped with its ground-truth poses
+// writes what tracked poses write, and both find the desk's keyboard at about its size.
+TEST(Cli, MapOnARecordedTumFolderWithGroundTruthPosesWritesWhatTrackedPosesWrite) {
+  const std::filesystem::path tum = std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_xyz_37f";
+  if (!std::filesystem::exists(tum)) GTEST_SKIP() << "no shared data";
+  activemap::testing::TempDir dir;
+  const auto gt = dir.path() / "gt", tracked = dir.path() / "tracked";
+  const Result a = run("map --tum " + tum.string() + " --detector onnx --poses groundtruth --out " + gt.string());
+  ASSERT_EQ(a.status, 0) << a.output;
+  const Result b = run("map --tum " + tum.string() + " --detector onnx --poses tracked --out " + tracked.string());
+  ASSERT_EQ(b.status, 0) << b.output;
+  const auto files = [](const std::filesystem::path& d) {
+    std::set<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(d)) names.insert(e.path().filename().string());
+    return names;
+  };
+  EXPECT_EQ(files(gt), files(tracked));
+  EXPECT_EQ(files(gt), (std::set<std::string>{"map.json", "map.glb", "overlay.png", "run.json"}));
+  const auto run_json = nlohmann::json::parse(slurp(gt / "run.json"));
+  EXPECT_EQ(run_json["config"]["poses"], "groundtruth");
+  const auto keyboard_length = [](const std::filesystem::path& d) {
+    const auto map = nlohmann::json::parse(slurp(d / "map.json"));
+    for (const auto& o : map["objects"])
+      if (o["class"] == "keyboard")
+        return 2.0 * std::max(o["half_extents"][0].get<double>(), o["half_extents"][1].get<double>());
+    return 0.0;
+  };
+  const double l_gt = keyboard_length(gt), l_tracked = keyboard_length(tracked);
+  EXPECT_GT(l_gt, 0.35) << a.output;  // a full-size keyboard is about 45 cm long
+  EXPECT_LT(l_gt, 0.55) << a.output;
+  EXPECT_NEAR(l_gt, l_tracked, 0.06);
+}
+
+TEST(Cli, PosesASourceDoesNotHaveAreBadInput) {
+  const std::filesystem::path tum = std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_xyz_37f";
+  if (!std::filesystem::exists(tum)) GTEST_SKIP() << "no shared data";
+  activemap::testing::TempDir dir;
+  const std::string out = " --out " + (dir.path() / "out").string();
+  const Result arm = run("map --tum " + tum.string() + " --detector onnx --poses arm" + out);
+  EXPECT_EQ(arm.status, 2);
+  EXPECT_NE(arm.output.find("no arm"), std::string::npos) << arm.output;
+  EXPECT_EQ(run("map --tum " + tum.string() + " --detector onnx --poses gps" + out).status, 2);
+  // The same folder without its groundtruth.txt.
+  const auto bare = dir.path() / "bare";
+  std::filesystem::create_directories(bare);
+  for (const char* f : {"rgb", "depth", "rgb.txt", "depth.txt"}) std::filesystem::create_symlink(tum / f, bare / f);
+  const Result gt = run("map --tum " + bare.string() + " --intrinsics fr1 --detector onnx --poses groundtruth" + out);
+  EXPECT_EQ(gt.status, 2);
+  EXPECT_NE(gt.output.find("groundtruth.txt"), std::string::npos) << gt.output;
+  EXPECT_EQ(run("track --tum " + bare.string() + " --intrinsics fr1 --poses groundtruth" + out).status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out" / "map.json"));
+}
+
+// The arm's FK alone as the poses: the odometry baseline, scored against the truth; no
+// tracker, so no point map.
+TEST(Cli, TrackWithArmPosesWritesTheFkTrajectoryAndItsError) {
+  activemap::testing::TempDir dir;
+  const Result r = run("track --scene assets/scenes/default.yaml --path init --frames 21 --poses arm --out " +
+                       dir.path().string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"trajectory.tum", "tracking.txt", "ate.json", "trajectory.png", "run.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "cloud.ply"));
+  const auto ate = nlohmann::json::parse(slurp(dir.path() / "ate.json"));
+  EXPECT_GT(ate["ate_unaligned_rmse_m"].get<double>(), 0.0);
+  EXPECT_LT(ate["ate_unaligned_rmse_m"].get<double>(), 0.01) << "0.5 mrad encoders: a few mm";
 }

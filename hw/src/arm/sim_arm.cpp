@@ -27,8 +27,7 @@ ArmSample SimArm::sample_at(const arm::JointVector& q_true, double t_s) {
   }
   s.q = model_.wrap(s.q);
   s.T_world_camera = model_.T_world_camera(s.q);
-  s.q_true = q_true;
-  s.T_world_camera_true = model_.T_world_camera(q_true);
+  s.q_commanded = q_true;  // the simulated arm follows its setpoint exactly
   return s;
 }
 
@@ -54,7 +53,11 @@ ExecuteResult SimArm::execute(const arm::JointPath& path, const ArmSampleCallbac
     return result;
   }
   const double t0 = t_s_;
+  // The arm is at each sample's joints and time while its callback runs (a simulated
+  // camera renders from there).
   auto emit = [&](const arm::JointVector& q, double t) {
+    q_true_ = q;
+    t_s_ = t0 + t;
     if (!on_sample) return;
     on_sample(sample_at(q, t0 + t));
     ++result.samples;

@@ -12,9 +12,11 @@ target_sources(activemap_hw PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/arm_collision.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_path.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sim_arm.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fk_prior.cpp
   ${CMAKE_CURRENT_LIST_DIR}/candidate_views.cpp
   ${CMAKE_CURRENT_LIST_DIR}/desk_reach.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_arm.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/map_collision_scene.cpp
 )
 # The public arm headers name KDL types (KDL::Chain), so KDL's include path is public.
 target_include_directories(activemap_hw PUBLIC ${orocos_kdl_INCLUDE_DIRS})

@@ -52,23 +52,20 @@ class FastestDetSource final : public DetectionSource {
 
 std::unique_ptr<DetectionSource> make_frame_detections() { return std::make_unique<FrameDetections>(); }
 
-std::unique_ptr<DetectionSource> make_detection_folder(const std::filesystem::path& folder, std::string* error) {
+Result<std::unique_ptr<DetectionSource>> make_detection_folder(const std::filesystem::path& folder) {
   std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec)) {
-    *error = folder.string() + ": not a folder of detection files";
-    return nullptr;
-  }
-  return std::make_unique<DetectionFolder>(folder);
+  if (!std::filesystem::is_directory(folder, ec))
+    return Status::bad_input(folder.string() + ": not a folder of detection files");
+  return std::unique_ptr<DetectionSource>(std::make_unique<DetectionFolder>(folder));
 }
 
-std::unique_ptr<DetectionSource> make_fastestdet(const std::string& model, std::string* error) {
+Result<std::unique_ptr<DetectionSource>> make_fastestdet(const std::string& model) {
   FastestDetOptions o;
   if (!model.empty() && model != "onnx") o.model = model;
   try {
-    return std::make_unique<FastestDetSource>(std::make_unique<FastestDetDetector>(o));
+    return std::unique_ptr<DetectionSource>(std::make_unique<FastestDetSource>(std::make_unique<FastestDetDetector>(o)));
   } catch (const std::exception& e) {
-    *error = e.what();
-    return nullptr;
+    return Status::bad_input(e.what());
   }
 }
 

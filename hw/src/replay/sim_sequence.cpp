@@ -2,39 +2,11 @@
 
 #include <stdexcept>
 
+#include "activemap/hw/arm/fk_prior.hpp"
 #include "activemap/hw/arm/scene_arm.hpp"
 #include "activemap/hw/sim/camera_path.hpp"
 
 namespace activemap::hw::replay {
-
-namespace {
-// e = [Log(R0^T R); t - t0] of T against T0.
-Eigen::Matrix<double, 6, 1> pose_error(const slam::Isometry3& T0, const slam::Isometry3& T) {
-  Eigen::Matrix<double, 6, 1> e;
-  const Eigen::AngleAxisd aa(T0.rotation().transpose() * T.rotation());
-  e.head<3>() = aa.angle() * aa.axis();
-  e.tail<3>() = T.translation() - T0.translation();
-  return e;
-}
-}  // namespace
-
-Eigen::Matrix<double, 6, 6> fk_prior_covariance(const arm::ArmModel& model, const arm::JointVector& q,
-                                                double sigma_rad) {
-  const slam::Isometry3 T0 = model.T_world_camera(q);
-  Eigen::MatrixXd J(6, q.size());
-  constexpr double h = 1e-6;
-  for (Eigen::Index j = 0; j < q.size(); ++j) {
-    arm::JointVector qp = q, qm = q;
-    qp[j] += h;
-    qm[j] -= h;
-    J.col(j) = (pose_error(T0, model.T_world_camera(qp)) - pose_error(T0, model.T_world_camera(qm))) / (2 * h);
-  }
-  Eigen::Matrix<double, 6, 6> C = sigma_rad * sigma_rad * J * J.transpose();
-  // Floor: a 6-DoF arm has a full-rank Jacobian away from singularities; keep C invertible.
-  C.diagonal().head<3>().array() += 1e-10;
-  C.diagonal().tail<3>().array() += 1e-10;
-  return C;
-}
 
 SimSequence::SimSequence(const sim::Scene& scene, SimSequenceOptions options)
     : scene_(scene), options_(std::move(options)) {
@@ -56,12 +28,30 @@ SimSequence::SimSequence(const sim::Scene& scene, SimSequenceOptions options)
 
 SimSequence::~SimSequence() = default;
 
-SimSequenceFrame SimSequence::frame(size_t i) {
-  SimSequenceFrame out;
-  const slam::Isometry3& T = path_.at(i);
-  const double t = static_cast<double>(i) / options_.frame_rate_hz;
+std::string SimSequence::name() const {
+  return "sim:" + scene_.file.filename().string() + " path " + options_.path;
+}
+
+slam::PinholeCamera SimSequence::intrinsics() const { return scene_.camera.intrinsics; }
+
+bool SimSequence::skip() {
+  if (cursor_ >= path_.size()) return false;
+  ++cursor_;
+  return true;
+}
+
+FrameRead SimSequence::next() {
+  FrameRead out;
+  if (cursor_ >= path_.size()) {
+    out.why = "end of the " + options_.path + " path (" + std::to_string(path_.size()) + " frames)";
+    return out;
+  }
+  const size_t i = cursor_++;
+  const slam::Isometry3& T = path_[i];
+  const double t = timestamp(i);
   sim::SimFrame f = camera_->capture(T, i, t);
-  out.T_world_camera_true = T;
+  out.kind = FrameRead::Kind::kFrame;
+  out.index = i;
   out.frame.timestamp = t;
   out.frame.index = i;
   out.frame.bgr = f.bgr;
@@ -79,7 +69,7 @@ SimSequenceFrame SimSequence::frame(size_t i) {
       ++reachable_;
       slam::OdometryPrior prior;
       prior.T_world_camera = arm_->T_world_camera(ik.q + dq);
-      prior.covariance = fk_prior_covariance(*arm_, ik.q, std::max(scene_.arm.encoder_noise_rad, 1e-6));
+      prior.covariance = arm::fk_prior_covariance(*arm_, ik.q, std::max(scene_.arm.encoder_noise_rad, 1e-6));
       out.frame.prior = prior;
     }
   }

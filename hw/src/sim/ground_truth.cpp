@@ -65,4 +65,17 @@ std::string ground_truth_json(const Scene& scene, const SimFrame& frame) {
   return j.dump(2) + "\n";
 }
 
+std::vector<slam::eval::ObjectSolid> truth_solids(const Scene& scene) {
+  std::vector<slam::eval::ObjectSolid> out;
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const auto& o = scene.objects[i];
+    const Eigen::Vector3d c = scene.T_world_object(i).translation();
+    if (o.shape == Shape::kCylinder)
+      out.push_back(slam::eval::ObjectSolid::cylinder(o.name, o.class_name, c, 0.5 * o.size.x(), 0.5 * o.size.z()));
+    else
+      out.push_back(slam::eval::ObjectSolid::cuboid(o.name, o.class_name, c, o.yaw, o.half_extents()));
+  }
+  return out;
+}
+
 }  // namespace activemap::hw::sim

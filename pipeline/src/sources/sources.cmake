@@ -2,4 +2,5 @@
 # pipeline/CMakeLists.txt.
 target_sources(activemap_pipeline PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/keyframe_gate.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/pose_sources.cpp
 )

@@ -55,6 +55,55 @@ TEST(ExploreCli, TwoCoverageStepsOnASmallSceneWriteTheRunFolder) {
   EXPECT_LT(res["tracked_position_rms_m"].get<double>(), 0.02);
   const auto metrics = read_json(out / "metrics.json");
   EXPECT_EQ(metrics["objects"].size(), 4u);
+  EXPECT_EQ(res["arm_hits"].get<double>(), 0.0) << "the map's collision scene kept the arm off the true objects";
+
+  // The run repeats from its own run.json, and a flag beside --config wins.
+  const auto again = dir.path() / "again";
+  const CommandResult r2 = run("explore --config " + (out / "run.json").string() + " --out " + again.string());
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  EXPECT_EQ(read_json(again / "metrics.json"), metrics);
+  EXPECT_EQ(read_json(again / "run.json")["config"], run_json["config"]);
+  const auto shorter = dir.path() / "shorter";
+  const CommandResult r3 =
+      run("explore --config " + (out / "run.json").string() + " --steps 1 --out " + shorter.string());
+  ASSERT_EQ(r3.status, 0) << r3.output;
+  EXPECT_EQ(read_json(shorter / "views.json")["views"].size(), 5u);
+}
+
+TEST(ExploreCli, ABadConfigFileIsBadInputWithItsLine) {
+  activemap::testing::TempDir dir;
+  const auto bad = dir.write("c.yaml", "scene: assets/scenes/paper/scene1.yaml\nexploration:\n  stepz: 2\n");
+  const CommandResult r = run("explore --config " + bad.string() + " --out " + (dir.path() / "x").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("c.yaml:3: stepz: unknown key"), std::string::npos) << r.output;
+  const auto nan = dir.write("n.yaml", "scene: assets/scenes/paper/scene1.yaml\nexploration: {frame_spacing_m: .nan}\n");
+  EXPECT_EQ(run("explore --config " + nan.string() + " --out " + (dir.path() / "x").string()).status, 2);
+  EXPECT_EQ(run("explore --config /no/such.yaml --out " + (dir.path() / "x").string()).status, 2);
+  EXPECT_EQ(run("bench --config " + bad.string() + " --out " + (dir.path() / "x").string()).status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "x"));
+}
+
+// The bench runs each exploration in-process in a forked worker: its run folder, log and
+// config, and the table.
+TEST(ExploreCli, ABenchOfOneRunWritesItsTableAndTheRunsFolder) {
+  activemap::testing::TempDir dir;
+  const auto out = dir.path() / "bench";
+  const CommandResult r = run("bench --scenes assets/scenes/paper/scene1.yaml --strategies init --seeds 1 --jobs 1 "
+                              "--out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto run_dir = out / "runs" / "scene1_init_s1";
+  for (const char* f : {"log.txt", "run.json", "map.json", "metrics.json"})
+    EXPECT_TRUE(std::filesystem::exists(run_dir / f)) << f;
+  const auto run_json = read_json(run_dir / "run.json");
+  EXPECT_EQ(run_json["config"]["exploration"]["strategy"], "init");
+  EXPECT_EQ(run_json["argv"][2], "explore");
+  std::ifstream csv(out / "table.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_EQ(row.rfind("scene1,init,1,", 0), 0u) << row;
+  EXPECT_NE(row.find(",ok,"), std::string::npos) << row;
+  EXPECT_EQ(read_json(out / "run.json")["config"]["seeds"], 1);
 }
 
 // The default desk's milk carton stands in its far corner, where every init view cuts it

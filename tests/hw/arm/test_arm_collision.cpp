@@ -1,7 +1,10 @@
 // Collision of the arm (FCL, real meshes) with the desk plane, objects and itself.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "activemap/hw/arm/inverse_kinematics.hpp"
+#include "activemap/hw/arm/map_collision_scene.hpp"
 #include "activemap/hw/arm/scene_arm.hpp"
 #include "arm_test_util.hpp"
 
@@ -102,6 +105,73 @@ TEST(ArmCollision, SceneObjectsBecomeObstacles) {
   EXPECT_EQ(c.obstacles[0].shape, Obstacle::Shape::kCylinder);
   EXPECT_NEAR(c.obstacles[0].T_world_obstacle.translation().z(), 0.07, 1e-12);
   EXPECT_EQ(c.obstacles[0].name, "cup");
+}
+
+}  // namespace
+}  // namespace activemap::hw::arm
+
+namespace activemap::hw::arm {
+namespace {
+
+// The map's solids in the collision scene: grown by the safety margin, invalid ones left
+// out; a map box around the hand blocks it, the same box 1.5 cm clear of the hand does only
+// with the margin.
+TEST(MapCollisionScene, TheMapsSolidsGrowByTheMarginAndBlockTheArm) {
+  slam::ObjectMap map;
+  slam::MapObject box;
+  box.id = 3;
+  box.class_name = "box";
+  box.shape = slam::ObjectShape::cuboid;
+  box.half_extents = {0.03, 0.04, 0.05};
+  box.centre = {0.5, 0.1, 0.05};
+  slam::MapObject can = box;
+  can.id = 4;
+  can.shape = slam::ObjectShape::cylinder;
+  can.half_extents = {0.035, 0.035, 0.06};
+  slam::MapObject broken = box;
+  broken.id = 5;
+  broken.half_extents.x() = std::numeric_limits<double>::quiet_NaN();
+  map.objects = {box, can, broken};
+  const CollisionScene c = collision_scene_from_map(map, 0.01, 0.02);
+  EXPECT_TRUE(c.has_desk);
+  EXPECT_EQ(c.desk_height, 0.01);
+  ASSERT_EQ(c.obstacles.size(), 2u);
+  EXPECT_LT((c.obstacles[0].size - Eigen::Vector3d(0.10, 0.12, 0.14)).norm(), 1e-12);
+  EXPECT_EQ(c.obstacles[0].shape, Obstacle::Shape::kBox);
+  EXPECT_EQ(c.obstacles[1].shape, Obstacle::Shape::kCylinder);
+  EXPECT_LT((c.obstacles[1].size - Eigen::Vector3d(0.11, 0.11, 0.16)).norm(), 1e-12);
+  EXPECT_NE(c.obstacles[0].name.find("box_3"), std::string::npos);
+
+  // An 8 cm map cube around the hand collides; slid up until it is just free, then 1.5 cm
+  // more, it is free with no margin and blocked with 2 cm (the collision's own 1 cm
+  // obstacle margin is off here).
+  ArmCollisionOptions co;
+  co.obstacle_margin_m = 0.0;
+  ArmCollision collision(test::mico(), co);
+  const JointVector q = test::mico().home();
+  slam::MapObject cube;
+  cube.id = 1;
+  cube.class_name = "cube";
+  cube.half_extents = {0.04, 0.04, 0.04};
+  const Eigen::Vector3d hand = test::mico().T_world_ee(q).translation();
+  const auto blocked = [&](double dz, double margin) {
+    cube.centre = hand + Eigen::Vector3d(0.0, 0.0, dz);
+    map.objects = {cube};
+    collision.set_scene(collision_scene_from_map(map, -1.0, margin));
+    return collision.check(q);
+  };
+  ASSERT_TRUE(blocked(0.0, 0.0).collides) << "the cube around the hand";
+  double free_dz = -1.0;
+  for (double dz = 0.0; dz < 0.5; dz += 0.001)
+    if (!blocked(dz, 0.0).collides) {
+      free_dz = dz;
+      break;
+    }
+  ASSERT_GT(free_dz, 0.0) << "the cube never came free of the arm";
+  EXPECT_FALSE(blocked(free_dz + 0.015, 0.0).collides);
+  const CollisionReport r = blocked(free_dz + 0.015, 0.02);
+  EXPECT_TRUE(r.collides);
+  EXPECT_NE(r.second.find("cube_1 (map)"), std::string::npos) << r.str();
 }
 
 }  // namespace

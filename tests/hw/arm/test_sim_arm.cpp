@@ -15,8 +15,8 @@ TEST(SimArm, ReadingsAreNoisyJointsAndTheirForwardKinematics) {
   int n = 0;
   for (int k = 0; k < 500; ++k) {
     const ArmSample s = a.read();
-    ASSERT_TRUE(s.q_true && s.T_world_camera_true);
-    const JointVector e = mico().delta(*s.q_true, s.q);
+    EXPECT_EQ(mico().distance(s.q_commanded, a.true_joints()), 0.0);  // the simulated arm follows its setpoint
+    const JointVector e = mico().delta(a.true_joints(), s.q);
     for (Eigen::Index i = 0; i < e.size(); ++i, ++n) {
       sum += e[i];
       sum2 += e[i] * e[i];
@@ -43,12 +43,18 @@ TEST(SimArm, ExecutesAPathAndCapturesFramesOnTheWay) {
   const arm::PathResult p = arm::plan_joint_path(mico(), nullptr, mico().home(), mico().wrap(goal));
   ASSERT_TRUE(p.ok) << p.why;
   std::vector<ArmSample> frames;
-  const ExecuteResult r = a.execute(p.path, [&](const ArmSample& s) { frames.push_back(s); }, 0.25);
+  const ExecuteResult r = a.execute(p.path, [&](const ArmSample& s) {
+    frames.push_back(s);
+    // While a sample's callback runs, the arm is at that sample (a simulated camera renders there).
+    EXPECT_EQ(mico().distance(a.true_joints(), s.q_commanded), 0.0);
+    EXPECT_EQ(a.time_s(), s.t_s);
+  }, 0.25);
   ASSERT_TRUE(r.ok) << r.why;
   const int expected = 2 + static_cast<int>(std::ceil(p.path.duration_s() / 0.25 - 1e-9)) - 1;
   EXPECT_EQ(r.samples, expected);
   EXPECT_EQ(static_cast<int>(frames.size()), r.samples);
   for (size_t i = 1; i < frames.size(); ++i) EXPECT_GT(frames[i].t_s, frames[i - 1].t_s);
+  EXPECT_LT(mico().distance(frames.back().q_commanded, mico().wrap(goal)), 1e-12);
   EXPECT_LT(mico().distance(a.true_joints(), mico().wrap(goal)), 1e-12);
   EXPECT_NEAR(a.time_s(), p.path.duration_s(), 1e-12);
   // The reported camera pose is within a few mm of the truth (0.5 mrad encoder noise).

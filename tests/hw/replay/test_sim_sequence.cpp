@@ -37,11 +37,14 @@ TEST(SimSequence, PriorIsNearTheTruthAndItsCovarianceIsConsistent) {
   hw::replay::SimSequenceOptions o;
   o.frames = 90;
   hw::replay::SimSequence seq(scene, o);
-  auto f0 = seq.frame(0);
+  EXPECT_EQ(seq.size(), std::optional<size_t>(90));
+  auto f0 = seq.next();
+  ASSERT_TRUE(f0.ok());
+  EXPECT_EQ(f0.index, 0u);
   ASSERT_TRUE(f0.frame.prior);
   const auto& C = f0.frame.prior->covariance;
   const double sigma_pos = std::sqrt(C.diagonal().tail<3>().sum());
-  const double err = (f0.frame.prior->T_world_camera.translation() - f0.T_world_camera_true.translation()).norm();
+  const double err = (f0.frame.prior->T_world_camera.translation() - seq.path()[0].translation()).norm();
   EXPECT_GT(sigma_pos, 1e-5);
   EXPECT_LT(sigma_pos, 0.01);
   EXPECT_LT(err, 5 * sigma_pos + 1e-4);
@@ -61,8 +64,10 @@ TEST(SimSequence, ShortOrbitIsTrackedInTheArmBaseFrame) {
   double worst = 0.0;
   std::vector<slam::Isometry3> truth;
   for (size_t i = 0; i < 10; ++i) {
-    auto f = seq.frame(i);
-    truth.push_back(f.T_world_camera_true);
+    auto f = seq.next();
+    ASSERT_TRUE(f.ok());
+    ASSERT_EQ(f.frame.index, i);
+    truth.push_back(seq.path()[i]);
     const auto r = tracker.track(f.frame);
     EXPECT_NE(r.state, slam::tracking::TrackingState::kLost) << i;
   }
@@ -70,4 +75,23 @@ TEST(SimSequence, ShortOrbitIsTrackedInTheArmBaseFrame) {
   for (size_t i = 0; i < poses.size(); ++i)
     worst = std::max(worst, (poses[i].translation() - truth[i].translation()).norm());
   EXPECT_LT(worst, 0.01);
+}
+
+TEST(SimSequence, SkipPassesOverAFrameAndTheEndIsReported) {
+  const auto scene = default_scene();
+  hw::replay::SimSequenceOptions o;
+  o.path = "init";
+  o.frames = 4;
+  hw::replay::SimSequence seq(scene, o);
+  EXPECT_TRUE(seq.skip());
+  const auto f1 = seq.next();
+  ASSERT_TRUE(f1.ok());
+  EXPECT_EQ(f1.frame.index, 1u);
+  EXPECT_DOUBLE_EQ(f1.frame.timestamp, seq.timestamp(1));
+  EXPECT_TRUE(seq.skip());
+  EXPECT_TRUE(seq.next().ok());
+  EXPECT_FALSE(seq.skip());
+  const auto end = seq.next();
+  EXPECT_EQ(end.kind, hw::FrameRead::Kind::kEnd);
+  EXPECT_FALSE(end.why.empty());
 }

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "activemap/hw/replay/tum_folder_reader.hpp"
+#include "activemap/hw/replay/tum_frame_source.hpp"
 #include "common/temp_dir.hpp"
 
 using namespace activemap;
@@ -194,4 +195,41 @@ TEST(TumTrajectory, RoundTrip) {
   ASSERT_EQ(q.size(), 2u);
   EXPECT_EQ(bad, 1);
   EXPECT_TRUE(q[1].T.isApprox(p[1].T, 1e-6));
+}
+
+TEST(TumFrameSource, GivesTheFramesInOrderABadOneAsBadAndThenTheEnd) {
+  activemap::testing::TempDir d;
+  make_folder(d, 4);
+  // Frame 1's colour image is not a PNG.
+  char t1[32];
+  std::snprintf(t1, sizeof t1, "%.6f", 10.0 + 1 / 30.0);
+  d.write("rgb/" + std::string(t1) + ".png", "not a png");
+  auto source = TumFrameSource::open(d.path(), {});
+  ASSERT_TRUE(source) << source.why();
+  EXPECT_EQ(source->size(), std::optional<size_t>(4));
+  EXPECT_EQ(source->intrinsics().fx, 50.0);
+  EXPECT_EQ(source->name(), "tum:" + d.path().string());
+  const hw::FrameRead f0 = source->next();
+  ASSERT_TRUE(f0.ok()) << f0.why;
+  EXPECT_EQ(f0.frame.index, 0u);
+  const hw::FrameRead f1 = source->next();
+  EXPECT_EQ(f1.kind, hw::FrameRead::Kind::kBad);
+  EXPECT_EQ(f1.index, 1u);
+  EXPECT_FALSE(f1.why.empty());
+  EXPECT_TRUE(source->skip());  // frame 2, not decoded
+  const hw::FrameRead f3 = source->next();
+  ASSERT_TRUE(f3.ok()) << f3.why;
+  EXPECT_EQ(f3.frame.index, 3u);
+  EXPECT_FALSE(source->skip());
+  const hw::FrameRead end = source->next();
+  EXPECT_EQ(end.kind, hw::FrameRead::Kind::kEnd);
+  EXPECT_NE(end.why.find("end of"), std::string::npos);
+}
+
+TEST(TumFrameSource, AFolderThatCannotBeUsedIsBadInput) {
+  activemap::testing::TempDir d;
+  auto source = TumFrameSource::open(d.path() / "nothing_here", {});
+  ASSERT_FALSE(source);
+  EXPECT_EQ(source.status().kind(), ErrorKind::kBadInput);
+  EXPECT_FALSE(source.why().empty());
 }

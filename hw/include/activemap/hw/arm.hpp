@@ -1,15 +1,17 @@
 #pragma once
-// hw::Arm: what slam and app know of the robot arm. The simulated arm (hw::SimArm,
+// hw::Arm: what the pipeline knows of the robot arm. The simulated arm (hw::SimArm,
 // hw/arm/sim_arm.hpp) implements it; a real arm driver is another implementation of the
 // same interface (see docs/arm.md, "Adding a real arm"): it loads the same ArmModel from
 // the URDF for kinematics, IK, collision and paths, reads its encoders in read(), and
-// streams a planned JointPath to the controller in execute(). slam and app never change.
+// streams a planned JointPath to the controller in execute(). The pipeline never changes.
+// Nothing here is ground truth: a reading is what the encoders say, the commanded joints
+// are the trajectory the controller was given.
 #include <functional>
-#include <optional>
 #include <string>
 
 #include "activemap/hw/arm/arm_model.hpp"
 #include "activemap/hw/arm/joint_path.hpp"
+#include "activemap/slam/frames/rgbd_frame.hpp"
 
 namespace activemap::hw {
 
@@ -17,10 +19,8 @@ namespace activemap::hw {
 struct ArmSample {
   double t_s = 0.0;                  // the arm's clock, s
   arm::JointVector q;                // joint reading (encoders), rad
-  slam::Isometry3 T_world_camera = slam::Isometry3::Identity();  // FK of q: odometry prior
-  // Ground truth; only simulators fill these (a real arm cannot know them).
-  std::optional<arm::JointVector> q_true;
-  std::optional<slam::Isometry3> T_world_camera_true;
+  arm::JointVector q_commanded;      // the setpoint the controller followed at t_s (the planned path), rad
+  slam::Isometry3 T_world_camera = slam::Isometry3::Identity();  // FK of q: the odometry prior
 };
 
 // Called while a path executes, e.g. to capture a camera frame at that pose.
@@ -46,9 +46,16 @@ class Arm {
   // between) and at the end, when the arm has stopped.
   virtual ExecuteResult execute(const arm::JointPath& path, const ArmSampleCallback& on_sample = {},
                                 double frame_period_s = 0.0) = 0;
+  // The standard deviation of one joint reading, rad (the encoders' stated accuracy): the
+  // covariance of the FK prior comes from it.
+  virtual double joint_sigma_rad() const = 0;
 
   arm::JointVector joints() { return read().q; }
   slam::Isometry3 T_world_camera() { return read().T_world_camera; }
 };
+
+// The odometry prior of a reading: FK of the read joints, with the covariance J S_q J^T of
+// independent joint noise of the arm's joint_sigma_rad() (at least 1e-6 rad).
+slam::OdometryPrior arm_prior(const Arm& arm, const ArmSample& sample);
 
 }  // namespace activemap::hw

@@ -2,7 +2,9 @@
 // The simulated arm: moves exactly along planned joint paths (the true joints), and
 // reports joint readings with Gaussian encoder noise (seeded std::mt19937_64, one draw per
 // joint per reading); the camera pose it reports is FK of those noisy joints, the odometry
-// prior for tracking. Renders nothing: frames along a path go through the callback.
+// prior for tracking. Renders nothing: frames along a path go through the callback (while
+// it runs, true_joints() and time_s() are the sample's). The truth accessors below are the
+// simulator's own: the pipeline sees the arm only as hw::Arm.
 #include <cstdint>
 #include <random>
 
@@ -19,6 +21,7 @@ class SimArm : public Arm {
   ArmSample read() override;
   ExecuteResult execute(const arm::JointPath& path, const ArmSampleCallback& on_sample = {},
                         double frame_period_s = 0.0) override;
+  double joint_sigma_rad() const override { return noise_rad_; }
 
   // Simulation only.
   const arm::JointVector& true_joints() const { return q_true_; }

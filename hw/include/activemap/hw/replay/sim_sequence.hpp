@@ -14,6 +14,7 @@
 
 #include "activemap/hw/arm/arm_model.hpp"
 #include "activemap/hw/arm/inverse_kinematics.hpp"
+#include "activemap/hw/frame_source.hpp"
 #include "activemap/hw/sim/sim_camera.hpp"
 #include "activemap/slam/frames/rgbd_frame.hpp"
 
@@ -28,20 +29,23 @@ struct SimSequenceOptions {
   std::optional<uint64_t> seed;    // sensor, detector and encoder noise (default: the scene's)
 };
 
-struct SimSequenceFrame {
-  slam::RgbdFrame frame;
-  slam::Isometry3 T_world_camera_true = slam::Isometry3::Identity();
-};
-
-class SimSequence {
+class SimSequence final : public FrameSource {
  public:
   // Throws std::runtime_error for an unknown path, render::RenderError without GL,
   // arm::ArmError for a bad arm description.
   SimSequence(const sim::Scene& scene, SimSequenceOptions options);
-  ~SimSequence();
-  size_t size() const { return path_.size(); }
+  ~SimSequence() override;
+
+  std::string name() const override;
+  slam::PinholeCamera intrinsics() const override;
+  FrameRead next() override;
+  bool skip() override;
+  std::optional<size_t> size() const override { return path_.size(); }
+
+  size_t frames() const { return path_.size(); }
+  // The true camera poses of the frames (simulation only: for evaluation).
   const std::vector<slam::Isometry3>& path() const { return path_; }
-  SimSequenceFrame frame(size_t i);   // frames in order: i = 0, 1, ...
+  double timestamp(size_t i) const { return static_cast<double>(i) / options_.frame_rate_hz; }
   int reachable_frames() const { return reachable_; }
   std::string renderer_name() const { return camera_->renderer_name(); }
 
@@ -54,12 +58,8 @@ class SimSequence {
   std::unique_ptr<arm::InverseKinematics> ik_;
   arm::JointVector q_seed_;
   std::mt19937_64 rng_;
+  size_t cursor_ = 0;
   int reachable_ = 0;
 };
-
-// Covariance (6x6, rotation rad then translation m, see slam::OdometryPrior) of the camera
-// pose FK(q) for joint readings with independent noise sigma_rad.
-Eigen::Matrix<double, 6, 6> fk_prior_covariance(const arm::ArmModel& model, const arm::JointVector& q,
-                                                double sigma_rad);
 
 }  // namespace activemap::hw::replay

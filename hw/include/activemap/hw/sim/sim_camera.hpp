@@ -12,6 +12,7 @@
 #include "activemap/hw/sim/scene.hpp"
 #include "activemap/render/offscreen_renderer.hpp"
 #include "activemap/slam/frames/detection.hpp"
+#include "activemap/slam/seed_mix.hpp"
 
 namespace activemap::hw::sim {
 
@@ -59,6 +60,6 @@ class SimCamera {
 };
 
 // A stable 64-bit mix of a seed and a stream/frame number (splitmix64).
-uint64_t mix_seed(uint64_t seed, uint64_t stream);
+using slam::mix_seed;
 
 }  // namespace activemap::hw::sim

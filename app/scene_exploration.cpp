@@ -1,0 +1,34 @@
+#include "scene_exploration.hpp"
+
+#include <exception>
+
+#include "activemap/pipeline/default_assets.hpp"
+#include "activemap/pipeline/sim/simulated_rig.hpp"
+
+namespace activemap::app {
+
+Result<SceneExploration> explore_scene(const hw::sim::Scene& scene, const ExploreOptions& o,
+                                       const std::function<void(const std::string&)>& progress) {
+  auto shapes = pipeline::default_shape_table();
+  if (!shapes) return shapes.status();
+  pipeline::sim::SimulatedRigOptions ro;
+  ro.noise = o.noise;
+  ro.noise_seed = o.noise_seed;
+  ro.arm_seed = o.exploration.seed;
+  auto rig = pipeline::sim::SimulatedRig::make(scene, ro);
+  if (!rig) return rig.status();
+  pipeline::sim::SimulatedRig& r = **rig;
+  SceneExploration out;
+  try {
+    pipeline::ExplorationSession session(r.camera(), r.arm(), r.detections(), std::move(*shapes), r.workspace(),
+                                         o.exploration, &r.evaluation());
+    session.set_progress(progress);
+    out.result = session.take_result();
+  } catch (const std::exception& e) {
+    return Status::failure("the exploration failed: " + std::string(e.what()));
+  }
+  out.metrics = *r.evaluation().score(out.result.map);
+  return out;
+}
+
+}  // namespace activemap::app

@@ -1,0 +1,9 @@
+# The sessions: tracking, mapping (with the map builder they share) and exploration.
+# Included by pipeline/CMakeLists.txt.
+target_sources(activemap_pipeline PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/default_assets.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/map_builder.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mapping_session.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/tracking_session.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/exploration_session.cpp
+)
