@@ -17,6 +17,7 @@
 #include "activemap/pipeline/pose_source.hpp"
 #include "activemap/pipeline/timing.hpp"
 #include "activemap/slam/completeness/completeness_map.hpp"
+#include "activemap/slam/map/desk_occupancy.hpp"
 #include "activemap/slam/mapping/border_leads.hpp"
 #include "activemap/slam/nbv/init_views.hpp"
 #include "activemap/slam/nbv/strategy.hpp"
@@ -91,6 +92,7 @@ struct ExplorationSession::Loop {
   TrackedPoses poses;
   MapBuilder run;
   slam::completeness::CompletenessMap grids;
+  slam::DeskOccupancy seen;  // what depth showed on the desk: the obstacles the map does not explain
   slam::nbv::VolumeHistory volumes;
   std::unique_ptr<slam::nbv::Strategy> strategy;
   std::vector<Isometry3> init;
@@ -118,6 +120,12 @@ struct ExplorationSession::Loop {
     m.up_world = Eigen::Vector3d::UnitZ();  // the arm's base frame
     return m;
   }
+  static slam::DeskOccupancyOptions occupancy_options(const Workspace& w) {
+    slam::DeskOccupancyOptions o;
+    o.min = w.min_corner() - Eigen::Vector2d::Constant(0.1);
+    o.max = w.max_corner() + Eigen::Vector2d::Constant(0.1);
+    return o;
+  }
   static const ExplorationOptions& checked(const ExplorationOptions& c, const Workspace& w) {
     std::string why;
     if (!c.validate(&why) || !w.validate(&why)) throw std::invalid_argument("ExplorationSession: " + why);
@@ -136,7 +144,8 @@ struct ExplorationSession::Loop {
         collision(model),
         ik(model),
         poses(pose_options(cfg)),
-        run(std::move(shapes), map_options(cfg)) {
+        run(std::move(shapes), map_options(cfg)),
+        seen(occupancy_options(ws)) {
     slam::nbv::StrategyOptions so;
     so.max_steps = cfg.steps;
     so.seed = cfg.seed;
@@ -167,14 +176,22 @@ struct ExplorationSession::Loop {
   }
 
   // The collision scene a real robot has: the desk plane (the map's table at the desk's
-  // centre once there is one) and the map's objects with the safety margin.
+  // centre once there is one), the map's objects and what depth showed on the desk that
+  // no map object explains, with the safety margin.
   void update_collision_scene(const slam::ObjectMap& map) {
     double desk_z = ws.desk_height;
+    std::vector<slam::WorldBox> unexplained;
     if (run.has_table() && std::abs(map.table.normal.z()) > 0.5) {
       const Eigen::Vector2d c = ws.desk_centre;
       desk_z = -(map.table.d + map.table.normal.x() * c.x() + map.table.normal.y() * c.y()) / map.table.normal.z();
+      // A cell is the map's when its centre is within an object's footprint grown by the
+      // margin and half a cell (points of a mapped object's sides fall just outside its fit).
+      unexplained = seen.unexplained_boxes(map, cfg.collision_margin_m + 0.5 * slam::DeskOccupancyOptions{}.cell_m);
     }
-    collision.set_scene(arm::collision_scene_from_map(map, desk_z, cfg.collision_margin_m));
+    collision.set_scene(arm::collision_scene_from_map(map, desk_z, cfg.collision_margin_m, unexplained));
+    if (!unexplained.empty())
+      spdlog::debug("collision scene: {} map objects, {} unmapped boxes seen in depth", map.objects.size(),
+                    unexplained.size());
   }
 
   // Takes, tracks and (keyframes and views) maps one frame at the arm's sample.
@@ -201,7 +218,7 @@ struct ExplorationSession::Loop {
       return;
     }
     result.tracked.push_back({fr.timestamp, pose.T_world_camera});
-    const std::optional<Isometry3> T_true = evaluation ? evaluation->true_T_world_camera(fr) : std::nullopt;
+    const std::optional<Isometry3> T_true = evaluation ? evaluation->truth_T_world_camera(fr) : std::nullopt;
     if (T_true) result.truth.push_back({fr.timestamp, *T_true});
     if (view) {
       view->T_tracked = pose.T_world_camera;
@@ -216,6 +233,7 @@ struct ExplorationSession::Loop {
     detect_s += seconds_since(t2);
     if (!run.add(fr, pose.T_world_camera, pose.lines)) return;
     ++result.mapped_frames;
+    seen.add(fr, pose.T_world_camera, run.mapper().table_plane());
     const auto t3 = Clock::now();
     grids.update(run.mapper().map(), fr, pose.T_world_camera);
     grid_s += seconds_since(t3);

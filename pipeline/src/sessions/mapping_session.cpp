@@ -74,7 +74,7 @@ bool MappingSession::step() {
   if (!builder_.add(frame, pose.T_world_camera, pose.lines)) return true;
   result_.mapped_poses.push_back({frame.timestamp, pose.T_world_camera});
   if (evaluation_)
-    if (const auto T_true = evaluation_->true_T_world_camera(frame))
+    if (const auto T_true = evaluation_->truth_T_world_camera(frame))
       result_.pose_errors_m.push_back((pose.T_world_camera.translation() - T_true->translation()).norm());
   return true;
 }

@@ -21,7 +21,7 @@ bool TrackingSession::step() {
   }
   const slam::RgbdFrame& f = read.frame;
   if (evaluation_)
-    if (const auto T = evaluation_->true_T_world_camera(f)) truth_.push_back({f.timestamp, *T});
+    if (const auto T = evaluation_->truth_T_world_camera(f)) truth_.push_back({f.timestamp, *T});
   const PoseEstimate e = poses_.estimate(f);
   TrackedFrame line;
   line.timestamp = f.timestamp;

@@ -26,7 +26,7 @@ SceneEvaluation::~SceneEvaluation() = default;
 
 std::string SceneEvaluation::name() const { return "the truth of " + scene_.file.filename().string(); }
 
-std::optional<slam::Isometry3> SceneEvaluation::true_T_world_camera(const slam::RgbdFrame& frame) const {
+std::optional<slam::Isometry3> SceneEvaluation::truth_T_world_camera(const slam::RgbdFrame& frame) const {
   return true_pose_ ? true_pose_(frame) : std::nullopt;
 }
 

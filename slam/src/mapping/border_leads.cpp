@@ -37,14 +37,6 @@ void BorderLeads::add(const std::string& class_name, const std::vector<Eigen::Ve
   leads_.push_back(l);
 }
 
-bool footprint_holds(const MapObject& o, const Eigen::Vector3d& p, double margin_m) {
-  const double yaw = o.rpy.z();
-  const Eigen::Vector2d d = p.head<2>() - o.centre.head<2>();
-  const double u = std::cos(yaw) * d.x() + std::sin(yaw) * d.y();
-  const double v = -std::sin(yaw) * d.x() + std::cos(yaw) * d.y();
-  return std::abs(u) <= o.half_extents.x() + margin_m && std::abs(v) <= o.half_extents.y() + margin_m;
-}
-
 std::vector<BorderLead> BorderLeads::open(const ObjectMap& map, double margin_m) const {
   std::vector<BorderLead> out;
   for (const BorderLead& l : leads_) {

@@ -19,7 +19,7 @@ class Evaluation {
   virtual ~Evaluation() = default;
   virtual std::string name() const = 0;
   // Where the camera truly was for a frame the session received (nullopt: unknown).
-  virtual std::optional<slam::Isometry3> true_T_world_camera(const slam::RgbdFrame& /*frame*/) const {
+  virtual std::optional<slam::Isometry3> truth_T_world_camera(const slam::RgbdFrame& /*frame*/) const {
     return std::nullopt;
   }
   // The map scored against the true objects (SPEC 6; nullopt: no truth).

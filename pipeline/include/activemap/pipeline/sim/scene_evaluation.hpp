@@ -26,7 +26,7 @@ class SceneEvaluation final : public Evaluation {
   ~SceneEvaluation() override;
 
   std::string name() const override;
-  std::optional<slam::Isometry3> true_T_world_camera(const slam::RgbdFrame& frame) const override;
+  std::optional<slam::Isometry3> truth_T_world_camera(const slam::RgbdFrame& frame) const override;
   std::optional<slam::eval::SceneObjectMetrics> score(const slam::ObjectMap& map) const override;
   std::string arm_path_collision(const hw::arm::JointPath& path) const override;
 

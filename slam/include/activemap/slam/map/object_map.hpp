@@ -47,4 +47,8 @@ struct ObjectMap {
 // An object's solid is valid when every number is finite and every half extent > 0.
 bool valid_object(const MapObject& o);
 
+// True when p (world) lies within o's footprint grown by margin_m (the object's yaw
+// frame, x-y only; a cylinder's footprint as its bounding square).
+bool footprint_holds(const MapObject& o, const Eigen::Vector3d& p, double margin_m);
+
 }  // namespace activemap::slam

@@ -40,8 +40,4 @@ class BorderLeads {
   std::vector<BorderLead> leads_;
 };
 
-// True when p (world) lies within o's footprint grown by margin_m (the object's yaw
-// frame, x-y only; a cylinder's footprint as its bounding square).
-bool footprint_holds(const MapObject& o, const Eigen::Vector3d& p, double margin_m);
-
 }  // namespace activemap::slam
