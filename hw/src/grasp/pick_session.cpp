@@ -7,60 +7,6 @@
 
 namespace activemap::hw::grasp {
 
-physics::GripperBodies gripper_bodies(const GripperGeometry& g, double finger_force_n) {
-  physics::GripperBodies b;
-  b.max_opening_m = g.max_opening_m;
-  b.pad_thickness_m = g.pad_thickness_m;
-  b.pad_width_m = g.pad_width_m;
-  b.pad_length_m = g.pad_length_m;
-  b.pad_centre_y_m = g.pad_centre_y_m;
-  b.pad_front_z_m = g.pad_front_z_m;
-  b.palm_min = g.palm_min;
-  b.palm_max = g.palm_max;
-  b.palm_face_min = g.palm_face_min;
-  b.palm_face_max = g.palm_face_max;
-  b.finger_force_n = finger_force_n;
-  return b;
-}
-
-std::vector<physics::GraspObject> grasp_objects(const sim::Scene& scene, double friction) {
-  std::vector<physics::GraspObject> out;
-  for (size_t i = 0; i < scene.objects.size(); ++i) {
-    const sim::SceneObject& o = scene.objects[i];
-    physics::GraspObject g;
-    g.name = o.name;
-    g.shape = o.shape == sim::Shape::kCylinder ? slam::ObjectShape::cylinder : slam::ObjectShape::cuboid;
-    g.T_world_object = scene.T_world_object(i);
-    g.size = o.size;
-    g.mass_kg = o.mass;
-    g.friction = friction;
-    out.push_back(std::move(g));
-  }
-  return out;
-}
-
-std::vector<int> match_map_to_scene(const slam::ObjectMap& map, const sim::Scene& scene, double gate_m) {
-  struct Pair {
-    double d;
-    size_t m, t;
-  };
-  std::vector<Pair> pairs;
-  for (size_t m = 0; m < map.objects.size(); ++m)
-    for (size_t t = 0; t < scene.objects.size(); ++t) {
-      const double d = (map.objects[m].centre.head<2>() - scene.objects[t].position).norm();
-      if (d <= gate_m) pairs.push_back({d, m, t});
-    }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
-  std::vector<int> match(map.objects.size(), -1);
-  std::vector<bool> taken(scene.objects.size(), false);
-  for (const auto& p : pairs) {
-    if (match[p.m] >= 0 || taken[p.t]) continue;
-    match[p.m] = static_cast<int>(p.t);
-    taken[p.t] = true;
-  }
-  return match;
-}
-
 namespace {
 
 // Whether some candidate of a failed plan failed on a collision (with the desk or a

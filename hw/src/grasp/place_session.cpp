@@ -68,13 +68,6 @@ size_t index_of(const slam::ObjectMap& map, int id) {
 
 }  // namespace
 
-std::vector<physics::GraspObject> place_world_objects(const sim::Scene& scene, double friction) {
-  std::vector<physics::GraspObject> objects = grasp_objects(scene, friction);
-  for (size_t i = 0; i < objects.size(); ++i)
-    objects[i].hollow = scene.objects[i].class_name == "cup" && objects[i].shape == slam::ObjectShape::cylinder;
-  return objects;
-}
-
 PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, const slam::ObjectMap& map, PlaceTask task,
                         PlaceSessionOptions options, const PlaceFrameSink& sink) {
   PlaceRun run;
@@ -92,7 +85,7 @@ PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, con
   GraspPlanner grasp_planner(model, g, po.planner);
   PlacePlanner place_planner(model, options.place);
   const arm::JointVector home = model.home();
-  physics::GraspWorld world(scene.desk.height, place_world_objects(scene, po.object_friction),
+  physics::GraspWorld world(scene.desk.height, grasp_objects(scene, po.object_friction, /*hollow_cups=*/true),
                             gripper_bodies(g, po.finger_force_n),
                             model.T_world_ee(home) * Eigen::Translation3d(0, 0, -0.05));
   const double t0 = world.time_s();

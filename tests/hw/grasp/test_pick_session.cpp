@@ -108,16 +108,5 @@ TEST(PickSession, TheMostAccessibleObjectFirstFreesACrowdedOne) {
   EXPECT_TRUE(best.map_after.objects.empty());
 }
 
-TEST(PickSession, MatchesMapObjectsToTheNearestTrueObject) {
-  const sim::Scene scene = scene_of({true_object("a", sim::Shape::kCuboid, 0.4, 0.0, 0, {0.05, 0.05, 0.05}, 0.1),
-                                     true_object("b", sim::Shape::kCuboid, 0.5, 0.0, 0, {0.05, 0.05, 0.05}, 0.1)});
-  slam::ObjectMap map;
-  map.objects = {test::standing(1, "block", slam::ObjectShape::cuboid, 0.49, 0.01, 0, {0.05, 0.05, 0.05}),
-                 test::standing(2, "block", slam::ObjectShape::cuboid, 0.41, 0.0, 0, {0.05, 0.05, 0.05}),
-                 test::standing(3, "block", slam::ObjectShape::cuboid, 0.80, 0.0, 0, {0.05, 0.05, 0.05})};
-  const std::vector<int> m = match_map_to_scene(map, scene, 0.10);
-  EXPECT_EQ(m, (std::vector<int>{1, 0, -1}));
-}
-
 }  // namespace
 }  // namespace activemap::hw::grasp

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "activemap/hw/grasp/grasp_planner.hpp"
+#include "activemap/hw/grasp/map_scene_match.hpp"
+#include "activemap/hw/grasp/scene_grasp_world.hpp"
 #include "activemap/hw/sim/scene.hpp"
 #include "activemap/physics/grasp_world.hpp"
 
@@ -51,13 +53,6 @@ struct PickRun {
   std::vector<PickAttempt> attempts;  // one per map object, in the order tried (those no grasp was found for last)
   slam::ObjectMap map_after;          // picked objects removed
 };
-
-// Physics bodies of the gripper from its measured geometry.
-physics::GripperBodies gripper_bodies(const GripperGeometry& g, double finger_force_n);
-// The scene's true objects as grasp-world objects.
-std::vector<physics::GraspObject> grasp_objects(const sim::Scene& scene, double friction);
-// Each map object's true object (index into scene.objects or -1), greedy by distance.
-std::vector<int> match_map_to_scene(const slam::ObjectMap& map, const sim::Scene& scene, double gate_m);
 
 // Throws arm::ArmError on a bad arm model, std::invalid_argument on bad physics input.
 PickRun pick_all(const sim::Scene& scene, const arm::ArmModel& model, const slam::ObjectMap& map,

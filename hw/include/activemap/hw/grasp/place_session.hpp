@@ -68,7 +68,4 @@ using PlaceFrameSink = std::function<void(const physics::GraspWorld& world, doub
 PlaceRun run_place_task(const sim::Scene& scene, const arm::ArmModel& model, const slam::ObjectMap& map, PlaceTask task,
                         PlaceSessionOptions options = {}, const PlaceFrameSink& sink = {});
 
-// The scene's true objects for the grasp world, every object of class cup a hollow cup.
-std::vector<physics::GraspObject> place_world_objects(const sim::Scene& scene, double friction);
-
 }  // namespace activemap::hw::grasp
