@@ -1,5 +1,6 @@
-// activemap grasp: pick every object of a map on the simulated desk (hw/grasp/pick_session)
-// N times and report per true object and overall: grasp.json, grasp.md, run.json.
+// activemap grasp: pick every object of a map on the simulated desk N times (the pick
+// session of pipeline/ executing through the simulator's manipulator) and report per true
+// object and overall: grasp.json, grasp.md, run.json.
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -9,7 +10,8 @@
 #include <sstream>
 
 #include "activemap/hw/arm/scene_arm.hpp"
-#include "activemap/hw/grasp/pick_session.hpp"
+#include "activemap/hw/grasp/sim_manipulator.hpp"
+#include "activemap/pipeline/pick_session.hpp"
 #include "activemap/slam/io/atomic_file.hpp"
 #include "commands.hpp"
 #include "map_for_manipulation.hpp"
@@ -62,8 +64,9 @@ int run_grasp(const GraspOptions& o) {
     return kExitBadInput;
   }
   const hw::grasp::GripperGeometry gripper = hw::grasp::gripper_geometry(*model);
-  hw::grasp::PickOptions popt;
-  popt.finger_force_n = o.force_n;
+  const pipeline::PickSessionOptions popt;
+  hw::grasp::SimManipulatorOptions sim_options;
+  sim_options.finger_force_n = o.force_n;
   const double usable = gripper.max_opening_m - 2.0 * popt.planner.min_margin_m;
 
   std::vector<ObjectTally> tally(scene->objects.size());
@@ -76,31 +79,46 @@ int run_grasp(const GraspOptions& o) {
   nlohmann::json trials_json = nlohmann::json::array();
   const auto tp = Clock::now();
   for (int t = 0; t < o.trials; ++t) {
-    popt.seed = o.seed * 1000 + static_cast<uint64_t>(t);
-    hw::grasp::PickRun run;
+    sim_options.seed = o.seed * 1000 + static_cast<uint64_t>(t);
+    std::optional<pipeline::PickRun> run;
+    std::optional<hw::grasp::SimManipulator> sim;
     try {
-      run = hw::grasp::pick_all(*scene, *model, map, popt);
+      sim.emplace(*scene, *model, map, sim_options);
+      auto session = pipeline::PickSession::create(*model, map, *sim, popt);
+      if (!session) {
+        std::fprintf(stderr, "activemap grasp: %s\n", session.why().c_str());
+        return session.status().kind() == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
+      }
+      auto picked = session->run();
+      if (!picked) {
+        std::fprintf(stderr, "activemap grasp: %s\n", picked.why().c_str());
+        return kExitFailure;
+      }
+      run = std::move(picked).value();
     } catch (const std::exception& e) {
       std::fprintf(stderr, "activemap grasp: %s\n", e.what());
       return kExitFailure;
     }
     std::vector<bool> tried(scene->objects.size(), false);
     nlohmann::json attempts = nlohmann::json::array();
-    for (const auto& a : run.attempts) {
+    for (const auto& a : run->attempts) {
+      // Which true object it was: the simulator's to say (evaluation, not the session's).
+      const int true_index = sim->true_index(a.map_id);
+      const std::string true_name = true_index >= 0 ? scene->objects[static_cast<size_t>(true_index)].name : "";
       attempts.push_back({{"map_id", a.map_id},
                           {"map_class", a.map_class},
-                          {"true_name", a.true_name},
+                          {"true_name", true_name},
                           {"planned", a.planned},
                           {"kind", a.planned ? hw::grasp::grasp_kind_name(a.kind) : ""},
                           {"success", a.success},
                           {"lift_m", a.lift_m},
                           {"why", a.why}});
-      if (a.true_index < 0) {
+      if (true_index < 0) {
         ++false_positive_attempts;
         continue;
       }
-      ObjectTally& ot = tally[static_cast<size_t>(a.true_index)];
-      tried[static_cast<size_t>(a.true_index)] = true;
+      ObjectTally& ot = tally[static_cast<size_t>(true_index)];
+      tried[static_cast<size_t>(true_index)] = true;
       if (a.success) {
         ++ot.successes;
       } else {
@@ -113,8 +131,8 @@ int run_grasp(const GraspOptions& o) {
       ++tally[i].failures;
       ++tally[i].reasons["not in the map (no map object within 10 cm)"];
     }
-    trials_json.push_back({{"trial", t}, {"seed", popt.seed}, {"attempts", attempts}});
-    spdlog::info("trial {}/{}: {} map objects tried", t + 1, o.trials, run.attempts.size());
+    trials_json.push_back({{"trial", t}, {"seed", sim_options.seed}, {"attempts", attempts}});
+    spdlog::info("trial {}/{}: {} map objects tried", t + 1, o.trials, run->attempts.size());
   }
   const double pick_s = seconds_since(tp);
 

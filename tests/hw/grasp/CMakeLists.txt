@@ -6,7 +6,6 @@ activemap_add_test(hw_grasp_tests
   SOURCES
     test_gripper_geometry.cpp
     test_grasp_planner.cpp
-    test_pick_session.cpp
     test_map_scene_match.cpp
     test_sim_manipulator.cpp
   LIBS activemap_hw)
