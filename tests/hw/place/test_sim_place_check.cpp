@@ -2,7 +2,8 @@
 // where the goals are: a slot at the true position holds, 3 cm off it does not (with the
 // distance in the reason), a goal not placed is not judged; the sort order is read from
 // the true objects' y (left = +y, slot 0); a true bottle no goal moved is left out; a map
-// object with no true object is no goal of the truth.
+// object with no true object is no goal of the truth, and a map cup with no true cup holds
+// nothing.
 #include <gtest/gtest.h>
 
 #include "activemap/hw/grasp/sim_place_check.hpp"
@@ -33,6 +34,7 @@ struct Desk {
           test::standing(k + 1, "bottle", slam::ObjectShape::cylinder, o.position.x(), o.position.y(), 0, o.size));
     }
     map.objects.push_back(test::standing(3, "bottle", slam::ObjectShape::cylinder, 0.25, 0.3, 0, {0.065, 0.065, 0.15}));
+    map.objects.push_back(test::standing(4, "cup", slam::ObjectShape::cylinder, 0.25, -0.3, 0, {0.08, 0.08, 0.1}));
   }
 };
 
@@ -86,6 +88,23 @@ TEST(SimPlaceCheck, OffTheSlotWrongOrderNotPlacedAndPhantoms) {
   EXPECT_EQ(phantom.goals[0].true_index, -1);
   EXPECT_FALSE(phantom.goals[0].success);
   EXPECT_EQ(phantom.true_left_out, (std::vector<std::string>{"left", "right", "far"}));
+}
+
+TEST(SimPlaceCheck, IntoACupThatIsNotThere) {
+  const Desk d;
+  const SimManipulator sim(d.scene, test::mico(), d.map);
+  ExecutedPlaceGoal g = slot_goal(1, -1, 0.25, -0.3);
+  g.goal.into_cup = true;
+  g.goal.cup_map_id = 4;
+  const PlaceTaskCheck c = check_place_task(sim, PlaceTask::kBlocksIntoCup, {g});
+  ASSERT_EQ(c.goals.size(), 1u);
+  EXPECT_EQ(c.goals[0].true_name, "left");
+  EXPECT_EQ(c.goals[0].cup_true_index, -1);
+  EXPECT_FALSE(c.goals[0].success);
+  EXPECT_EQ(c.goals[0].why, "no true cup within 10 cm of the map's cup 4 (a false positive)");
+  EXPECT_TRUE(c.order_ok);  // no order in a cup
+  EXPECT_FALSE(c.success);
+  EXPECT_TRUE(c.true_left_out.empty());  // the scene has no blocks
 }
 
 }  // namespace
