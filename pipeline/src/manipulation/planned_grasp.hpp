@@ -7,6 +7,7 @@ namespace activemap::pipeline::manipulation {
 
 inline hw::PlannedGrasp planned_grasp(const hw::grasp::GraspCandidate& c) {
   hw::PlannedGrasp g;
+  g.approach = c.approach;
   g.q_pregrasp = c.q_pregrasp;
   g.q_grasp = c.q_grasp;
   g.q_lift = c.q_lift;

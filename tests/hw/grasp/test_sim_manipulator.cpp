@@ -36,6 +36,7 @@ slam::ObjectMap map_of(const sim::Scene& scene) {
 
 PlannedGrasp planned(const GraspCandidate& c) {
   PlannedGrasp g;
+  g.approach = c.approach;
   g.q_pregrasp = c.q_pregrasp;
   g.q_grasp = c.q_grasp;
   g.q_lift = c.q_lift;

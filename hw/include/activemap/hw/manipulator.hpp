@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "activemap/hw/arm/arm_model.hpp"
+#include "activemap/hw/arm/joint_path.hpp"
 #include "activemap/slam/map/object_map.hpp"
 #include "activemap/slam/status.hpp"
 
@@ -20,6 +21,10 @@ namespace activemap::hw {
 
 // A planned grasp, as the arm executes it (the grasp planner's chosen candidate).
 struct PlannedGrasp {
+  // The collision-checked joint path from the joints the grasp was planned from (home) to
+  // the pre-grasp: a real arm goes there along it; the simulator puts the hand at the
+  // pre-grasp.
+  arm::JointPath approach;
   arm::JointVector q_pregrasp, q_grasp, q_lift;  // the planner's IK answers, rad
   double open_gap_m = 0.0;     // the fingers' pre-shaped opening (0: fully open), m
   double pad_front_z_m = 0.0;  // end-effector z of the pre-shaped fingertips, m
