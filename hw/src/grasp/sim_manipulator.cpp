@@ -59,8 +59,10 @@ Result<GraspReport> SimManipulator::grasp(const slam::MapObject& target, const P
     return Status::failure("no true object within " + std::to_string(static_cast<int>(100 * options_.match_gate_m)) +
                            " cm of the map object (a false positive)");
   const size_t ti = static_cast<size_t>(t);
-  if (!world_->present(ti)) return Status::failure("the true object of map object " + std::to_string(target.id) + " was put away");
-  if (held_ >= 0) return Status::bad_input("the gripper still holds " + scene_.objects[static_cast<size_t>(held_)].name);
+  if (!world_->present(ti))
+    return Status::failure("the true object of map object " + std::to_string(target.id) + " was put away");
+  if (held_ >= 0)
+    return Status::bad_input("the gripper still holds " + scene_.objects[static_cast<size_t>(held_)].name);
   if (!(motion.approach_speed_mps > 0.0)) return bad_speed("grasp", motion.approach_speed_mps);
 
   NoisyExecution& executed = *executed_;
@@ -97,7 +99,8 @@ Result<GraspReport> SimManipulator::grasp(const slam::MapObject& target, const P
 Status SimManipulator::move_hand(const std::vector<slam::Isometry3>& T_world_ee, double speed_mps) {
   if (!(speed_mps > 0.0)) return bad_speed("move_hand", speed_mps);
   for (size_t k = 0; k < T_world_ee.size(); ++k)
-    if (!finite_pose(T_world_ee[k])) return Status::bad_input("move_hand: hand pose " + std::to_string(k) + " is not finite");
+    if (!finite_pose(T_world_ee[k]))
+      return Status::bad_input("move_hand: hand pose " + std::to_string(k) + " is not finite");
   for (const auto& T : T_world_ee) motion_->move(T, speed_mps);
   return {};
 }

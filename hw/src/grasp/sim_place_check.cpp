@@ -77,7 +77,8 @@ PlaceTaskCheck check_place_task(const SimManipulator& sim, PlaceTask task, const
     std::stable_sort(by_y.begin(), by_y.end(), [&](size_t a, size_t b) {
       return out.goals[a].final_centre.y() > out.goals[b].final_centre.y();
     });
-    for (size_t j = 0; j < by_y.size(); ++j) out.order_ok = out.order_ok && goals[by_y[j]].goal.slot == static_cast<int>(j);
+    for (size_t j = 0; j < by_y.size(); ++j)
+      out.order_ok = out.order_ok && goals[by_y[j]].goal.slot == static_cast<int>(j);
   }
   out.success = all && out.order_ok;
   const std::string cls = task_class(task);

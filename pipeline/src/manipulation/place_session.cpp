@@ -136,7 +136,8 @@ Result<PlaceGoalResult> PlaceSession::State::carry_out(const hw::grasp::TaskGoal
   // Carry (from the lift pose on), put down, release, retreat.
   const std::vector<slam::Isometry3> carry(pp.T_world_ee_carry.begin() + (pp.T_world_ee_carry.empty() ? 0 : 1),
                                            pp.T_world_ee_carry.end());
-  if (Status s = manipulator.move_hand(carry, options.carry_speed_mps); !s) return s.with_context(context + ": the carry");
+  if (Status s = manipulator.move_hand(carry, options.carry_speed_mps); !s)
+    return s.with_context(context + ": the carry");
   if (Status s = manipulator.move_to(pp.q_place, options.motion.approach_speed_mps); !s)
     return s.with_context(context + ": the put-down");
   if (Status s = manipulator.open_gripper(options.release_open_s); !s) return s.with_context(context + ": the release");
@@ -158,7 +159,8 @@ Result<PlaceSession> PlaceSession::create(const hw::arm::ArmModel& model, const 
   if (!options.validate(&why)) return Status::bad_input("place session options: " + why);
   const hw::grasp::TaskGoals goals = hw::grasp::plan_task_goals(task, map, options.layout);
   if (!goals.ok) return Status::failure(goals.why);
-  if (goals.goals.empty()) return Status::failure(std::string(hw::grasp::place_task_name(task)) + ": no goals in the map");
+  if (goals.goals.empty())
+    return Status::failure(std::string(hw::grasp::place_task_name(task)) + ": no goals in the map");
   std::unique_ptr<State> state;
   try {
     state = std::make_unique<State>(model, map, task, manipulator, std::move(options), std::move(progress));

@@ -11,7 +11,7 @@ namespace {
 
 slam::ObjectMap block_and_cup() {
   slam::ObjectMap map;
-  map.objects = {test::standing(1, "block", slam::ObjectShape::cuboid, 0.28, 0.32, 0.3, Eigen::Vector3d::Constant(0.04)),
+  map.objects = {test::standing(1, "block", slam::ObjectShape::cuboid, 0.28, 0.32, 0.3, {0.04, 0.04, 0.04}),
                  test::standing(2, "cup", slam::ObjectShape::cylinder, 0.45, 0.165, 0, {0.085, 0.085, 0.12})};
   return map;
 }

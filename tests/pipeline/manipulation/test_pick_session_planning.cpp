@@ -48,7 +48,8 @@ TEST(PickSessionPlanning, BestFirstTakesTheCrowdedBoxLastAndEmptiesTheMap) {
   const std::vector<int> ids = arm.grasped_ids();
   ASSERT_EQ(ids.size(), 3u);
   EXPECT_EQ(ids[2], 1);
-  EXPECT_EQ(arm.call_names(), (std::vector<std::string>{"grasp", "put_away", "grasp", "put_away", "grasp", "put_away"}));
+  EXPECT_EQ(arm.call_names(),
+            (std::vector<std::string>{"grasp", "put_away", "grasp", "put_away", "grasp", "put_away"}));
   EXPECT_TRUE(run->map_after.objects.empty());
   EXPECT_TRUE(session->done());
 }

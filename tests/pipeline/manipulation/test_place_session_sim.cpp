@@ -24,7 +24,7 @@ TEST(PlaceSessionSim, TheBlockEndsInsideTheLargeCup) {
   const hw::sim::Scene scene =
       hw::sim::load_scene_or_throw(std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / "assets/scenes/placement.yaml");
   slam::ObjectMap map;
-  map.objects = {standing(1, "block", slam::ObjectShape::cuboid, 0.28, 0.32, 20 * kDeg, Eigen::Vector3d::Constant(0.035)),
+  map.objects = {standing(1, "block", slam::ObjectShape::cuboid, 0.28, 0.32, 20 * kDeg, {0.035, 0.035, 0.035}),
                  standing(2, "cup", slam::ObjectShape::cylinder, 0.45, 0.165, 0, {0.085, 0.085, 0.12})};
   hw::grasp::SimManipulatorOptions sim_options;
   sim_options.hollow_cups = true;
