@@ -15,6 +15,7 @@
 #include "activemap/slam/io/atomic_file.hpp"
 #include "commands.hpp"
 #include "map_for_manipulation.hpp"
+#include "activemap/pipeline/options_io.hpp"
 #include "run_info.hpp"
 #include "scene_input.hpp"
 
@@ -197,6 +198,8 @@ int run_grasp(const GraspOptions& o) {
   RunInfo info;
   info.command = "grasp";
   info.seed = std::to_string(o.seed);
+  info.config = {{"scene", o.scene.string()}, {"map", map_source}, {"trials", o.trials}, {"seed", o.seed},
+                 {"force_n", o.force_n}, {"pick", pipeline::to_json(popt)}};
   info.wall_s = seconds_since(t0);
   info.timings_s = {{"explore", explore_s}, {"picks", pick_s}};
   info.results = {{"success_rate", rate},

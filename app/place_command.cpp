@@ -19,6 +19,7 @@
 #include "map_for_manipulation.hpp"
 #include "map_outputs.hpp"
 #include "place_video.hpp"
+#include "activemap/pipeline/options_io.hpp"
 #include "run_info.hpp"
 #include "scene_input.hpp"
 
@@ -182,6 +183,8 @@ int run_place(const PlaceOptions& o) {
   RunInfo info;
   info.command = "place";
   info.seed = std::to_string(o.seed);
+  info.config = {{"scene", o.scene.string()}, {"map", map_source}, {"task", o.task}, {"seed", o.seed},
+                 {"force_n", o.force_n}, {"place", pipeline::to_json(popt)}};
   info.wall_s = seconds_since(t0);
   info.timings_s = {{"explore", explore_s}, {"place", place_s}};
   info.results = {{"success", check->success ? 1.0 : 0.0},

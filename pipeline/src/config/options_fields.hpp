@@ -2,6 +2,8 @@
 // The one list of each options struct's fields: visit(name, field) for each, in order.
 #include "activemap/pipeline/exploration_session.hpp"
 #include "activemap/pipeline/mapping_session.hpp"
+#include "activemap/pipeline/pick_session.hpp"
+#include "activemap/pipeline/place_session.hpp"
 #include "activemap/pipeline/pose_source.hpp"
 
 namespace activemap::pipeline {
@@ -43,6 +45,39 @@ void visit_fields(TrackedPoseOptions& o, Visitor& v) {
   v("local_ba", o.tracker.local_ba);
   v("restart_after_lost", o.restart_after_lost);
   v("relocalise_keyframes", o.tracker.relocalise.max_keyframes);
+}
+
+// The grasp planner's main distances and the motion of a grasp, shared by pick and place.
+template <class Visitor>
+void visit_grasp_fields(hw::grasp::GraspPlannerOptions& p, hw::GraspMotion& m, Visitor& v) {
+  v("pregrasp_m", p.pregrasp_m);
+  v("lift_m", p.lift_m);
+  v("min_margin_m", p.min_margin_m);
+  v("approach_speed_mps", m.approach_speed_mps);
+  v("close_s", m.close_s);
+  v("hold_s", m.hold_s);
+  v("min_lift_m", m.min_lift_m);
+}
+
+template <class Visitor>
+void visit_fields(PickSessionOptions& o, Visitor& v) {
+  visit_grasp_fields(o.planner, o.motion, v);
+  v("best_first", o.best_first);
+  v("replan_radius_m", o.replan_radius_m);
+  v("failed_open_s", o.failed_open_s);
+  v("failed_raise_m", o.failed_raise_m);
+  v("failed_raise_speed_mps", o.failed_raise_speed_mps);
+}
+
+template <class Visitor>
+void visit_fields(PlaceSessionOptions& o, Visitor& v) {
+  visit_grasp_fields(o.planner, o.motion, v);
+  v("carry_speed_mps", o.carry_speed_mps);
+  v("release_open_s", o.release_open_s);
+  v("failed_open_s", o.failed_open_s);
+  v("failed_raise_m", o.failed_raise_m);
+  v("failed_raise_speed_mps", o.failed_raise_speed_mps);
+  v("settle_s", o.settle_s);
 }
 
 }  // namespace activemap::pipeline

@@ -11,6 +11,8 @@
 
 #include "activemap/pipeline/exploration_session.hpp"
 #include "activemap/pipeline/mapping_session.hpp"
+#include "activemap/pipeline/pick_session.hpp"
+#include "activemap/pipeline/place_session.hpp"
 #include "activemap/pipeline/pose_source.hpp"
 #include "activemap/slam/status.hpp"
 
@@ -19,6 +21,8 @@ namespace activemap::pipeline {
 nlohmann::json to_json(const ExplorationOptions& o);
 nlohmann::json to_json(const MappingOptions& o);
 nlohmann::json to_json(const TrackedPoseOptions& o);
+nlohmann::json to_json(const PickSessionOptions& o);   // the session's own values and the planner's main ones
+nlohmann::json to_json(const PlaceSessionOptions& o);
 
 // `mapping` must be a YAML mapping; `file` names it in errors.
 Status apply_yaml(const YAML::Node& mapping, const std::string& file, ExplorationOptions* o);
