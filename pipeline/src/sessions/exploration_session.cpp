@@ -180,7 +180,7 @@ struct ExplorationSession::Loop {
   // no map object explains, with the safety margin.
   void update_collision_scene(const slam::ObjectMap& map) {
     double desk_z = ws.desk_height;
-    std::vector<slam::WorldBox> unexplained;
+    std::vector<slam::DeskBox> unexplained;
     if (run.has_table() && std::abs(map.table.normal.z()) > 0.5) {
       const Eigen::Vector2d c = ws.desk_centre;
       desk_z = -(map.table.d + map.table.normal.x() * c.x() + map.table.normal.y() * c.y()) / map.table.normal.z();
@@ -192,6 +192,10 @@ struct ExplorationSession::Loop {
     if (!unexplained.empty())
       spdlog::debug("collision scene: {} map objects, {} unmapped boxes seen in depth", map.objects.size(),
                     unexplained.size());
+    for (const auto& b : unexplained)
+      spdlog::debug("  unmapped: centre ({:.3f}, {:.3f}), yaw {:.0f} deg, {:.3f} x {:.3f} x {:.3f} m, {} cells",
+                    b.footprint.centre.x(), b.footprint.centre.y(), b.footprint.yaw * 57.2957795,
+                    2 * b.footprint.half_extent.x(), 2 * b.footprint.half_extent.y(), b.top_z - b.bottom_z, b.cells);
   }
 
   // Takes, tracks and (keyframes and views) maps one frame at the arm's sample.

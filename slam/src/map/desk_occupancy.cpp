@@ -39,7 +39,7 @@ void DeskOccupancy::add(const RgbdFrame& f, const Isometry3& T_wc, const TablePl
     }
 }
 
-std::vector<WorldBox> DeskOccupancy::unexplained_boxes(const ObjectMap& map, double margin, int min_cells) const {
+std::vector<DeskBox> DeskOccupancy::unexplained_boxes(const ObjectMap& map, double margin, int min_cells) const {
   std::vector<char> free_or_explained(count_.size(), 1);
   for (int r = 0; r < rows_; ++r)
     for (int c = 0; c < cols_; ++c) {
@@ -50,14 +50,16 @@ std::vector<WorldBox> DeskOccupancy::unexplained_boxes(const ObjectMap& map, dou
       for (const auto& o : map.objects) explained = explained || (valid_object(o) && footprint_holds(o, p, margin));
       free_or_explained[index(c, r)] = explained;
     }
-  std::vector<WorldBox> boxes;
+  std::vector<DeskBox> boxes;
   std::vector<int> stack;
+  std::vector<Eigen::Vector2d> centres;
   for (int r0 = 0; r0 < rows_; ++r0)
     for (int c0 = 0; c0 < cols_; ++c0) {
       if (free_or_explained[index(c0, r0)]) continue;
-      // Flood fill an 8-connected component.
-      int cmin = c0, cmax = c0, rmin = r0, rmax = r0, cells = 0;
+      // Flood fill an 8-connected component; the centres of its cells.
+      int cells = 0;
       double top = 0.0;
+      centres.clear();
       stack.assign(1, static_cast<int>(index(c0, r0)));
       free_or_explained[index(c0, r0)] = 1;
       while (!stack.empty()) {
@@ -65,8 +67,8 @@ std::vector<WorldBox> DeskOccupancy::unexplained_boxes(const ObjectMap& map, dou
         stack.pop_back();
         const int c = i % cols_, r = i / cols_;
         ++cells;
-        cmin = std::min(cmin, c), cmax = std::max(cmax, c), rmin = std::min(rmin, r), rmax = std::max(rmax, r);
         top = std::max(top, top_[static_cast<size_t>(i)]);
+        centres.push_back(cell_centre(c, r));
         for (int dr = -1; dr <= 1; ++dr)
           for (int dc = -1; dc <= 1; ++dc) {
             const int cc = c + dc, rr = r + dr;
@@ -76,16 +78,16 @@ std::vector<WorldBox> DeskOccupancy::unexplained_boxes(const ObjectMap& map, dou
           }
       }
       if (cells < min_cells) continue;
-      WorldBox b;
+      DeskBox b;
       b.cells = cells;
-      const Eigen::Vector2d lo = options_.min + options_.cell_m * Eigen::Vector2d(cmin, rmin);
-      const Eigen::Vector2d hi = options_.min + options_.cell_m * Eigen::Vector2d(cmax + 1, rmax + 1);
-      const Eigen::Vector3d centre(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.0);
+      // The samples of a cell lie within half a cell of its centre.
+      b.footprint = min_area_rect(centres);
+      b.footprint.half_extent.array() += 0.5 * options_.cell_m;
+      const Eigen::Vector2d& c = b.footprint.centre;
       // The table's height at the box centre: z on the plane n.x + d = 0 (level enough: |n_z| > 0.5).
       const double nz = std::abs(table_.normal.z()) > 0.5 ? table_.normal.z() : 1.0;
-      const double table_z = -(table_.d + table_.normal.x() * centre.x() + table_.normal.y() * centre.y()) / nz;
-      b.min = Eigen::Vector3d(lo.x(), lo.y(), table_z);
-      b.max = Eigen::Vector3d(hi.x(), hi.y(), table_z + top);
+      b.bottom_z = -(table_.d + table_.normal.x() * c.x() + table_.normal.y() * c.y()) / nz;
+      b.top_z = b.bottom_z + top;
       boxes.push_back(b);
     }
   return boxes;

@@ -142,13 +142,15 @@ TEST(MapCollisionScene, TheMapsSolidsGrowByTheMarginAndBlockTheArm) {
   EXPECT_LT((c.obstacles[1].size - Eigen::Vector3d(0.11, 0.11, 0.16)).norm(), 1e-12);
   EXPECT_NE(c.obstacles[0].name.find("box_3"), std::string::npos);
   // What depth saw that the map does not explain: a box, grown too.
-  slam::WorldBox seen;
-  seen.min = {0.2, 0.2, 0.0};
-  seen.max = {0.26, 0.3, 0.15};
+  slam::DeskBox seen;
+  seen.footprint = {{0.23, 0.25}, 0.5, {0.03, 0.05}};
+  seen.bottom_z = 0.0;
+  seen.top_z = 0.15;
   const CollisionScene with_seen = collision_scene_from_map(map, 0.01, 0.02, {seen});
   ASSERT_EQ(with_seen.obstacles.size(), 3u);
   EXPECT_LT((with_seen.obstacles[2].size - Eigen::Vector3d(0.10, 0.14, 0.19)).norm(), 1e-12);
   EXPECT_LT((with_seen.obstacles[2].T_world_obstacle.translation() - Eigen::Vector3d(0.23, 0.25, 0.075)).norm(), 1e-12);
+  EXPECT_NEAR(Eigen::AngleAxisd(with_seen.obstacles[2].T_world_obstacle.linear()).angle(), 0.5, 1e-12);
   EXPECT_NE(with_seen.obstacles[2].name.find("seen in depth"), std::string::npos);
 
   // An 8 cm map cube around the hand collides; slid up until it is just free, then 1.5 cm

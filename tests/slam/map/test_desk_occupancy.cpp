@@ -69,10 +69,12 @@ TEST(DeskOccupancy, ACubeSeenFromAboveIsOneUnexplainedBoxOfItsFootprintAndHeight
   EXPECT_LE(occupied, 36);
   const auto boxes = occ.unexplained_boxes(ObjectMap{}, 0.0);
   ASSERT_EQ(boxes.size(), 1u);
-  EXPECT_NEAR(boxes[0].min.x(), lo.x(), 0.021);
-  EXPECT_NEAR(boxes[0].max.y(), hi.y(), 0.021);
-  EXPECT_NEAR(boxes[0].min.z(), 0.0, 1e-9);
-  EXPECT_NEAR(boxes[0].max.z(), 0.1, 1e-6);
+  const OrientedRect2& f = boxes[0].footprint;
+  EXPECT_NEAR(f.centre.x(), 0.45, 0.011);
+  EXPECT_NEAR(f.centre.y(), 0.05, 0.011);
+  EXPECT_NEAR(std::max(f.half_extent.x(), f.half_extent.y()), 0.05, 0.011);
+  EXPECT_NEAR(boxes[0].bottom_z, 0.0, 1e-9);
+  EXPECT_NEAR(boxes[0].top_z, 0.1, 1e-6);
 
   // A map object on the cube explains its cells.
   ObjectMap map;
@@ -85,6 +87,36 @@ TEST(DeskOccupancy, ACubeSeenFromAboveIsOneUnexplainedBoxOfItsFootprintAndHeight
   // Moved away, it explains nothing.
   map.objects[0].centre.x() = 0.2;
   EXPECT_EQ(occ.unexplained_boxes(map, 0.02).size(), 1u);
+}
+
+// A box turned 35 deg: its unexplained box follows the turn instead of covering the axis-
+// aligned bounds (which would be 40 % larger and block views the arm could take).
+TEST(DeskOccupancy, ATurnedBoxGivesATurnedFootprint) {
+  TopDownView view({0.0, 0.0}, {0.0, 0.0});
+  const double yaw = 35.0 * 3.14159265358979 / 180.0;
+  const Eigen::Vector2d c(0.45, 0.0);
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(yaw).toRotationMatrix();
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 640; ++u) {
+      const Eigen::Vector3d ray = view.frame.K.backproject(u, v, 1.0);
+      const Eigen::Vector3d p = view.T_world_camera * (0.5 * ray);  // on the plane z = 0.1
+      const Eigen::Vector2d q = R.transpose() * (p.head<2>() - c);
+      if (std::abs(q.x()) <= 0.125 && std::abs(q.y()) <= 0.09) view.frame.depth.at<float>(v, u) = 0.5f;
+    }
+  DeskOccupancy occ(desk());
+  occ.add(view.frame, view.T_world_camera, TablePlane{});
+  const auto boxes = occ.unexplained_boxes(ObjectMap{}, 0.0);
+  ASSERT_EQ(boxes.size(), 1u);
+  const OrientedRect2& f = boxes[0].footprint;
+  const double area = 4.0 * f.half_extent.prod();
+  // The cells the top touches, on a 2 cm grid: about a cell more each way than the top.
+  EXPECT_LT(area, 1.35 * 0.25 * 0.18) << "close to the 25 x 18 cm top";
+  EXPECT_GT(area, 0.25 * 0.18);
+  const double aligned_area = (0.25 * std::cos(yaw) + 0.18 * std::sin(yaw)) * (0.25 * std::sin(yaw) + 0.18 * std::cos(yaw));
+  EXPECT_LT(area, 0.7 * aligned_area) << "well inside the axis-aligned bounds";
+  const double turn = std::remainder(f.yaw - yaw, 3.14159265358979 / 2);
+  EXPECT_LT(std::abs(turn), 0.06) << f.yaw;
+  EXPECT_LT((f.centre - c).norm(), 0.01);
 }
 
 TEST(DeskOccupancy, TheTableAFewStrayPixelsAndBadDepthOccupyNothing) {

@@ -14,6 +14,6 @@ namespace activemap::hw::arm {
 
 // desk_height: z of the desk plane (world), m. Objects with an invalid solid are left out.
 CollisionScene collision_scene_from_map(const slam::ObjectMap& map, double desk_height, double margin_m,
-                                       const std::vector<slam::WorldBox>& unexplained = {});
+                                       const std::vector<slam::DeskBox>& unexplained = {});
 
 }  // namespace activemap::hw::arm

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "activemap/slam/frames/rgbd_frame.hpp"
+#include "activemap/slam/geometry/footprint.hpp"
 #include "activemap/slam/map/object_map.hpp"
 
 namespace activemap::slam {
@@ -23,9 +24,10 @@ struct DeskOccupancyOptions {
   double max_range_m = 2.0;     // depth beyond is not used
 };
 
-// An axis-aligned box in the world, m.
-struct WorldBox {
-  Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
+// A box standing on the desk: a yawed footprint (world x-y) from bottom_z to top_z (world), m.
+struct DeskBox {
+  OrientedRect2 footprint;
+  double bottom_z = 0.0, top_z = 0.0;
   int cells = 0;  // occupied cells it covers
 };
 
@@ -46,9 +48,9 @@ class DeskOccupancy {
 
   // The occupied cells no map object explains (a cell is explained when its centre lies in
   // an object's footprint grown by `explained_margin_m`), as 8-connected components, each
-  // a box from the table (at its centre) to its highest sample. Components of fewer than
-  // min_cells cells are left out.
-  std::vector<WorldBox> unexplained_boxes(const ObjectMap& map, double explained_margin_m, int min_cells = 2) const;
+  // a box on the minimum-area rectangle of its cells, from the table (at its centre) to its
+  // highest sample. Components of fewer than min_cells cells are left out.
+  std::vector<DeskBox> unexplained_boxes(const ObjectMap& map, double explained_margin_m, int min_cells = 2) const;
 
  private:
   size_t index(int col, int row) const { return static_cast<size_t>(row) * static_cast<size_t>(cols_) + col; }
