@@ -17,6 +17,7 @@ add_executable(activemap
   map_results.cpp
   scene_exploration.cpp
   pose_choice.cpp
+  sim_input.cpp
   explore_outputs.cpp
   explore_command.cpp
   bench_command.cpp

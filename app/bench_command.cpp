@@ -82,14 +82,13 @@ ExploreOptions job_options(const BenchOptions& o, const Job& j) {
 }
 
 // Forks a worker that runs the job's exploration in-process (run_explore) with its output
-// in the job's log.txt, as `activemap -q explore ...` would.
+// in the job's log.txt, as `activemap -q explore --config RUN/run.json` would.
 pid_t spawn(const BenchOptions& o, const Job& j) {
   std::filesystem::create_directories(j.dir);
   const ExploreOptions e = job_options(o, j);
-  std::vector<std::string> argv{"activemap", "-q", "explore", "--scene", j.file.string(), "--strategy", j.strategy,
-                                "--seed", std::to_string(j.seed), "--steps", std::to_string(o.exploration.steps)};
-  if (e.exploration.follow_leads) argv.push_back("--leads");
-  argv.insert(argv.end(), {"--out", j.dir.string()});
+  // The explore command that repeats the run: its run.json holds its whole config.
+  const std::vector<std::string> argv{"activemap", "-q",  "explore", "--config", (j.dir / "run.json").string(),
+                                      "--out",     j.dir.string()};
   const std::string log = (j.dir / "log.txt").string();
   std::fflush(stdout);
   std::fflush(stderr);
@@ -230,11 +229,7 @@ void write_iou_bars(const std::filesystem::path& file, const std::string& scene,
 
 nlohmann::json bench_config_json(const BenchOptions& o) { return pipeline::write_fields(o); }
 
-Status read_bench_config(const std::filesystem::path& file, BenchOptions* o) {
-  auto root = pipeline::load_config_file(file.string());
-  if (!root) return root.status();
-  return pipeline::read_fields(*root, file.string(), o);
-}
+Status read_bench_config(const std::filesystem::path& file, BenchOptions* o) { return pipeline::read_config_file(file.string(), o); }
 
 int run_bench(const BenchOptions& o) {
   const auto t0 = Clock::now();

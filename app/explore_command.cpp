@@ -33,11 +33,7 @@ void visit_fields(ExploreOptions& o, V& v) {
 
 nlohmann::json explore_config_json(const ExploreOptions& o) { return pipeline::write_fields(o); }
 
-Status read_explore_config(const std::filesystem::path& file, ExploreOptions* o) {
-  auto root = pipeline::load_config_file(file.string());
-  if (!root) return root.status();
-  return pipeline::read_fields(*root, file.string(), o);
-}
+Status read_explore_config(const std::filesystem::path& file, ExploreOptions* o) { return pipeline::read_config_file(file.string(), o); }
 
 int run_explore(const ExploreOptions& o) {
   const auto t0 = Clock::now();

@@ -21,10 +21,10 @@
 #include "activemap/pipeline/mapping_session.hpp"
 #include "activemap/pipeline/options_io.hpp"
 #include "activemap/pipeline/sim/scene_evaluation.hpp"
-#include "activemap/render/render_error.hpp"
 #include "commands.hpp"
 #include "map_results.hpp"
 #include "pose_choice.hpp"
+#include "sim_input.hpp"
 #include "run_info.hpp"
 #include "scene_input.hpp"
 #include "tum_input.hpp"
@@ -53,41 +53,27 @@ int simulated_inputs(const MapOptions& o, const std::string& poses, MapInputs* i
   so.noise = !o.no_noise;
   so.prior = true;
   so.seed = o.seed;
-  std::unique_ptr<hw::replay::SimSequence> seq;
-  try {
-    seq = std::make_unique<hw::replay::SimSequence>(*in->scene, so);
-  } catch (const render::RenderError& e) {
-    std::fprintf(stderr, "activemap map: the renderer failed: %s\n", e.what());
-    return kExitFailure;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "activemap map: %s\n", e.what());
-    return kExitBadInput;
-  }
+  int rc = kExitOk;
+  auto sim = open_sim_sequence_for_command("map", *in->scene, so, &rc);
+  if (!sim) return rc;
   // init: the path stops at the four views (frames 0, 20, 40, 60 of 61); orbit: every
   // 10th frame. Without tracking only those frames are rendered.
-  const size_t n = seq->frames();
+  const size_t n = sim->sequence->frames();
   in->options.map_every = o.map_every > 0 ? o.map_every : o.views == "init" ? static_cast<int>((n - 1) / 3) : 10;
   in->options.map.up_world = Eigen::Vector3d::UnitZ();  // the arm's base frame
-  std::vector<slam::eval::StampedPose> truth;
-  for (size_t i = 0; i < n; ++i) truth.push_back({seq->timestamp(i), seq->path()[i]});
   if (poses == "groundtruth") {
-    auto t = pipeline::TrajectoryPoses::make(truth, "groundtruth");
+    auto t = pipeline::TrajectoryPoses::make(sim->truth, "groundtruth");
     if (!t) {
       std::fprintf(stderr, "activemap map: %s\n", t.why().c_str());
       return kExitFailure;
     }
     in->poses = std::make_unique<pipeline::TrajectoryPoses>(std::move(*t));
   }
-  const hw::replay::SimSequence* s = seq.get();
-  in->evaluation = std::make_unique<pipeline::sim::SceneEvaluation>(
-      *in->scene, [s](const slam::RgbdFrame& f) -> std::optional<slam::Isometry3> {
-        if (f.index >= s->frames()) return std::nullopt;
-        return s->path()[f.index];
-      });
+  in->evaluation = std::move(sim->evaluation);
   in->detections = hw::replay::make_frame_detections();
   spdlog::info("simulator: {} views ({} frames, every {}th mapped), {} poses, noise {}", o.views, n,
                in->options.map_every, poses, o.no_noise ? "off" : "on");
-  in->frames = std::move(seq);
+  in->frames = std::move(sim->sequence);
   return kExitOk;
 }
 
@@ -173,6 +159,7 @@ int run_map(const MapOptions& o) {
                  {"detections", in.detections->name()},
                  {"mapping", pipeline::to_json(in.options)}};
   if (*poses == "tracked") info.config["tracking"] = pipeline::to_json(in.tracked);
+  if (*poses == "groundtruth") info.config["groundtruth"] = pipeline::to_json(pipeline::TrajectoryPoseOptions{});
   if (metrics) {
     written += ", metrics.json, metrics.md";
     std::printf("%zu objects (of %zu true): mean 3D IoU %.3f, 2D IoU %.3f, CDE %.2f cm, YAE %.1f deg, %d missed\n",

@@ -1,6 +1,7 @@
 #include "scene_exploration.hpp"
 
 #include <exception>
+#include <string>
 
 #include "activemap/pipeline/default_assets.hpp"
 #include "activemap/pipeline/sim/simulated_rig.hpp"
@@ -18,12 +19,13 @@ Result<SceneExploration> explore_scene(const hw::sim::Scene& scene, const Explor
   auto rig = pipeline::sim::SimulatedRig::make(scene, ro);
   if (!rig) return rig.status();
   pipeline::sim::SimulatedRig& r = **rig;
+  auto session = pipeline::ExplorationSession::create(r.camera(), r.arm(), r.detections(), std::move(*shapes),
+                                                      r.workspace(), o.exploration, &r.evaluation());
+  if (!session) return session.status().with_context(o.scene.string());
   SceneExploration out;
   try {
-    pipeline::ExplorationSession session(r.camera(), r.arm(), r.detections(), std::move(*shapes), r.workspace(),
-                                         o.exploration, &r.evaluation());
-    session.set_progress(progress);
-    out.result = session.take_result();
+    (*session)->set_progress(progress);
+    out.result = (*session)->take_result();
   } catch (const std::exception& e) {
     return Status::failure("the exploration failed: " + std::string(e.what()));
   }

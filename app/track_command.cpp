@@ -12,10 +12,10 @@
 #include "activemap/pipeline/options_io.hpp"
 #include "activemap/pipeline/sim/scene_evaluation.hpp"
 #include "activemap/pipeline/tracking_session.hpp"
-#include "activemap/render/render_error.hpp"
 #include "activemap/slam/io/atomic_file.hpp"
 #include "commands.hpp"
 #include "pose_choice.hpp"
+#include "sim_input.hpp"
 #include "run_info.hpp"
 #include "scene_input.hpp"
 #include "track_outputs.hpp"
@@ -36,6 +36,7 @@ int run_track(const TrackOptions& o) {
   std::unique_ptr<hw::FrameSource> frames;
   std::optional<hw::sim::Scene> scene;
   std::unique_ptr<pipeline::Evaluation> evaluation;
+  const hw::replay::SimSequence* sequence = nullptr;  // simulator: for the reach warning
   std::vector<slam::eval::StampedPose> groundtruth;  // TUM: the folder's, in its own world frame
   std::string source;
   bool same_world_frame = false;
@@ -56,28 +57,17 @@ int run_track(const TrackOptions& o) {
     so.noise = !o.no_noise;
     so.prior = true;  // the first frame is anchored on the prior even with --no-prior
     so.seed = o.seed;
-    std::unique_ptr<hw::replay::SimSequence> seq;
-    try {
-      seq = std::make_unique<hw::replay::SimSequence>(*scene, so);
-    } catch (const render::RenderError& e) {
-      std::fprintf(stderr, "activemap track: the renderer failed: %s\n", e.what());
-      return kExitFailure;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "activemap track: %s\n", e.what());
-      return kExitBadInput;
-    }
-    spdlog::info("simulator: {} path, {} frames, noise {}, prior {}", o.path, seq->frames(),
+    int rc = kExitOk;
+    auto sim = open_sim_sequence_for_command("track", *scene, so, &rc);
+    if (!sim) return rc;
+    spdlog::info("simulator: {} path, {} frames, noise {}, prior {}", o.path, sim->sequence->frames(),
                  o.no_noise ? "off" : "on", o.no_prior ? "first frame only" : "on");
     source = "sim:" + o.scene.string() + " path " + o.path + (o.no_prior ? " no prior" : " with prior");
     same_world_frame = true;
-    for (size_t i = 0; i < seq->frames(); ++i) groundtruth.push_back({seq->timestamp(i), seq->path()[i]});
-    const hw::replay::SimSequence* s = seq.get();
-    evaluation = std::make_unique<pipeline::sim::SceneEvaluation>(
-        *scene, [s](const slam::RgbdFrame& f) -> std::optional<slam::Isometry3> {
-          if (f.index >= s->frames()) return std::nullopt;
-          return s->path()[f.index];
-        });
-    frames = std::move(seq);
+    groundtruth = sim->truth;
+    evaluation = std::move(sim->evaluation);
+    sequence = sim->sequence.get();
+    frames = std::move(sim->sequence);
   }
   std::unique_ptr<pipeline::PoseSource> pose_source;
   const pipeline::TrackedPoses* tracked = nullptr;
@@ -98,6 +88,9 @@ int run_track(const TrackOptions& o) {
   pipeline::TrackingSession session(*frames, *pose_source, evaluation.get());
   session.run();
   if (session.bad_frames() > 0) spdlog::warn("{} frames could not be read and were passed over", session.bad_frames());
+  if (sequence && sequence->reachable_frames() < static_cast<int>(sequence->frames()))
+    spdlog::warn("the arm reaches {} of {} path poses; the others have no prior", sequence->reachable_frames(),
+                 sequence->frames());
   const auto t1 = Clock::now();
 
   // Outputs.

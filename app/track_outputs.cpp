@@ -7,17 +7,13 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "activemap/pipeline/timing.hpp"
 #include "activemap/slam/io/atomic_file.hpp"
 
 namespace activemap::app {
 
 namespace {
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using pipeline::median_of;
 double mean(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x;
@@ -42,10 +38,10 @@ TrackSummary summarise(const std::vector<FrameLog>& log, const slam::tracking::T
   } else {
     for (const auto& f : log) s.keyframes += f.keyframe ? 1 : 0;
   }
-  s.track_ms_median = median(t);
+  s.track_ms_median = median_of(t);
   s.track_ms_mean = mean(t);
-  s.track_cpu_ms_median = median(c);
-  s.ba_ms_median = median(b);
+  s.track_cpu_ms_median = median_of(c);
+  s.ba_ms_median = median_of(b);
   s.ba_ms_mean = mean(b);
   s.ba_ms_max = b.empty() ? 0.0 : *std::max_element(b.begin(), b.end());
   s.ba_runs = static_cast<int>(b.size());

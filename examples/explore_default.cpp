@@ -16,10 +16,10 @@ namespace pl = activemap::pipeline;
 int main(int argc, char** argv) {
   const std::string scene = argc > 1 ? argv[1] : "assets/scenes/default.yaml";
   pl::ExplorationOptions options;  // the object-driven strategy of the paper
-  options.steps = argc > 2 ? std::atoi(argv[2]) : 10;
-  std::string why;
-  if (!options.validate(&why)) {
-    std::fprintf(stderr, "explore_default: %s\n", why.c_str());
+  char* end = nullptr;
+  options.steps = argc > 2 ? static_cast<int>(std::strtol(argv[2], &end, 10)) : 10;
+  if (argc > 2 && (end == argv[2] || *end != '\0')) {
+    std::fprintf(stderr, "explore_default: NBV_STEPS must be a whole number, got '%s'\n", argv[2]);
     return 2;
   }
 
@@ -37,12 +37,16 @@ int main(int argc, char** argv) {
   pl::sim::SimulatedRig& robot = **rig;
 
   // The session: truth only through the (optional) evaluation, for the score at the end.
-  pl::ExplorationSession session(robot.camera(), robot.arm(), robot.detections(), std::move(*shapes),
-                                 robot.workspace(), options, &robot.evaluation());
-  session.set_progress([](const std::string& line) { std::printf("%s\n", line.c_str()); });
-  while (session.step()) {
+  auto session = pl::ExplorationSession::create(robot.camera(), robot.arm(), robot.detections(), std::move(*shapes),
+                                                robot.workspace(), options, &robot.evaluation());
+  if (!session) {
+    std::fprintf(stderr, "explore_default: %s\n", session.why().c_str());
+    return 1;
   }
-  const pl::ExploreResult& result = session.result();
+  (*session)->set_progress([](const std::string& line) { std::printf("%s\n", line.c_str()); });
+  while ((*session)->step()) {
+  }
+  const pl::ExploreResult& result = (*session)->result();
 
   std::printf("%zu views, stopped: %s\n", result.views.size(), result.stop_reason.c_str());
   for (const auto& o : result.map.objects)

@@ -1,6 +1,7 @@
 # hw: the robot's body (cameras, arm, detectors) and its backends. May use slam, render, physics.
 add_library(activemap_hw STATIC
   src/asset_paths.cpp
+  src/frame_check.cpp
   src/sim/scene.cpp
   src/sim/scene_loader.cpp
   src/sim/yaml_field_reader.cpp

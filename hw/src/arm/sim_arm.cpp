@@ -55,22 +55,25 @@ ExecuteResult SimArm::execute(const arm::JointPath& path, const ArmSampleCallbac
   const double t0 = t_s_;
   // The arm is at each sample's joints and time while its callback runs (a simulated
   // camera renders from there).
-  auto emit = [&](const arm::JointVector& q, double t) {
+  const double duration = path.duration_s();
+  const bool has_end = duration > 0.0 || path.q.size() > 1;
+  auto emit = [&](const arm::JointVector& q, double t, bool stopped) {
     q_true_ = q;
     t_s_ = t0 + t;
     if (!on_sample) return;
-    on_sample(sample_at(q, t0 + t));
+    ArmSample s = sample_at(q, t0 + t);
+    s.stopped = stopped;
+    on_sample(s);
     ++result.samples;
   };
-  emit(path.q.front(), 0.0);
-  const double duration = path.duration_s();
+  emit(path.q.front(), 0.0, !has_end);
   if (frame_period_s > 0.0) {
     for (double t = frame_period_s; t < duration - 1e-9; t += frame_period_s)
-      emit(arm::sample_path(model_, path, t), t);
+      emit(arm::sample_path(model_, path, t), t, false);
   }
   q_true_ = path.q.back();
   t_s_ = t0 + duration;
-  if (duration > 0.0 || path.q.size() > 1) emit(q_true_, duration);
+  if (has_end) emit(q_true_, duration, true);
   result.ok = true;
   result.duration_s = duration;
   return result;

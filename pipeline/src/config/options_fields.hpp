@@ -39,6 +39,21 @@ void visit_fields(MappingOptions& o, Visitor& v) {
 }
 
 template <class Visitor>
+void visit_fields(KeyframeGateOptions& o, Visitor& v) {
+  v("max_translation_m", o.max_translation_m);
+  v("max_rotation_rad", o.max_rotation_rad);
+  v("max_frames", o.max_frames);
+}
+
+template <class Visitor>
+void visit_fields(TrajectoryPoseOptions& o, Visitor& v) {
+  v("max_gap_s", o.max_gap_s);
+  v("keyframe_translation_m", o.keyframes.max_translation_m);
+  v("keyframe_rotation_rad", o.keyframes.max_rotation_rad);
+  v("keyframe_max_frames", o.keyframes.max_frames);
+}
+
+template <class Visitor>
 void visit_fields(TrackedPoseOptions& o, Visitor& v) {
   v("seed", o.tracker.seed);
   v("use_prior", o.tracker.use_prior);

@@ -11,12 +11,14 @@ namespace activemap::pipeline {
 nlohmann::json to_json(const ExplorationOptions& o) { return write_fields(o); }
 nlohmann::json to_json(const MappingOptions& o) { return write_fields(o); }
 nlohmann::json to_json(const TrackedPoseOptions& o) { return write_fields(o); }
+nlohmann::json to_json(const TrajectoryPoseOptions& o) { return write_fields(o); }
 nlohmann::json to_json(const PickSessionOptions& o) { return write_fields(o); }
 nlohmann::json to_json(const PlaceSessionOptions& o) { return write_fields(o); }
 
 Status apply_yaml(const YAML::Node& m, const std::string& f, ExplorationOptions* o) { return read_fields(m, f, o); }
 Status apply_yaml(const YAML::Node& m, const std::string& f, MappingOptions* o) { return read_fields(m, f, o); }
 Status apply_yaml(const YAML::Node& m, const std::string& f, TrackedPoseOptions* o) { return read_fields(m, f, o); }
+Status apply_yaml(const YAML::Node& m, const std::string& f, TrajectoryPoseOptions* o) { return read_fields(m, f, o); }
 
 Result<YAML::Node> load_config_file(const std::string& file) {
   std::error_code ec;

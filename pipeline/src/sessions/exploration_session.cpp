@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <random>
 #include <stdexcept>
 
@@ -16,6 +17,7 @@
 #include "activemap/pipeline/map_builder.hpp"
 #include "activemap/pipeline/pose_source.hpp"
 #include "activemap/pipeline/timing.hpp"
+#include "checked_next.hpp"
 #include "activemap/slam/completeness/completeness_map.hpp"
 #include "activemap/slam/map/desk_occupancy.hpp"
 #include "activemap/slam/mapping/border_leads.hpp"
@@ -102,6 +104,7 @@ struct ExplorationSession::Loop {
   size_t init_index = 0;
   int nbv_step = 0;
   bool started = false;  // frames are captured along the paths after the first view
+  bool camera_stopped = false;  // the camera gave its last frame
   double ba_s = 0.0;
   double frame_s = 0.0, track_s = 0.0, detect_s = 0.0, grid_s = 0.0, candidate_s = 0.0, plan_s = 0.0,
          strategy_s = 0.0, evaluation_s = 0.0;
@@ -201,12 +204,18 @@ struct ExplorationSession::Loop {
   // Takes, tracks and (keyframes and views) maps one frame at the arm's sample.
   void capture(const hw::ArmSample& s, bool is_view, ExploreView* view) {
     const auto t0 = Clock::now();
-    hw::FrameRead read = camera.next();
+    hw::FrameRead read = checked_next(camera);
     frame_s += seconds_since(t0);
+    if (read.kind == hw::FrameRead::Kind::kEnd) {
+      // No more frames: the exploration ends after this move (blind, it could map nothing).
+      camera_stopped = true;
+      result.stop_reason = "the camera stopped: " + read.why;
+      spdlog::error("the camera stopped: {}; the exploration ends", read.why);
+      return;
+    }
     if (!read.ok()) {
       ++result.bad_frames;
-      spdlog::warn("frame {}: {}: {}", read.index, read.kind == hw::FrameRead::Kind::kEnd ? "the camera stopped" : "unusable",
-                   read.why);
+      spdlog::warn("frame {}: unusable: {}", read.index, read.why);
       return;
     }
     slam::RgbdFrame& fr = read.frame;
@@ -268,29 +277,40 @@ struct ExplorationSession::Loop {
       return false;
     }
     // Frames are spaced by the commanded camera motion (the planned path the controller
-    // follows), which a real arm knows as well as a simulated one.
-    const double t_end = now.t_s + path.path.duration_s();
-    const Isometry3 T_start = model.T_world_camera(now.q_commanded);
+    // follows), which a real arm knows as well as a simulated one (else its reading).
+    const auto commanded = [&](const hw::ArmSample& s) -> const arm::JointVector& {
+      return s.q_commanded.size() == static_cast<Eigen::Index>(model.dof()) ? s.q_commanded : s.q;
+    };
+    const Isometry3 T_start = model.T_world_camera(commanded(now));
     Eigen::Vector3d last_pos = T_start.translation();
     Eigen::Vector3d last_frame_pos = last_pos;
     Eigen::Matrix3d last_frame_rot = T_start.rotation();
     double travel = 0.0;
+    // Nothing is thrown through the arm's driver: an error while a frame is taken is kept
+    // and thrown again once the arm has stopped.
+    std::exception_ptr error;
     const auto on_sample = [&](const hw::ArmSample& s) {
-      const Isometry3 T_cmd = model.T_world_camera(s.q_commanded);
-      const Eigen::Vector3d p = T_cmd.translation();
-      travel += (p - last_pos).norm();
-      last_pos = p;
-      if (s.t_s >= t_end - 1e-9) return;  // the end: the view frame below
-      if (!started) return;                // from the folded home pose: the map starts at the first view
-      const Eigen::Matrix3d R = T_cmd.rotation();
-      const double turn = Eigen::AngleAxisd(last_frame_rot.transpose() * R).angle();
-      if ((p - last_frame_pos).norm() >= cfg.frame_spacing_m || turn >= cfg.frame_turn_rad) {
-        last_frame_pos = p;
-        last_frame_rot = R;
-        capture(s, false, nullptr);
+      if (error) return;
+      try {
+        const Isometry3 T_cmd = model.T_world_camera(commanded(s));
+        const Eigen::Vector3d p = T_cmd.translation();
+        travel += (p - last_pos).norm();
+        last_pos = p;
+        if (s.stopped) return;             // the end: the view frame below
+        if (!started || camera_stopped) return;  // from the folded home pose: the map starts at the first view
+        const Eigen::Matrix3d R = T_cmd.rotation();
+        const double turn = Eigen::AngleAxisd(last_frame_rot.transpose() * R).angle();
+        if ((p - last_frame_pos).norm() >= cfg.frame_spacing_m || turn >= cfg.frame_turn_rad) {
+          last_frame_pos = p;
+          last_frame_rot = R;
+          capture(s, false, nullptr);
+        }
+      } catch (...) {
+        error = std::current_exception();
       }
     };
     const hw::ExecuteResult ex = robot.execute(path.path, on_sample, 0.02);
+    if (error) std::rethrow_exception(error);
     if (!ex.ok) {
       *why = "the arm did not move: " + ex.why;
       return false;
@@ -308,7 +328,7 @@ struct ExplorationSession::Loop {
     started = true;
     view->path_m = travel;
     result.path_m += travel;
-    capture(robot.read(), true, view);  // the view itself, the arm at rest
+    if (!camera_stopped) capture(robot.read(), true, view);  // the view itself, the arm at rest
     return true;
   }
 
@@ -520,6 +540,10 @@ struct ExplorationSession::Loop {
 
   bool step() {
     if (phase == Phase::kDone) return false;
+    if (camera_stopped) {
+      finish();
+      return false;
+    }
     if (phase == Phase::kInit) {
       if (init_index < init.size()) {
         init_view(init_index++);
@@ -541,6 +565,20 @@ ExplorationSession::ExplorationSession(hw::FrameSource& camera, hw::Arm& arm, hw
                                    evaluation)) {}
 
 ExplorationSession::~ExplorationSession() = default;
+
+Result<std::unique_ptr<ExplorationSession>> ExplorationSession::create(
+    hw::FrameSource& camera, hw::Arm& arm, hw::DetectionSource& detections, slam::objects::ShapeTable shapes,
+    Workspace workspace, ExplorationOptions options, const Evaluation* evaluation) {
+  std::string why;
+  if (!options.validate(&why)) return Status::bad_input("exploration options: " + why);
+  if (!workspace.validate(&why)) return Status::bad_input(why);
+  try {
+    return std::make_unique<ExplorationSession>(camera, arm, detections, std::move(shapes), std::move(workspace),
+                                                std::move(options), evaluation);
+  } catch (const std::exception& e) {
+    return Status::failure(std::string("the exploration could not start: ") + e.what());
+  }
+}
 
 void ExplorationSession::set_progress(std::function<void(const std::string&)> progress) {
   loop_->progress = std::move(progress);

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "activemap/pipeline/timing.hpp"
+#include "checked_next.hpp"
 
 namespace activemap::pipeline {
 
@@ -26,6 +27,16 @@ MappingSession::MappingSession(hw::FrameSource& frames, PoseSource& poses, hw::D
   if (!options_.validate(&why)) throw std::invalid_argument("MappingSession: " + why);
 }
 
+Result<std::unique_ptr<MappingSession>> MappingSession::create(hw::FrameSource& frames, PoseSource& poses,
+                                                               hw::DetectionSource& detections,
+                                                               slam::objects::ShapeTable shapes, MappingOptions options,
+                                                               const Evaluation* evaluation) {
+  std::string why;
+  if (!options.validate(&why)) return Status::bad_input("mapping options: " + why);
+  return std::make_unique<MappingSession>(frames, poses, detections, std::move(shapes), std::move(options),
+                                          evaluation);
+}
+
 bool MappingSession::step() {
   if (ended_) return false;
   if (options_.max_frames > 0 && result_.frames >= options_.max_frames) {
@@ -43,7 +54,7 @@ bool MappingSession::step() {
     if (!ended_) ++result_.frames;
     return !ended_;
   }
-  hw::FrameRead read = frames_.next();
+  hw::FrameRead read = checked_next(frames_);
   frames_s_ += seconds_since(t0);
   if (read.kind == hw::FrameRead::Kind::kEnd) {
     ended_ = true;

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "activemap/pipeline/timing.hpp"
+#include "checked_next.hpp"
 
 namespace activemap::pipeline {
 
@@ -11,7 +12,7 @@ TrackingSession::TrackingSession(hw::FrameSource& frames, PoseSource& poses, con
 
 bool TrackingSession::step() {
   const auto t0 = Clock::now();
-  hw::FrameRead read = frames_.next();
+  hw::FrameRead read = checked_next(frames_);
   frames_s_ += seconds_since(t0);
   if (read.kind == hw::FrameRead::Kind::kEnd) return false;
   if (read.kind == hw::FrameRead::Kind::kBad) {

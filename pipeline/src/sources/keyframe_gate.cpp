@@ -1,8 +1,18 @@
 #include "activemap/pipeline/keyframe_gate.hpp"
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace activemap::pipeline {
+
+bool KeyframeGateOptions::validate(std::string* why) const {
+  if (!(max_translation_m > 0.0) || !(max_rotation_rad > 0.0) || !std::isfinite(max_translation_m) ||
+      !std::isfinite(max_rotation_rad) || max_frames < 1) {
+    *why = "keyframes: max_translation_m and max_rotation_rad must be finite and > 0, max_frames >= 1";
+    return false;
+  }
+  return true;
+}
 
 bool KeyframeGate::admit(const slam::Isometry3& T) {
   ++frames_since_;

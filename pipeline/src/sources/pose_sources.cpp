@@ -66,7 +66,7 @@ bool TrajectoryPoseOptions::validate(std::string* why) const {
     *why = "max_gap_s must be a finite number > 0";
     return false;
   }
-  return true;
+  return keyframes.validate(why);
 }
 
 Result<TrajectoryPoses> TrajectoryPoses::make(std::vector<slam::eval::StampedPose> poses, std::string name,

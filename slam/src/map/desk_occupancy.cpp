@@ -27,10 +27,10 @@ void DeskOccupancy::add(const RgbdFrame& f, const Isometry3& T_wc, const TablePl
   for (int v = 0; v < f.depth.rows; v += step)
     for (int u = 0; u < f.depth.cols; u += step) {
       const float z = f.depth.at<float>(v, u);
-      if (!(z > 0.0f) || !std::isfinite(z) || z > options_.max_range_m) continue;
+      if (!std::isfinite(z) || z < options_.min_range_m || z > options_.max_range_m) continue;
       const Eigen::Vector3d p = T_wc * f.K.backproject(u, v, z);
       const double h = table.height_at(p);
-      if (h < options_.min_height_m || h > options_.max_height_m) continue;
+      if (!p.allFinite() || !(h >= options_.min_height_m) || !(h <= options_.max_height_m)) continue;
       const Eigen::Vector2d g = (p.head<2>() - options_.min) / options_.cell_m;
       const int c = static_cast<int>(std::floor(g.x())), r = static_cast<int>(std::floor(g.y()));
       if (c < 0 || r < 0 || c >= cols_ || r >= rows_) continue;

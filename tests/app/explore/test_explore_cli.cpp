@@ -97,6 +97,8 @@ TEST(ExploreCli, ABenchOfOneRunWritesItsTableAndTheRunsFolder) {
   const auto run_json = read_json(run_dir / "run.json");
   EXPECT_EQ(run_json["config"]["exploration"]["strategy"], "init");
   EXPECT_EQ(run_json["argv"][2], "explore");
+  EXPECT_EQ(run_json["argv"][3], "--config") << "the command that repeats the run";
+  EXPECT_EQ(run_json["config"]["scene"], "assets/scenes/paper/scene1.yaml");
   std::ifstream csv(out / "table.csv");
   std::string header, row;
   std::getline(csv, header);

@@ -11,6 +11,7 @@
 #include "activemap/pipeline/default_assets.hpp"
 #include "activemap/pipeline/exploration_session.hpp"
 #include "activemap/pipeline/sim/simulated_rig.hpp"
+#include "counting_source.hpp"
 
 namespace activemap::pipeline {
 namespace {
@@ -101,6 +102,24 @@ TEST(ExplorationSession, RunsThroughAnArmThatIsNotTheSimulatorsAndWithoutTruthTh
   }
 }
 
+// The camera stops (unplugged) during the second init view: the exploration ends there,
+// says why, and keeps what it mapped; it does not go on moving the arm blind.
+TEST(ExplorationSession, ACameraThatStopsEndsTheExplorationWithItsReason) {
+  auto rig = sim::SimulatedRig::open(kScene, rig_options());
+  ASSERT_TRUE(rig) << rig.why();
+  sim::SimulatedRig& r = **rig;
+  test::CountingSource camera(r.camera(), {}, {}, 3);
+  auto session = ExplorationSession::create(camera, r.arm(), r.detections(), *default_shape_table(), r.workspace(),
+                                            two_steps());
+  ASSERT_TRUE(session) << session.why();
+  const ExploreResult& result = (*session)->run();
+  EXPECT_TRUE((*session)->done());
+  EXPECT_NE(result.stop_reason.find("the camera stopped: unplugged"), std::string::npos) << result.stop_reason;
+  EXPECT_LE(result.views.size(), 4u);
+  EXPECT_LE(result.frames, 3);
+  EXPECT_EQ(camera.nexts, 4) << "asked once more, then never again";
+}
+
 TEST(ExplorationSession, OptionsAndWorkspaceAreValidated) {
   std::string why;
   ExplorationOptions o;
@@ -121,6 +140,18 @@ TEST(ExplorationSession, OptionsAndWorkspaceAreValidated) {
   w = {};
   w.desk_size.y() = 1e30;
   EXPECT_FALSE(w.validate(&why));
+  // create() says so as bad input.
+  auto rig = sim::SimulatedRig::open(kScene, rig_options());
+  ASSERT_TRUE(rig) << rig.why();
+  sim::SimulatedRig& r = **rig;
+  ExplorationOptions nan_spacing;
+  nan_spacing.frame_spacing_m = std::numeric_limits<double>::quiet_NaN();
+  auto refused = ExplorationSession::create(r.camera(), r.arm(), r.detections(), *default_shape_table(),
+                                            r.workspace(), nan_spacing);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.status().kind(), ErrorKind::kBadInput);
+  auto no_desk = ExplorationSession::create(r.camera(), r.arm(), r.detections(), *default_shape_table(), w, {});
+  EXPECT_FALSE(no_desk);
 }
 
 TEST(SimulatedRig, ABrokenSceneIsBadInputNamingTheFile) {

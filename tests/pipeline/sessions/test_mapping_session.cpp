@@ -3,6 +3,8 @@
 // skipped unrendered), a bad frame is passed over, and the tracker sees every frame.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "activemap/hw/replay/detection_source.hpp"
 #include "activemap/hw/replay/sim_sequence.hpp"
 #include "activemap/hw/sim/scene_loader.hpp"
@@ -74,6 +76,48 @@ TEST(MappingSession, ABadFrameIsPassedOverAndTheTrackerSeesEveryFrame) {
   EXPECT_EQ(r.mapped_frames, 3);
   ASSERT_EQ(r.pose_errors_m.size(), 3u);
   for (double e : r.pose_errors_m) EXPECT_LT(e, 0.01) << "tracked with the arm prior";
+}
+
+// A frame with 16-bit millimetre depth (a camera driver's, unconverted) is not read as
+// metres: it is a bad frame that says so, and the map is made of the other three views.
+TEST(MappingSession, AFrameTheSessionsCannotUseIsABadFrameNotACrash) {
+  InitViews v;
+  test::CountingSource frames(v.seq, {}, {40});
+  auto poses = TrajectoryPoses::make(v.truth());
+  ASSERT_TRUE(poses);
+  auto detections = hw::replay::make_frame_detections();
+  auto session = MappingSession::create(frames, *poses, *detections, *default_shape_table(), v.options(), &v.evaluation);
+  ASSERT_TRUE(session) << session.why();
+  const MappingResult r = (*session)->run();
+  EXPECT_EQ(r.bad_frames, 1);
+  EXPECT_EQ(r.mapped_frames, 3);
+  MappingOptions bad = v.options();
+  bad.max_frames = -2;
+  auto refused = MappingSession::create(frames, *poses, *detections, *default_shape_table(), bad);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.status().kind(), ErrorKind::kBadInput);
+}
+
+TEST(CheckFrame, NamesWhatIsWrongWithAFrame) {
+  slam::RgbdFrame f;
+  f.index = 7;
+  EXPECT_NE(hw::check_frame(f).why().find("frame 7: the colour image"), std::string::npos);
+  f.bgr = cv::Mat(4, 6, CV_8UC3, cv::Scalar(0, 0, 0));
+  f.depth = cv::Mat(4, 6, CV_16U, cv::Scalar(500));
+  EXPECT_NE(hw::check_frame(f).why().find("16-bit"), std::string::npos);
+  f.depth = cv::Mat(3, 6, CV_32F, cv::Scalar(0.5f));
+  EXPECT_NE(hw::check_frame(f).why().find("registered"), std::string::npos);
+  f.depth = cv::Mat(4, 6, CV_32F, cv::Scalar(0.5f));
+  EXPECT_TRUE(hw::check_frame(f).ok());
+  f.K.fx = 0.0;
+  EXPECT_FALSE(hw::check_frame(f).ok());
+  f.K.fx = 500.0;
+  f.timestamp = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(hw::check_frame(f).ok());
+  f.timestamp = 1.0;
+  f.prior = slam::OdometryPrior{};
+  f.prior->covariance(0, 0) = std::numeric_limits<double>::infinity();
+  EXPECT_NE(hw::check_frame(f).why().find("prior"), std::string::npos);
 }
 
 TEST(TrackingSession, LogsEveryFrameAndKeepsTheTruthBesideTheEstimate) {

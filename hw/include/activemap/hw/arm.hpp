@@ -19,11 +19,13 @@ namespace activemap::hw {
 struct ArmSample {
   double t_s = 0.0;                  // the arm's clock, s
   arm::JointVector q;                // joint reading (encoders), rad
-  arm::JointVector q_commanded;      // the setpoint the controller followed at t_s (the planned path), rad
+  arm::JointVector q_commanded;      // the setpoint the controller followed at t_s (the planned path), rad; empty: unknown
   slam::Isometry3 T_world_camera = slam::Isometry3::Identity();  // FK of q: the odometry prior
+  bool stopped = false;              // execute(): the last sample, the arm at rest at the path's end
 };
 
-// Called while a path executes, e.g. to capture a camera frame at that pose.
+// Called while a path executes, e.g. to capture a camera frame at that pose. It runs
+// synchronously, inside execute(), and may take long (a frame is tracked and mapped there).
 using ArmSampleCallback = std::function<void(const ArmSample&)>;
 
 struct ExecuteResult {
@@ -43,7 +45,7 @@ class Arm {
   virtual ArmSample read() = 0;
   // Moves along `path` (which must start at the current joints, within the tolerance of
   // the arm). Calls on_sample at the start, every frame_period_s of motion (0: none in
-  // between) and at the end, when the arm has stopped.
+  // between) and at the end, when the arm has stopped (that sample has stopped = true).
   virtual ExecuteResult execute(const arm::JointPath& path, const ArmSampleCallback& on_sample = {},
                                 double frame_period_s = 0.0) = 0;
   // The standard deviation of one joint reading, rad (the encoders' stated accuracy): the

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "activemap/slam/frames/rgbd_frame.hpp"
+#include "activemap/slam/status.hpp"
 
 namespace activemap::hw {
 
@@ -30,6 +31,14 @@ struct FrameRead {
   bool ok() const { return kind == Kind::kFrame; }
 };
 
+// A frame the sessions can use: colour CV_8UC3 and depth CV_32F (metres) of the same, non-
+// zero size, intrinsics finite with fx, fy > 0, a finite timestamp. Bad input naming what
+// is wrong otherwise (e.g. the 16-bit millimetre depth a camera driver gives before
+// conversion). The sessions count such a frame as bad and go on.
+Status check_frame(const slam::RgbdFrame& frame);
+
+// A source of frames. A frame it gives owns its image buffers (the sessions keep frames,
+// e.g. the last mapped one for the overlay): a source that reuses buffers clones them.
 class FrameSource {
  public:
   virtual ~FrameSource() = default;

@@ -10,8 +10,10 @@
 // cluster centre, around every still-uncertain object and, with follow_leads, every open
 // lead); a view the arm cannot reach by a free path is skipped (logged) for the next best.
 // The arm's collision scene is what a real robot knows: the desk plane (the map's table
-// once it has one) and the map's objects grown by collision_margin_m, renewed before every
-// move. Truth enters only through the optional Evaluation, for scores.
+// once it has one), the map's objects, and what depth saw on the desk that no map object
+// explains (slam/map/desk_occupancy.hpp), grown by collision_margin_m, renewed before every
+// move. A camera that stops (FrameRead::Kind::kEnd) ends the exploration after the move in
+// progress. Truth enters only through the optional Evaluation, for scores.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -28,6 +30,7 @@
 #include "activemap/slam/map/object_map.hpp"
 #include "activemap/slam/nbv/view_utility.hpp"
 #include "activemap/slam/objects/shape_table.hpp"
+#include "activemap/slam/status.hpp"
 
 namespace activemap::pipeline {
 
@@ -116,9 +119,16 @@ struct ExploreResult {
 
 class ExplorationSession {
  public:
-  // The camera, arm, detections and evaluation (optional) must outlive the session. The
-  // options must validate (else std::invalid_argument: a programmer error); an unknown
-  // strategy too. Throws hw::arm::ArmError when the arm's collision meshes cannot be loaded.
+  // The camera, arm, detections and evaluation (optional) must outlive the session. Bad
+  // input when the options or the workspace do not validate; a failure when the arm's
+  // collision meshes cannot be loaded.
+  static Result<std::unique_ptr<ExplorationSession>> create(hw::FrameSource& camera, hw::Arm& arm,
+                                                            hw::DetectionSource& detections,
+                                                            slam::objects::ShapeTable shapes, Workspace workspace,
+                                                            ExplorationOptions options,
+                                                            const Evaluation* evaluation = nullptr);
+  // The same, for options already validated: invalid ones are a programmer error
+  // (std::invalid_argument); throws hw::arm::ArmError when the collision meshes cannot be loaded.
   ExplorationSession(hw::FrameSource& camera, hw::Arm& arm, hw::DetectionSource& detections,
                      slam::objects::ShapeTable shapes, Workspace workspace, ExplorationOptions options,
                      const Evaluation* evaluation = nullptr);

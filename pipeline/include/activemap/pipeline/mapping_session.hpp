@@ -6,6 +6,7 @@
 // a frame the source cannot read is logged and passed over. When the pose source need not
 // see every frame, the frames that will not be mapped are skipped unread.
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "activemap/pipeline/evaluation.hpp"
 #include "activemap/pipeline/map_builder.hpp"
 #include "activemap/pipeline/pose_source.hpp"
+#include "activemap/slam/status.hpp"
 
 namespace activemap::pipeline {
 
@@ -38,7 +40,13 @@ struct MappingResult {
 
 class MappingSession {
  public:
-  // The sources and the evaluation (optional) must outlive the session.
+  // The sources and the evaluation (optional) must outlive the session. Bad input when the
+  // options do not validate.
+  static Result<std::unique_ptr<MappingSession>> create(hw::FrameSource& frames, PoseSource& poses,
+                                                        hw::DetectionSource& detections,
+                                                        slam::objects::ShapeTable shapes, MappingOptions options,
+                                                        const Evaluation* evaluation = nullptr);
+  // The same, for options already validated (invalid ones: std::invalid_argument).
   MappingSession(hw::FrameSource& frames, PoseSource& poses, hw::DetectionSource& detections,
                  slam::objects::ShapeTable shapes, MappingOptions options, const Evaluation* evaluation = nullptr);
 

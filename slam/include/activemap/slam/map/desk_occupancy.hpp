@@ -4,7 +4,10 @@
 // depth samples fell in it between min_height_m and max_height_m above the table plane,
 // and the highest of them. Its use: the obstacles the object map does not explain
 // (unexplained_boxes) — an object cut by the image border, missed by the detector or not
-// yet fitted is still in the way of the arm.
+// yet fitted is still in the way of the arm. The samples add up over every frame given: a
+// frame whose pose is off smears its samples (the sessions give it mapped frames only, whose
+// poses the tracker trusts). The robot's own body is not masked out: a camera that sees the
+// arm would need its links removed first (the simulator does not render the arm).
 #include <Eigen/Core>
 #include <vector>
 
@@ -21,6 +24,7 @@ struct DeskOccupancyOptions {
   double max_height_m = 0.5;    // above: not on the desk
   int pixel_step = 4;           // every n-th pixel of a frame, in u and v
   int min_samples = 8;          // a cell with fewer is free (flying pixels, noise)
+  double min_range_m = 0.1;     // depth nearer is not used (the gripper's fingers in front of a wrist camera)
   double max_range_m = 2.0;     // depth beyond is not used
 };
 
