@@ -18,6 +18,10 @@ PACKAGES=(
   liburdfdom-dev liborocos-kdl-dev libfcl-dev
   # physics (the AR world, the grasp world) and the AR window viewer
   libbullet-dev libglfw3-dev
+  # recorded and live RGB-D input: ROS 1 bags (rosbag_storage), OpenNI2 cameras
+  librosbag-storage-dev libopenni2-dev
+  # a rebuild of unchanged sources from the cache (used when present)
+  ccache
   # tests and benchmarks; xvfb + xauth for the window viewer under xvfb-run
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
 )
