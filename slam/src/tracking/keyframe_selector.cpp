@@ -3,7 +3,8 @@
 namespace activemap::slam::tracking {
 
 bool need_keyframe(const KeyframeQuery& q, const KeyframeOptions& o) {
-  if (q.inliers < o.min_inliers) return false;
+  if (q.inliers < o.min_inliers && !q.depth_tracked) return false;
+  if (q.depth_tracked && q.depth_overlap < o.min_depth_overlap) return true;
   const Isometry3 d = q.T_world_last_keyframe.inverse() * q.T_world_camera;
   if (d.translation().norm() > o.max_translation_m) return true;
   if (Eigen::AngleAxisd(d.rotation()).angle() > o.max_rotation_rad) return true;

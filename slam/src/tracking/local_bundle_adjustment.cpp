@@ -54,6 +54,15 @@ LocalBaReport run_local_ba(LocalMap& map, const LocalBaOptions& options) {
     poses[k] = pose_to_params(kfs[k].T_world_camera);
     if (!window_set.count(k)) fixed.insert(k);
   }
+  // The keyframe a window keyframe was depth-aligned to takes part (fixed when outside).
+  if (options.use_depth_links)
+    for (size_t k : window) {
+      const auto& link = kfs[k].depth_link;
+      if (link && link->reference < kfs.size() && !poses.count(link->reference)) {
+        poses[link->reference] = pose_to_params(kfs[link->reference].T_world_camera);
+        fixed.insert(link->reference);
+      }
+    }
   bool has_prior = false;
   if (options.use_priors)
     for (size_t k : window) has_prior = has_prior || kfs[k].prior.has_value();
@@ -87,11 +96,22 @@ LocalBaReport run_local_ba(LocalMap& map, const LocalBaOptions& options) {
       problem.AddResidualBlock(PosePriorCost::create(kf.prior->T_world_camera, kf.prior->covariance), nullptr,
                                p.data());
   }
+  // Keyframes placed by the depth alignment keep their measured pose relative to the
+  // keyframe they were aligned to (when both take part).
+  for (auto& [k, p] : poses) {
+    const auto& link = kfs[k].depth_link;
+    if (!options.use_depth_links || !link || fixed.count(k)) continue;
+    auto ref = poses.find(link->reference);
+    if (ref == poses.end()) continue;
+    problem.AddResidualBlock(RelativePoseCost::create(link->T_reference_keyframe, link->information), nullptr,
+                             ref->second.data(), p.data());
+    ++rep.depth_links;
+  }
   for (size_t k : fixed) problem.SetParameterBlockConstant(poses[k].data());
   rep.keyframes = static_cast<int>(poses.size());
   rep.fixed_keyframes = static_cast<int>(fixed.size());
   rep.points = static_cast<int>(points.size());
-  if (rep.residuals == 0) return rep;
+  if (rep.residuals == 0 && rep.depth_links == 0) return rep;
 
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_SCHUR;

@@ -24,7 +24,8 @@ double chi2(const PoseCorrespondence& c, const PinholeCamera& K, const PoseParam
 }  // namespace
 
 RefineResult refine_pose(const std::vector<PoseCorrespondence>& c, const PinholeCamera& K,
-                         const Isometry3& T_initial, const OdometryPrior* prior, const RefineOptions& options) {
+                         const Isometry3& T_initial, const OdometryPrior* prior, const RefineOptions& options,
+                         const InformationPrior* depth) {
   RefineResult out;
   out.T_world_camera = T_initial;
   out.inlier.assign(c.size(), true);
@@ -55,7 +56,10 @@ RefineResult refine_pose(const std::vector<PoseCorrespondence>& c, const Pinhole
     }
     if (prior) problem.AddResidualBlock(PosePriorCost::create(prior->T_world_camera, prior->covariance), nullptr,
                                         pose.data());
-    if (residuals == 0 && !prior) break;
+    if (depth)
+      problem.AddResidualBlock(PosePriorCost::create_from_information(depth->T_world_camera, depth->information),
+                               nullptr, pose.data());
+    if (residuals == 0 && !prior && !depth) break;
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::DENSE_QR;
     so.max_num_iterations = options.iterations;

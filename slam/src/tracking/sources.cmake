@@ -1,5 +1,5 @@
 # Camera tracking (SPEC 2.1): frames (ORB, lines, depth), tracking (matching, PnP, pose
-# refinement, keyframes, local BA, relocalisation) and trajectory metrics.
+# refinement, dense depth alignment, keyframes, local BA, relocalisation) and trajectory metrics.
 # Included by slam/CMakeLists.txt.
 find_package(Ceres REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d calib3d ximgproc)
@@ -13,6 +13,8 @@ target_sources(activemap_slam PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/feature_matcher.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pnp_ransac.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pose_refiner.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/depth_pyramid.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/depth_icp.cpp
   ${CMAKE_CURRENT_LIST_DIR}/keyframe_selector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/relocaliser.cpp
   ${CMAKE_CURRENT_LIST_DIR}/local_bundle_adjustment.cpp

@@ -87,16 +87,19 @@ std::vector<MatchCandidate> Tracker::local_candidates() const {
   return c;
 }
 
-void Tracker::start_map(const RgbdFrame& frame, const FrameFeatures& f, const Isometry3& T, TrackResult* r) {
-  insert_keyframe(frame, f, T, {});
+void Tracker::start_map(const RgbdFrame& frame, const FrameFeatures& f, const Isometry3& T, TrackResult* r,
+                        std::shared_ptr<const DepthPyramid> depth) {
+  insert_keyframe(frame, f, T, {}, std::move(depth));
   r->state = TrackingState::kInitialised;
   r->keyframe = true;
   r->inliers = static_cast<int>(map_.keyframes().back().observations.size());
 }
 
 Keyframe& Tracker::insert_keyframe(const RgbdFrame& frame, const FrameFeatures& f, const Isometry3& T,
-                                   const std::vector<Match>& inlier_matches) {
+                                   const std::vector<Match>& inlier_matches,
+                                   std::shared_ptr<const DepthPyramid> depth) {
   Keyframe kf;
+  kf.depth = std::move(depth);
   kf.frame_index = frame.index;
   kf.timestamp = frame.timestamp;
   kf.T_world_camera = T;
@@ -124,7 +127,30 @@ Keyframe& Tracker::insert_keyframe(const RgbdFrame& frame, const FrameFeatures& 
     map_.add_observation(k, id, i);
   }
   frames_since_keyframe_ = 0;
+  drop_old_depth();
   return k;
+}
+
+void Tracker::drop_old_depth() {
+  auto& kfs = map_.keyframes();
+  const size_t keep = options_.depth.keep_keyframes;
+  for (size_t i = 0; i + keep < kfs.size(); ++i) kfs[i].depth.reset();
+}
+
+std::optional<std::pair<size_t, DepthIcpResult>> Tracker::relocalise_on_depth(const DepthPyramid& current,
+                                                                              const Isometry3& T_pred) const {
+  const auto& kfs = map_.keyframes();
+  std::optional<std::pair<size_t, DepthIcpResult>> best;
+  size_t tried = 0;
+  for (size_t i = kfs.size(); i-- > 0 && tried < options_.depth.relocalise_keyframes;) {
+    if (!kfs[i].depth) continue;
+    ++tried;
+    for (const Isometry3& start : {T_pred, kfs[i].T_world_camera}) {
+      DepthIcpResult a = align_depth(*kfs[i].depth, kfs[i].T_world_camera, current, start, options_.depth.icp);
+      if (a.ok && (!best || a.inlier_fraction > best->second.inlier_fraction)) best = std::make_pair(i, a);
+    }
+  }
+  return best;
 }
 
 void Tracker::cull_points(uint64_t keyframe_id) {
@@ -215,16 +241,27 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
   const OdometryPrior* prior = options_.use_prior && frame.prior ? &*frame.prior : nullptr;
   OdometryPrior motion_prior;
 
+  // The depth image as geometry: built once per frame when needed (keyframes, few features).
+  std::shared_ptr<const DepthPyramid> depth_pyramid;
+  auto pyramid = [&]() -> const std::shared_ptr<const DepthPyramid>& {
+    if (!depth_pyramid)
+      depth_pyramid = std::make_shared<const DepthPyramid>(build_depth_pyramid(frame.depth, frame.K, options_.depth.pyramid));
+    return depth_pyramid;
+  };
+  const bool use_depth = options_.depth.enabled;
+
   if (map_.empty()) {
     const Isometry3 T = frame.prior ? frame.prior->T_world_camera : Isometry3::Identity();
     r.T_world_camera = T;
-    if (f.valid_depth_count < options_.min_init_points) {
+    // A textureless first view starts the map on its depth alone.
+    const bool depth_start = use_depth && pyramid()->valid_normals(0) >= options_.depth.icp.min_inliers;
+    if (f.valid_depth_count < options_.min_init_points && !depth_start) {
       r.note = "too few features with depth to start the map (" + std::to_string(f.valid_depth_count) + ")";
       clock.stamp(&r);
       record(frame, r);
       return r;
     }
-    start_map(frame, f, T, &r);
+    start_map(frame, f, T, &r, use_depth ? pyramid() : nullptr);
     T_last_ = T;
     t_last_ = frame.timestamp;
     have_last_ = true;
@@ -304,8 +341,32 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
       if (MapPoint* p = map_.point(m.point_id)) ++p->found;
   }
 
-  // 4. Loss: relocalise against keyframes, else the prior, else the prediction.
-  if (inliers < options_.min_inliers) {
+  // 3b. Without an odometry prior, or with few feature inliers: the depth alignment against
+  //     the last keyframe joins the refinement (alone when no feature survives).
+  bool depth_tracked = false;
+  DepthIcpResult icp;
+  std::optional<size_t> depth_reference;
+  const Keyframe& last_kf = map_.keyframes().back();
+  const bool has_odometry = options_.use_prior && frame.prior.has_value();
+  const bool fuse_depth = inliers < options_.depth.fuse_below_inliers || (options_.depth.fuse_without_prior && !has_odometry);
+  if (use_depth && fuse_depth && last_kf.depth) {
+    const Isometry3 start = inliers >= options_.min_inliers ? T : T_pred;
+    icp = align_depth(*last_kf.depth, last_kf.T_world_camera, *pyramid(), start, options_.depth.icp);
+    if (icp.ok) {
+      const InformationPrior dp{icp.T_world_camera, icp.information};
+      const RefineResult ref =
+          refine_pose(correspondences(f, map_, matches), frame.K, icp.T_world_camera, prior, options_.refine, &dp);
+      T = ref.T_world_camera;
+      inliers = ref.inliers;
+      inlier_matches = inliers_of(matches, ref);
+      depth_tracked = true;
+      depth_reference = map_.keyframes().size() - 1;
+      r.depth_pairs = icp.inliers;
+    }
+  }
+
+  // 4. Loss: relocalise against keyframes, else on depth, else the prior, else the prediction.
+  if (inliers < options_.min_inliers && !depth_tracked) {
     const auto reloc = relocalise(f, frame.K, map_, options_.relocalise);
     bool found = false;
     if (reloc) {
@@ -320,8 +381,25 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
         found = true;
       }
     }
+    if (!found && use_depth) {
+      if (const auto d = relocalise_on_depth(*pyramid(), T_pred)) {
+        const InformationPrior dp{d->second.T_world_camera, d->second.information};
+        const RefineResult ref = refine_pose({}, frame.K, d->second.T_world_camera, prior, options_.refine, &dp);
+        T = ref.T_world_camera;
+        inliers = 0;
+        inlier_matches.clear();
+        icp = d->second;
+        depth_tracked = true;
+        depth_reference = d->first;
+        r.depth_pairs = icp.inliers;
+        r.state = TrackingState::kRelocalised;
+        r.note = "relocalised on depth against keyframe " + std::to_string(map_.keyframes()[d->first].id);
+        found = true;
+      }
+    }
     if (!found) {
       r.note = "lost: " + std::to_string(inliers) + " inliers";
+      if (use_depth) r.note += std::string(", depth: ") + (icp.why[0] ? icp.why : "no keyframe depth");
       if (frame.prior && options_.use_prior) {
         T = frame.prior->T_world_camera;
         r.state = TrackingState::kLostPrior;
@@ -333,7 +411,11 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
     }
   } else {
     r.state = TrackingState::kTracking;
+    if (depth_tracked && inliers < options_.min_inliers)
+      r.note = "held by depth: " + std::to_string(inliers) + " feature inliers, " + std::to_string(icp.inliers) +
+               " depth pairs";
   }
+  r.depth_tracked = depth_tracked;
   lost_ = r.state == TrackingState::kLostPrior || r.state == TrackingState::kLost;
   r.T_world_camera = T;
   r.inliers = inliers;
@@ -346,8 +428,21 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
     const Keyframe& last = map_.keyframes().back();
     KeyframeQuery q{T, last.T_world_camera, inliers, static_cast<int>(last.observations.size()),
                     frames_since_keyframe_};
+    q.depth_tracked = depth_tracked;
+    q.depth_overlap = depth_tracked ? icp.inlier_fraction : 1.0;
     make_keyframe = need_keyframe(q, options_.keyframes) || r.state == TrackingState::kRelocalised;
-    if (make_keyframe) insert_keyframe(frame, f, T, inlier_matches);
+    if (make_keyframe) {
+      Keyframe& k = insert_keyframe(frame, f, T, inlier_matches, use_depth ? pyramid() : nullptr);
+      if (depth_tracked && depth_reference) {
+        // The alignment's pose relative to its reference, its information in RelativePoseCost's
+        // parametrisation (translation in the reference's frame).
+        const Isometry3& T_w_ref = map_.keyframes()[*depth_reference].T_world_camera;
+        Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Identity();
+        M.block<3, 3>(3, 3) = T_w_ref.rotation();
+        k.depth_link = Keyframe::DepthLink{*depth_reference, T_w_ref.inverse() * icp.T_world_camera,
+                                           M.transpose() * icp.information * M};
+      }
+    }
   }
   r.keyframe = make_keyframe;
   if (rolling && !lost_ && !first_keyframe_compensated_) {

@@ -1,4 +1,4 @@
-# Camera tracking: cost functors (Jacobians against numeric differentiation), PnP, pose
+# Camera tracking: cost functors, dense depth alignment (Jacobians against numeric differentiation), PnP, pose
 # refinement, local BA, keyframes, relocalisation, trajectory metrics, the tracker on
 # synthetic scenes, bad frames, and a few real TUM frames (skipped when the data is absent).
 activemap_add_test(slam_tracking_tests
@@ -8,5 +8,6 @@ activemap_add_test(slam_tracking_tests
     test_geometry_solvers.cpp
     test_features.cpp
     test_tracker.cpp
+    test_depth_icp.cpp
   LIBS activemap_slam opencv_imgproc opencv_imgcodecs)
 target_include_directories(slam_tracking_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)

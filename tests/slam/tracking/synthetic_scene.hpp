@@ -76,3 +76,14 @@ inline slam::Isometry3 room_path(double s) {
 }
 
 }  // namespace activemap::testing
+
+namespace activemap::testing {
+// A camera path into the room's corner (x = +1, y = +1, floor): three planes in view, so
+// the depth alone fixes all six degrees of freedom (room_path sees the wall x = +1 only).
+inline slam::Isometry3 corner_path(double s) {
+  const Eigen::Vector3d eye(-0.3 + 0.1 * std::sin(s), -0.3 + 0.15 * s, 1.2 + 0.05 * std::cos(2 * s));
+  slam::Isometry3 T = slam::Isometry3::Identity();
+  slam::camera_look_at(eye, Eigen::Vector3d(1.0, 1.0, 0.2 + 0.05 * s), &T);
+  return T;
+}
+}  // namespace activemap::testing

@@ -115,3 +115,74 @@ TEST(CostFunctions, PosePriorResidualAndJacobian) {
   pose[5] -= 0.01;
   expect_jacobians_match(*c, {pose}, 1e-5);
 }
+
+TEST(CostFunctions, PosePriorFromInformationMatchesTheCovarianceForm) {
+  const Isometry3 T_prior = some_pose();
+  Eigen::Matrix<double, 6, 6> cov = Eigen::Matrix<double, 6, 6>::Zero();
+  cov.diagonal() << 1e-4, 4e-4, 1e-4, 1e-6, 2e-6, 1e-6;
+  cov(3, 4) = cov(4, 3) = 5e-7;
+  std::unique_ptr<ceres::CostFunction> a(PosePriorCost::create(T_prior, cov));
+  std::unique_ptr<ceres::CostFunction> b(PosePriorCost::create_from_information(T_prior, cov.inverse()));
+  Isometry3 T = T_prior;
+  T.translation() += Eigen::Vector3d(0.002, -0.001, 0.003);
+  T.linear() = T_prior.rotation() * Eigen::AngleAxisd(0.03, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const PoseParams p = pose_to_params(T);
+  std::vector<double> pose(p.data(), p.data() + 6);
+  const double* blocks[] = {pose.data()};
+  double ra[6], rb[6];
+  ASSERT_TRUE(a->Evaluate(blocks, ra, nullptr));
+  ASSERT_TRUE(b->Evaluate(blocks, rb, nullptr));
+  // Different square roots of the same information: the same squared norm.
+  double na = 0, nb = 0;
+  for (int i = 0; i < 6; ++i) {
+    na += ra[i] * ra[i];
+    nb += rb[i] * rb[i];
+  }
+  EXPECT_NEAR(na, nb, 1e-9 * na);
+  expect_jacobians_match(*b, {pose}, 1e-5);
+  // A singular information (translation along x unconstrained): no residual along it.
+  Eigen::Matrix<double, 6, 6> info = cov.inverse();
+  info.row(3).setZero();
+  info.col(3).setZero();
+  std::unique_ptr<ceres::CostFunction> c(PosePriorCost::create_from_information(T_prior, info));
+  Isometry3 Tx = T_prior;
+  Tx.translation().x() += 0.5;
+  const PoseParams px = pose_to_params(Tx);
+  std::vector<double> posex(px.data(), px.data() + 6);
+  const double* bx[] = {posex.data()};
+  double rc[6];
+  ASSERT_TRUE(c->Evaluate(bx, rc, nullptr));
+  for (double v : rc) EXPECT_NEAR(v, 0.0, 1e-6);
+}
+
+TEST(CostFunctions, RelativePoseResidualAndJacobian) {
+  const Isometry3 T_a = some_pose();
+  const Isometry3 T_ab = pose_from_xyz_rpy({0.05, -0.02, 0.01}, {0.02, 0.1, -0.05});
+  const Isometry3 T_b = T_a * T_ab;
+  Eigen::Matrix<double, 6, 6> info = Eigen::Matrix<double, 6, 6>::Zero();
+  info.diagonal() << 1e4, 1e4, 1e4, 1e6, 1e6, 1e6;  // 0.01 rad, 1 mm
+  std::unique_ptr<ceres::CostFunction> c(RelativePoseCost::create(T_ab, info));
+  PoseParams pa = pose_to_params(T_a), pb = pose_to_params(T_b);
+  std::vector<double> a(pa.data(), pa.data() + 6), b(pb.data(), pb.data() + 6);
+  double r[6];
+  const double* blocks[] = {a.data(), b.data()};
+  ASSERT_TRUE(c->Evaluate(blocks, r, nullptr));
+  for (double v : r) EXPECT_NEAR(v, 0.0, 1e-6);  // the measurement itself
+  // b 2 mm further along a's x axis: translation residual 2 along x.
+  const Isometry3 T_b2 = T_a * (Isometry3(Eigen::Translation3d(0.002, 0, 0)) * T_ab);
+  pb = pose_to_params(T_b2);
+  b.assign(pb.data(), pb.data() + 6);
+  ASSERT_TRUE(c->Evaluate(blocks, r, nullptr));
+  EXPECT_NEAR(r[3], 2.0, 1e-5);
+  EXPECT_NEAR(r[4], 0.0, 1e-5);
+  // Moving both by the same world motion changes nothing.
+  const Isometry3 W = pose_from_xyz_rpy({1.0, 2.0, -0.5}, {0.5, 0.2, -1.0});
+  const PoseParams wa = pose_to_params(W * T_a), wb = pose_to_params(W * T_b);
+  std::vector<double> a2(wa.data(), wa.data() + 6), b2(wb.data(), wb.data() + 6);
+  const double* blocks2[] = {a2.data(), b2.data()};
+  ASSERT_TRUE(c->Evaluate(blocks2, r, nullptr));
+  for (double v : r) EXPECT_NEAR(v, 0.0, 1e-5);
+  a[1] += 0.03;
+  b[4] -= 0.01;
+  expect_jacobians_match(*c, {a, b}, 1e-5);
+}

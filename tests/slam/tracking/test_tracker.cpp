@@ -68,7 +68,9 @@ TEST(Tracker, PriorKeepsTheErrorSmall) {
 
 TEST(Tracker, LossFallsBackToThePriorThenRelocalises) {
   const activemap::testing::SyntheticRoom room;
-  Tracker tracker;
+  TrackerOptions o;
+  o.depth.enabled = false;  // colour alone: a blank frame is lost
+  Tracker tracker(o);
   for (int i = 0; i < 6; ++i) tracker.track(frame_at(room, i, false));
   // A frame of a blank wall: no features. With a prior: lost, the pose is the prior.
   RgbdFrame blank = frame_at(room, 6, true);
@@ -110,4 +112,72 @@ TEST(Tracker, BadFramesAreSkippedNotFatal) {
   odd.depth = cv::Mat(kK.height, kK.width, CV_16U, cv::Scalar(5000));
   EXPECT_EQ(tracker.track(odd).state, TrackingState::kSkipped);
   EXPECT_EQ(tracker.records().size(), 6u);
+}
+
+namespace {
+RgbdFrame corner_frame(const activemap::testing::SyntheticRoom& room, int i, bool prior) {
+  const Isometry3 T = activemap::testing::corner_path(0.05 * i);
+  RgbdFrame f = room.render(T, i / 30.0, static_cast<uint64_t>(i), kK);
+  if (prior || i == 0) {
+    f.prior = OdometryPrior{};
+    f.prior->T_world_camera = T;
+    f.prior->covariance.setZero();
+    f.prior->covariance.diagonal() << 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6;
+  }
+  return f;
+}
+
+double max_corner_error(const Tracker& t) {
+  const auto poses = t.final_poses();
+  double worst = 0.0;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Isometry3 T = activemap::testing::corner_path(0.05 * static_cast<double>(t.records()[i].index));
+    worst = std::max(worst, (poses[i].translation() - T.translation()).norm());
+  }
+  return worst;
+}
+}  // namespace
+
+TEST(Tracker, DepthHoldsTheTrackThroughBlankColour) {
+  // Frames whose colour is blank (no features) but whose depth sees the room: held by the
+  // depth alignment against the last keyframe, not lost; back on features afterwards.
+  const activemap::testing::SyntheticRoom room;
+  Tracker tracker(exact_depth());
+  for (int i = 0; i < 4; ++i) tracker.track(corner_frame(room, i, false));
+  for (int i = 4; i < 10; ++i) {
+    RgbdFrame blank = corner_frame(room, i, false);
+    blank.bgr.setTo(cv::Scalar(128, 128, 128));
+    const TrackResult r = tracker.track(blank);
+    EXPECT_EQ(r.state, TrackingState::kTracking) << i << " " << r.note;
+    EXPECT_TRUE(r.depth_tracked) << i;
+    EXPECT_GT(r.depth_pairs, 1000) << i;
+    EXPECT_LT((r.T_world_camera.translation() - activemap::testing::corner_path(0.05 * i).translation()).norm(), 0.003)
+        << i;
+  }
+  const TrackResult back = tracker.track(corner_frame(room, 10, false));
+  EXPECT_EQ(back.state, TrackingState::kTracking) << back.note;
+  EXPECT_LT(max_corner_error(tracker), 0.003);
+}
+
+TEST(Tracker, RelocalisesOnDepthAfterABlindFrame) {
+  // A turned-away blank frame whose odometry prior is 0.5 m wrong loses the track and puts
+  // the prediction far off; the next blank-colour frame on the path is found again on
+  // geometry, against the keyframes.
+  const activemap::testing::SyntheticRoom room;
+  Tracker tracker(exact_depth());
+  for (int i = 0; i < 4; ++i) tracker.track(corner_frame(room, i, false));
+  Isometry3 away = activemap::testing::corner_path(0.2);
+  away.linear() = away.rotation() * Eigen::AngleAxisd(3.1, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  RgbdFrame lost = room.render(away, 4 / 30.0, 4, kK);
+  lost.bgr.setTo(cv::Scalar(128, 128, 128));
+  lost.prior = OdometryPrior{};
+  lost.prior->T_world_camera = away;
+  lost.prior->T_world_camera.translation() += Eigen::Vector3d(0.0, 0.5, 0.0);
+  EXPECT_EQ(tracker.track(lost).state, TrackingState::kLostPrior);
+  RgbdFrame back = corner_frame(room, 5, false);
+  back.bgr.setTo(cv::Scalar(128, 128, 128));
+  const TrackResult r = tracker.track(back);
+  EXPECT_EQ(r.state, TrackingState::kRelocalised) << r.note;
+  EXPECT_NE(r.note.find("on depth"), std::string::npos) << r.note;
+  EXPECT_LT((r.T_world_camera.translation() - activemap::testing::corner_path(0.25).translation()).norm(), 0.003);
 }

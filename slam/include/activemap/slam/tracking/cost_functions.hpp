@@ -92,10 +92,62 @@ struct PosePriorCost {
   static ceres::CostFunction* create(const Isometry3& T_prior, const Eigen::Matrix<double, 6, 6>& covariance) {
     return new ceres::AutoDiffCostFunction<PosePriorCost, 6, 6>(new PosePriorCost(T_prior, covariance));
   }
+  // The same residual from the information matrix (covariance^-1), which may be singular
+  // (a depth alignment that leaves directions unconstrained): L = sqrt(Lambda) V^T with
+  // information = V Lambda V^T, negative eigenvalues clamped to 0.
+  static ceres::CostFunction* create_from_information(const Isometry3& T_prior,
+                                                      const Eigen::Matrix<double, 6, 6>& information);
   double q_prior_inv[4];  // w x y z
   double t_prior[3];
   Eigen::Matrix<double, 6, 6> L;
+
+ private:
+  PosePriorCost() = default;
+  void set_prior(const Isometry3& T_prior);
 };
+
+// A measured relative pose between two keyframes a and b (the depth alignment of b to a),
+// r (6):
+//   T_ab = T_a^-1 T_b = (R_a^T R_b, R_a^T (t_b - t_a)),
+//   e = [Log(R_m^T R_ab) (rad, b's frame); t_ab - t_m (m, a's frame)],   r = L e
+// with the measurement T_m = (R_m, t_m) and L^T L its information matrix.
+// Parameters: pose a (6), pose b (6).
+struct RelativePoseCost {
+  RelativePoseCost(const Isometry3& T_a_b_measured, const Eigen::Matrix<double, 6, 6>& information);
+  template <typename T>
+  bool operator()(const T* pa, const T* pb, T* r) const {
+    T qa[4], qb[4], qa_inv[4], qab[4], qm_inv[4], dq[4], e[6];
+    ceres::AngleAxisToQuaternion(pa, qa);
+    ceres::AngleAxisToQuaternion(pb, qb);
+    qa_inv[0] = qa[0];
+    for (int k = 1; k < 4; ++k) qa_inv[k] = -qa[k];
+    ceres::QuaternionProduct(qa_inv, qb, qab);  // R_a^T R_b
+    for (int k = 0; k < 4; ++k) qm_inv[k] = T(q_measured_inv[k]);
+    ceres::QuaternionProduct(qm_inv, qab, dq);  // R_m^T R_ab
+    if (dq[0] < T(0)) for (int k = 0; k < 4; ++k) dq[k] = -dq[k];
+    ceres::QuaternionToAngleAxis(dq, e);
+    const T d[3] = {pb[3] - pa[3], pb[4] - pa[4], pb[5] - pa[5]};
+    T t_ab[3];
+    ceres::QuaternionRotatePoint(qa_inv, d, t_ab);
+    for (int k = 0; k < 3; ++k) e[3 + k] = t_ab[k] - T(t_measured[k]);
+    for (int i = 0; i < 6; ++i) {
+      r[i] = T(0);
+      for (int j = 0; j < 6; ++j) r[i] += T(L(i, j)) * e[j];
+    }
+    return true;
+  }
+  static ceres::CostFunction* create(const Isometry3& T_a_b_measured, const Eigen::Matrix<double, 6, 6>& information) {
+    return new ceres::AutoDiffCostFunction<RelativePoseCost, 6, 6, 6>(
+        new RelativePoseCost(T_a_b_measured, information));
+  }
+  double q_measured_inv[4];  // w x y z
+  double t_measured[3];
+  Eigen::Matrix<double, 6, 6> L;
+};
+
+// sqrt(information) as an upper factor: L^T L = information (PSD; negative eigenvalues
+// clamped to 0).
+Eigen::Matrix<double, 6, 6> information_sqrt(const Eigen::Matrix<double, 6, 6>& information);
 
 // Depth noise model for the depth residual: sigma_z(d) = a + b d^2 (m). The default is
 // looser than a Kinect's noise (about 1.5 mm + 2.8 mm/m^2): it also absorbs the RGB/depth

@@ -1,6 +1,7 @@
 #pragma once
 // When a tracked frame becomes a keyframe: enough motion since the last keyframe, too few
-// of the map's points still tracked, or too long without one.
+// of the map's points still tracked, too little of the last keyframe's depth still
+// overlapping (a frame held by the depth alignment), or too long without one.
 #include <cstdint>
 
 #include "activemap/slam/geometry/pose.hpp"
@@ -12,7 +13,8 @@ struct KeyframeOptions {
   double max_rotation_rad = 0.17;    // about 10 deg
   double min_tracked_ratio = 0.6;    // tracked inliers / inliers of the last keyframe
   int max_frames = 15;               // frames since the last keyframe
-  int min_inliers = 30;              // a frame tracked with fewer is never a keyframe
+  int min_inliers = 30;              // a frame tracked with fewer is never a keyframe (unless depth-tracked)
+  double min_depth_overlap = 0.7;    // depth-tracked: pairs / points with a normal; below this, a keyframe
 };
 
 struct KeyframeQuery {
@@ -21,6 +23,8 @@ struct KeyframeQuery {
   int inliers = 0;
   int last_keyframe_points = 0;      // map points the last keyframe observes
   int frames_since_keyframe = 0;
+  bool depth_tracked = false;        // the pose came from the depth alignment (few feature inliers)
+  double depth_overlap = 1.0;        // its inlier fraction against the last keyframe
 };
 
 bool need_keyframe(const KeyframeQuery& q, const KeyframeOptions& options = {});

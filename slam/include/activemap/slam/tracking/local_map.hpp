@@ -3,6 +3,7 @@
 // keyframe keeps its features (for relocalisation) and which of them observe which point.
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <unordered_map>
@@ -11,6 +12,7 @@
 #include "activemap/slam/frames/frame_features.hpp"
 #include "activemap/slam/geometry/pinhole_camera.hpp"
 #include "activemap/slam/geometry/pose.hpp"
+#include "activemap/slam/tracking/depth_pyramid.hpp"
 
 namespace activemap::slam::tracking {
 
@@ -42,6 +44,17 @@ struct Keyframe {
   FrameFeatures features;
   std::vector<int64_t> point_of_keypoint;  // map point id per keypoint, -1 = none
   std::vector<Observation> observations;
+  // The depth image as geometry (dense tracking against this keyframe); dropped from old
+  // keyframes to bound memory (TrackerOptions::depth.keep_keyframes).
+  std::shared_ptr<const DepthPyramid> depth;
+  // A keyframe placed by the depth alignment (few feature inliers): its pose relative to
+  // the keyframe it was aligned to, with the alignment's information, a term of the local BA.
+  struct DepthLink {
+    size_t reference = 0;  // index into LocalMap::keyframes()
+    Isometry3 T_reference_keyframe = Isometry3::Identity();
+    Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Zero();  // RelativePoseCost's
+  };
+  std::optional<DepthLink> depth_link;
 };
 
 class LocalMap {

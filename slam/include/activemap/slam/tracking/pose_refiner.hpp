@@ -1,7 +1,8 @@
 #pragma once
 // Motion-only refinement of a camera pose (Ceres): reprojection (+ depth where measured)
 // residuals with a Huber loss, and the odometry prior when given; outliers by chi-square
-// are dropped between rounds.
+// are dropped between rounds. A second Gaussian term given by its information matrix (the
+// depth alignment's, which may leave directions unconstrained) can join the prior.
 #include <Eigen/Core>
 #include <vector>
 
@@ -32,7 +33,14 @@ struct RefineResult {
   int inliers = 0;
 };
 
+// A pose measurement with its information matrix, OdometryPrior's error parametrisation.
+struct InformationPrior {
+  Isometry3 T_world_camera = Isometry3::Identity();
+  Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Zero();
+};
+
 RefineResult refine_pose(const std::vector<PoseCorrespondence>& c, const PinholeCamera& K,
-                         const Isometry3& T_initial, const OdometryPrior* prior, const RefineOptions& options = {});
+                         const Isometry3& T_initial, const OdometryPrior* prior, const RefineOptions& options = {},
+                         const InformationPrior* depth = nullptr);
 
 }  // namespace activemap::slam::tracking

@@ -3,16 +3,24 @@
 // (projection-guided, brute force as fallback), PnP-RANSAC for the initial pose, Ceres
 // pose refinement (reprojection + depth, Huber, the odometry prior weighted by its
 // covariance), keyframes, local bundle adjustment per keyframe under a time budget,
-// loss detection, relocalisation against keyframes and the prior as fallback.
+// loss detection, relocalisation against keyframes and the prior as fallback. Where the
+// features are few (a textureless scene), dense point-to-plane ICP of the depth image
+// against the last keyframe's depth holds the pose: its result joins the refinement as a
+// Gaussian term, a keyframe it places keeps the measured relative pose in the local BA, and
+// a lost frame is relocalised on geometry too (docs/tracking.md, "Depth").
 // Poses are T_world_camera. The first frame's pose is its prior when it has one (the arm
 // base frame), else the identity.
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "activemap/slam/frames/feature_builder.hpp"
 #include "activemap/slam/frames/rgbd_frame.hpp"
+#include "activemap/slam/tracking/depth_icp.hpp"
+#include "activemap/slam/tracking/depth_pyramid.hpp"
 #include "activemap/slam/tracking/feature_matcher.hpp"
 #include "activemap/slam/tracking/keyframe_selector.hpp"
 #include "activemap/slam/tracking/local_bundle_adjustment.hpp"
@@ -33,6 +41,20 @@ enum class TrackingState {
 };
 const char* state_name(TrackingState s);
 
+struct DepthTrackingOptions {
+  bool enabled = true;
+  DepthPyramidOptions pyramid;
+  DepthIcpOptions icp;
+  // The depth alignment against the last keyframe joins the refinement on every frame
+  // without an odometry prior (fuse_without_prior), and on frames with one when the feature
+  // inliers are fewer than fuse_below_inliers (there the arm's prior and the features decide,
+  // as without depth).
+  bool fuse_without_prior = true;
+  int fuse_below_inliers = 60;
+  size_t keep_keyframes = 30;        // the latest keyframes keep their depth pyramids (memory bound)
+  size_t relocalise_keyframes = 8;   // the latest keyframes tried on geometry when lost
+};
+
 struct TrackerOptions {
   FeatureOptions features;
   MatchOptions matching;
@@ -41,6 +63,7 @@ struct TrackerOptions {
   KeyframeOptions keyframes;
   LocalBaOptions ba;
   RelocaliseOptions relocalise;
+  DepthTrackingOptions depth;
   size_t local_window = 8;      // keyframes whose points form the local map
   int min_inliers = 20;         // fewer after refinement: lost
   int min_init_points = 50;     // points with depth needed to start the map
@@ -67,6 +90,8 @@ struct TrackResult {
   Isometry3 T_world_camera = Isometry3::Identity();
   int features = 0, matches = 0, inliers = 0;
   bool keyframe = false;
+  bool depth_tracked = false;   // the depth alignment took part in the pose
+  int depth_pairs = 0;          // its point-to-plane pairs at the finest level (0: not run or failed)
   double track_ms = 0.0;        // features + matching + pose (BA excluded), wall clock
   double track_cpu_ms = 0.0;    // the same span in the calling thread's CPU time (robust to a loaded machine)
   double ba_ms = 0.0;           // local BA run after this frame (0 if none)
@@ -106,9 +131,14 @@ class Tracker {
   std::vector<Isometry3> final_poses() const;
 
  private:
-  void start_map(const RgbdFrame& frame, const FrameFeatures& f, const Isometry3& T, TrackResult* r);
+  void start_map(const RgbdFrame& frame, const FrameFeatures& f, const Isometry3& T, TrackResult* r,
+                 std::shared_ptr<const DepthPyramid> depth);
   Keyframe& insert_keyframe(const RgbdFrame& frame, const FrameFeatures& f, const Isometry3& T,
-                            const std::vector<Match>& inlier_matches);
+                            const std::vector<Match>& inlier_matches, std::shared_ptr<const DepthPyramid> depth);
+  // Lost: the latest keyframes with depth, each tried from its own pose and the prediction.
+  std::optional<std::pair<size_t, DepthIcpResult>> relocalise_on_depth(const DepthPyramid& current,
+                                                                       const Isometry3& T_pred) const;
+  void drop_old_depth();
   std::vector<MatchCandidate> local_candidates() const;
   Isometry3 predict(const RgbdFrame& frame) const;
   double velocity_scale(double dt) const;  // dt / (t_last - t_prev), 1 without timing
