@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
 #include <limits>
 #include <thread>
 
@@ -112,12 +113,30 @@ class DisconnectWatch final : public openni::OpenNI::DeviceDisconnectedListener 
   std::atomic<bool> gone_{false};
 };
 
-// The latest image of one stream, kept until it is paired.
-struct Held {
-  openni::VideoFrameRef frame;
-  bool valid() const { return frame.isValid(); }
-  uint64_t t_us() const { return frame.getTimestamp(); }
-};
+// The last few images of one stream, oldest first, kept until they are paired: the two
+// streams' images of one moment need not arrive one after the other (the next depth image
+// may come before this colour image), so the newest of each would not always pair.
+constexpr size_t kHeldPerStream = 3;
+using Held = std::deque<openni::VideoFrameRef>;
+
+// The newest colour image and the depth image nearest it in time whose device times differ
+// by at most max_gap_us: their positions in the queues, or nullopt.
+std::optional<std::pair<size_t, size_t>> best_pair(const Held& colour, const Held& depth, double max_gap_us) {
+  for (size_t ci = colour.size(); ci-- > 0;) {
+    const double tc = static_cast<double>(colour[ci].getTimestamp());
+    std::optional<size_t> best;
+    double best_gap = max_gap_us;
+    for (size_t di = 0; di < depth.size(); ++di) {
+      const double gap = std::abs(static_cast<double>(depth[di].getTimestamp()) - tc);
+      if (gap <= best_gap) {
+        best_gap = gap;
+        best = di;
+      }
+    }
+    if (best) return std::make_pair(ci, *best);
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -153,8 +172,8 @@ struct OpenNi2FrameSource::Device {
 
   ~Device() {
     if (watch) openni::OpenNI::removeDeviceDisconnectedListener(watch.get());
-    held_colour.frame.release();
-    held_depth.frame.release();
+    held_colour.clear();
+    held_depth.clear();
     if (colour_started) colour.stop();
     if (depth_started) depth.stop();
     // OpenNI2's own test driver (Dummy) lets its frame threads run to their next 33 ms tick
@@ -225,13 +244,6 @@ Status OpenNi2FrameSource::Device::open_streams() {
   }
   if (device.setDepthColorSyncEnabled(true) != openni::STATUS_OK)
     warnings.push_back("OpenNI2 device " + info.uri + " does not synchronise colour and depth: " + oni_error());
-  if (colour.start() != openni::STATUS_OK)
-    return Status::failure("OpenNI2 device " + info.uri + ": colour stream does not start: " + oni_error());
-  colour_started = true;
-  if (depth.start() != openni::STATUS_OK)
-    return Status::failure("OpenNI2 device " + info.uri + ": depth stream does not start: " + oni_error());
-  depth_started = true;
-
   const openni::VideoMode cm = colour.getVideoMode();
   depth_unit_m = metres_per_unit(depth.getVideoMode().getPixelFormat());
   mode = mode_text(cm);
@@ -247,6 +259,14 @@ Status OpenNi2FrameSource::Device::open_streams() {
                                "): give --intrinsics fx,fy,cx,cy");
     K = *fov_K;
   }
+  // Started last, once nothing can refuse the device (the Dummy driver's frame threads
+  // do not stop when stopped right after they start).
+  if (colour.start() != openni::STATUS_OK)
+    return Status::failure("OpenNI2 device " + info.uri + ": colour stream does not start: " + oni_error());
+  colour_started = true;
+  if (depth.start() != openni::STATUS_OK)
+    return Status::failure("OpenNI2 device " + info.uri + ": depth stream does not start: " + oni_error());
+  depth_started = true;
   return Status();
 }
 
@@ -319,28 +339,23 @@ FrameRead OpenNi2FrameSource::next() {
       std::this_thread::sleep_for(std::chrono::milliseconds(kSliceMs));
       continue;
     }
-    Held& h = ready == 0 ? d.held_colour : d.held_depth;
-    if (streams[ready]->readFrame(&h.frame) != openni::STATUS_OK) {
-      h.frame.release();
-      continue;
-    }
-    if (!d.held_colour.valid() || !d.held_depth.valid()) continue;
-    const double gap_s =
-        std::abs(static_cast<double>(d.held_colour.t_us()) - static_cast<double>(d.held_depth.t_us())) * 1e-6;
-    if (gap_s > o.max_pair_gap_s) {
-      // Not one moment: drop the older image and wait for the other stream's next.
-      (d.held_colour.t_us() < d.held_depth.t_us() ? d.held_colour : d.held_depth).frame.release();
-      continue;
-    }
-    const openni::VideoFrameRef& c = d.held_colour.frame;
-    const openni::VideoFrameRef& z = d.held_depth.frame;
+    Held& queue = ready == 0 ? d.held_colour : d.held_depth;
+    openni::VideoFrameRef image;
+    if (streams[ready]->readFrame(&image) != openni::STATUS_OK || !image.isValid()) continue;
+    queue.push_back(image);
+    if (queue.size() > kHeldPerStream) queue.pop_front();
+    const auto pair = best_pair(d.held_colour, d.held_depth, o.max_pair_gap_s * 1e6);
+    if (!pair) continue;  // not one moment yet: wait for the other stream's next image
+    const openni::VideoFrameRef c = d.held_colour[pair->first];
+    const openni::VideoFrameRef z = d.held_depth[pair->second];
+    // These and everything older are used up.
+    d.held_colour.erase(d.held_colour.begin(), d.held_colour.begin() + static_cast<std::ptrdiff_t>(pair->first) + 1);
+    d.held_depth.erase(d.held_depth.begin(), d.held_depth.begin() + static_cast<std::ptrdiff_t>(pair->second) + 1);
     ColourImageView colour_view{static_cast<const uint8_t*>(c.getData()), c.getWidth(), c.getHeight(), c.getStrideInBytes(),
                        c.getTimestamp()};
     DepthImageView depth_view{static_cast<const uint16_t*>(z.getData()), z.getWidth(), z.getHeight(), z.getStrideInBytes(),
                       d.depth_unit_m, z.getTimestamp()};
     auto frame = assemble_live_frame(colour_view, depth_view, d.K, o.distortion, d.position);
-    d.held_colour.frame.release();
-    d.held_depth.frame.release();
     d.timeouts_in_row = 0;
     if (!frame) return d.bad(frame.why());
     FrameRead r;

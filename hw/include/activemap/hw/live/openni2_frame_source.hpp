@@ -48,8 +48,9 @@ struct OpenNi2Options {
   int timeout_ms = 2000;
   // ... and after this many such waits in a row ends the source.
   int timeouts_to_end = 5;
-  // A colour and a depth image are one frame when their device times differ by at most
-  // this (s); otherwise the older is dropped and the wait goes on.
+  // A frame is the newest colour image with the depth image nearest it in time (of the
+  // last 3 of each stream) when their device times differ by at most this (s); older
+  // images are dropped.
   double max_pair_gap_s = 0.020;
   // End after this many frames (0: until stopped).
   int max_frames = 0;
