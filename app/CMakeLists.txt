@@ -7,6 +7,8 @@ add_executable(activemap
   arm_command.cpp
   track_command.cpp
   tum_input.cpp
+  live_input.cpp
+  devices_command.cpp
   track_outputs.cpp
   number_list.cpp
   run_info.cpp

@@ -84,15 +84,19 @@ int run_cli(int argc, char** argv) {
   TrackOptions track;
   auto* track_cmd = cli.add_subcommand(
       "track",
-      "Track the camera on a TUM RGB-D folder or on the simulator along a scripted path: writes\n"
+      "Track the camera on a TUM RGB-D folder, on the simulator along a scripted path or on a live\n"
+      "OpenNI2 camera (--live, until Ctrl-C): writes\n"
       "trajectory.tum, keyframes.tum, cloud.ply, tracking.txt and, with ground truth, ate.json and\n"
       "trajectory.png");
   auto* tum = track_cmd->add_option("--tum", track.tum, "TUM RGB-D folder (rgb.txt + depth.txt or associations.txt)")
                   ->check(CLI::ExistingDirectory);
+  auto* tlive = track_cmd->add_option("--live", track.live_device,
+                                      "A live OpenNI2 camera: the first (no value), the n-th of `activemap devices` "
+                                      "(from 0) or a URI; Ctrl-C ends the run and its outputs are written")
+                   ->expected(0, 1);
   track_cmd->add_option("--intrinsics", track.intrinsics,
-                        "TUM intrinsics: fr1, fr2, fr3 or \"fx,fy,cx,cy\" (px); default: intrinsics.yaml in the "
-                        "folder, else guessed from the folder name")
-      ->needs(tum);
+                        "TUM / live intrinsics: fr1, fr2, fr3 or \"fx,fy,cx,cy\" (px); default: TUM intrinsics.yaml "
+                        "in the folder, else guessed from the folder name; live the device's field of view");
   track_cmd->add_option("--stride", track.stride, "Use every n-th frame of the TUM folder")->check(CLI::PositiveNumber)
       ->needs(tum);
   track_cmd->add_option("--max-frames", track.max_frames, "Stop after this many frames (0 = all)")
@@ -118,6 +122,7 @@ int run_cli(int argc, char** argv) {
   track_cmd->add_option("--seed", track.seed, "Seed of RANSAC and of the simulator's noise");
   track_cmd->add_option("--out", track.out, "Output folder (created)")->required();
   tum->excludes(tscene);
+  tlive->excludes(tum)->excludes(tscene);
   tscene->needs(tpath);
 
   // map
@@ -133,6 +138,12 @@ int run_cli(int argc, char** argv) {
   auto* map_tum = map_cmd->add_option("--tum", map.tum, "TUM RGB-D folder (rgb.txt, depth.txt, ...)")
                       ->check(CLI::ExistingDirectory)
                       ->excludes(map_scene);
+  auto* map_live = map_cmd->add_option("--live", map.live_device,
+                                       "A live OpenNI2 camera (with --detector): the first (no value), the n-th of "
+                                       "`activemap devices` or a URI; Ctrl-C ends the run and the map is written")
+                       ->expected(0, 1)
+                       ->excludes(map_scene)
+                       ->excludes(map_tum);
   map_cmd->add_option("--views", map.views,
                       "Simulator view set: init = the four top views over the desk quarters; orbit = a circle "
                       "around the desk centre")
@@ -150,19 +161,22 @@ int run_cli(int argc, char** argv) {
                       "source's keyframes: the tracker's, else every 5 cm / 10 deg of motion)")
       ->check(CLI::PositiveNumber);
   auto* map_det = map_cmd->add_option("--detector", map.detector,
-                                      "TUM: detect with FastestDet through OpenCV DNN: onnx = the shipped "
-                                      "assets/detector/FastestDet.onnx, or a path to a model")
-                      ->needs(map_tum);
+                                      "TUM / live: detect with FastestDet through OpenCV DNN: onnx = the shipped "
+                                      "assets/detector/FastestDet.onnx, or a path to a model");
   map_cmd->add_option("--detections", map.detections, "TUM: folder of detection files <rgb timestamp>.txt")
       ->check(CLI::ExistingDirectory)
       ->needs(map_tum)
       ->excludes(map_det);
-  map_cmd->add_option("--intrinsics", map.intrinsics, "TUM: fr1|fr2|fr3|fx,fy,cx,cy")->needs(map_tum);
+  map_cmd->add_option("--intrinsics", map.intrinsics, "TUM / live: fr1|fr2|fr3|fx,fy,cx,cy");
   map_cmd->add_option("--stride", map.stride, "TUM: use every n-th frame")->check(CLI::PositiveNumber)->needs(map_tum);
-  map_cmd->add_option("--max-frames", map.max_frames, "TUM: at most this many frames (0 = all)")->needs(map_tum);
+  map_cmd->add_option("--max-frames", map.max_frames, "TUM / live: at most this many frames (0 = all)");
   map_cmd->add_flag("--no-noise", map.no_noise, "Simulator: turn the sensor and detector noise off");
   map_cmd->add_option("--seed", map.seed, "Seed of the noise, the tracker and the mapper (default: the scene's)");
   map_cmd->add_option("--out", map.out, "Output folder (created)")->required();
+
+  // devices
+  auto* devices_cmd = cli.add_subcommand(
+      "devices", "List the connected OpenNI2 RGB-D cameras (what track and map --live open), or \"no device\"");
 
   // fit-clouds
   FitCloudsOptions fitc;
@@ -332,13 +346,26 @@ int run_cli(int argc, char** argv) {
     return run_arm(arm);
   }
   if (*track_cmd) {
-    if (track.tum.empty() && track.scene.empty()) {
-      std::fprintf(stderr, "activemap track: give --tum DIR or --scene FILE --path init|orbit\n");
+    track.live = tlive->count() > 0;
+    if (track.tum.empty() && track.scene.empty() && !track.live) {
+      std::fprintf(stderr, "activemap track: give --tum DIR, --scene FILE --path init|orbit or --live [DEVICE]\n");
+      return kExitBadInput;
+    }
+    if (!track.intrinsics.empty() && track.tum.empty() && !track.live) {
+      std::fprintf(stderr, "activemap track: --intrinsics needs --tum or --live\n");
       return kExitBadInput;
     }
     return run_track(track);
   }
-  if (*map_cmd) return run_map(map);
+  if (*map_cmd) {
+    map.live = map_live->count() > 0;
+    if (map.tum.empty() && !map.live && (!map.detector.empty() || !map.intrinsics.empty() || map.max_frames != 0)) {
+      std::fprintf(stderr, "activemap map: --detector, --intrinsics and --max-frames need --tum or --live\n");
+      return kExitBadInput;
+    }
+    return run_map(map);
+  }
+  if (*devices_cmd) return run_devices();
   if (*fitc_cmd) return run_fit_clouds(fitc);
   if (*expl_cmd) {
     if (expl_seed->count() > 0) expl.noise_seed = expl.exploration.seed;  // --seed seeds the sensor noise too

@@ -54,9 +54,11 @@ struct ArmOptions {
 };
 int run_arm(const ArmOptions& o);
 
-// activemap track (--tum DIR | --scene FILE --path init|orbit) --out DIR
+// activemap track (--tum DIR | --scene FILE --path init|orbit | --live [DEVICE]) --out DIR
 struct TrackOptions {
   std::filesystem::path tum;        // TUM RGB-D folder
+  bool live = false;                // an OpenNI2 camera (app/live_input.hpp) ...
+  std::string live_device;          // ... "" the first, an index or a URI
   std::string intrinsics;           // fr1|fr2|fr3|"fx,fy,cx,cy"; empty: intrinsics.yaml or the folder name
   int stride = 1;                   // every stride-th frame
   int max_frames = 0;               // 0 = all
@@ -81,6 +83,8 @@ struct MapOptions {
   std::string poses;
   int map_every = 0;             // every n-th frame; 0: init views 20 (the four views), orbit 10, TUM the keyframes
   std::filesystem::path tum;     // or a recorded TUM RGB-D folder ...
+  bool live = false;             // or an OpenNI2 camera (--live [DEVICE]; with --detector) ...
+  std::string live_device;       // ... "" the first, an index or a URI
   std::string detector;          // ... with FastestDet ("onnx" = the shipped model, or a .onnx path)
   std::filesystem::path detections;  // ... or detection files (<rgb timestamp>.txt)
   std::string intrinsics;        // TUM: fr1|fr2|fr3|fx,fy,cx,cy (default: intrinsics.yaml or the folder name)
@@ -91,6 +95,9 @@ struct MapOptions {
   std::filesystem::path out;
 };
 int run_map(const MapOptions& o);
+
+// activemap devices: the connected OpenNI2 cameras, or "no device" (app/devices_command.cpp)
+int run_devices();
 
 // activemap fit-clouds --pcd FILE... --out DIR: labelled PCD clouds (mOSD) -> fit.json, fit.md
 struct FitCloudsOptions {

@@ -4,6 +4,7 @@
 //                                     with its detector; metrics against the scene's truth
 //   --tum DIR --detector onnx | --detections DIR
 //                                     a recorded TUM RGB-D folder
+//   --live [DEVICE] --detector onnx   a live OpenNI2 camera until Ctrl-C (app/live_input.hpp)
 //   --poses tracked|groundtruth|arm   the tracker (with the arm's FK prior where the frames
 //                                     have one), the ground truth (the simulator's, a TUM
 //                                     folder's groundtruth.txt) or the arm's FK alone
@@ -22,6 +23,7 @@
 #include "activemap/pipeline/options_io.hpp"
 #include "activemap/pipeline/sim/scene_evaluation.hpp"
 #include "commands.hpp"
+#include "live_input.hpp"
 #include "map_results.hpp"
 #include "pose_choice.hpp"
 #include "sim_input.hpp"
@@ -105,14 +107,35 @@ int recorded_inputs(const MapOptions& o, const std::string& poses, MapInputs* in
   return kExitOk;
 }
 
+// A live OpenNI2 camera with FastestDet; tracked poses. Returns an exit code.
+int live_inputs(const MapOptions& o, MapInputs* in) {
+  auto detections = hw::replay::make_fastestdet(o.detector);
+  if (!detections) {
+    std::fprintf(stderr, "activemap map: --detector: %s\n", detections.why().c_str());
+    return kExitBadInput;
+  }
+  int rc = kExitOk;
+  in->frames = open_live_source_for_command("map", o.live_device, o.intrinsics, o.max_frames, &rc);
+  if (!in->frames) return rc;
+  in->detections = std::move(*detections);
+  in->options.map_every = o.map_every;  // 0: the tracker's keyframes
+  spdlog::info("live camera {}: tracked poses, detections from {}", in->frames->name(), in->detections->name());
+  return kExitOk;
+}
+
 }  // namespace
 
 int run_map(const MapOptions& o) {
   const auto t0 = Clock::now();
-  if (o.scene.empty() == o.tum.empty()) {
-    std::fprintf(stderr, "activemap map: give either --scene or --tum\n");
+  if (!o.scene.empty() + !o.tum.empty() + o.live != 1) {
+    std::fprintf(stderr, "activemap map: give one of --scene, --tum or --live\n");
     return kExitBadInput;
   }
+  if (o.live && (o.detector.empty() || !o.detections.empty())) {
+    std::fprintf(stderr, "activemap map: with --live give --detector onnx|MODEL (detection files need recorded frames)\n");
+    return kExitBadInput;
+  }
+  if (o.live && !live_poses_ok("map", o.poses)) return kExitBadInput;
   if (!o.tum.empty() && o.detector.empty() == o.detections.empty()) {
     std::fprintf(stderr, "activemap map: with --tum give either --detector onnx|MODEL or --detections DIR\n");
     return kExitBadInput;
@@ -127,7 +150,10 @@ int run_map(const MapOptions& o) {
   }
   MapInputs in;
   in.options.map.mapper.seed = o.seed.value_or(1);
-  if (const int rc = simulated ? simulated_inputs(o, *poses, &in) : recorded_inputs(o, *poses, &in)) return rc;
+  if (const int rc = simulated ? simulated_inputs(o, *poses, &in)
+                     : o.live  ? live_inputs(o, &in)
+                               : recorded_inputs(o, *poses, &in))
+    return rc;
   if (*poses == "tracked") {
     if (o.seed) in.tracked.tracker.seed = *o.seed;
     in.poses = std::make_unique<pipeline::TrackedPoses>(in.tracked);

@@ -1,5 +1,5 @@
-// activemap track: the camera's path (pipeline::TrackingSession) on a TUM RGB-D folder or on
-// the simulator along a scripted path, with tracked, ground-truth or arm (FK) poses; writes
+// activemap track: the camera's path (pipeline::TrackingSession) on a TUM RGB-D folder, on
+// the simulator along a scripted path or on a live OpenNI2 camera (until Ctrl-C), with tracked, ground-truth or arm (FK) poses; writes
 // the trajectory, keyframes and point map (tracked), the per-frame log and, with truth,
 // the errors.
 #include <spdlog/spdlog.h>
@@ -14,6 +14,7 @@
 #include "activemap/pipeline/tracking_session.hpp"
 #include "activemap/slam/io/atomic_file.hpp"
 #include "commands.hpp"
+#include "live_input.hpp"
 #include "pose_choice.hpp"
 #include "sim_input.hpp"
 #include "run_info.hpp"
@@ -25,7 +26,8 @@ namespace activemap::app {
 
 int run_track(const TrackOptions& o) {
   const auto t0 = Clock::now();
-  const bool simulated = o.tum.empty();
+  const bool simulated = o.tum.empty() && !o.live;
+  if (o.live && !live_poses_ok("track", o.poses)) return kExitBadInput;
   const auto poses = choose_poses("track", o.poses, "tracked", simulated);
   if (!poses) return kExitBadInput;
   pipeline::TrackedPoseOptions topt;
@@ -40,7 +42,12 @@ int run_track(const TrackOptions& o) {
   std::vector<slam::eval::StampedPose> groundtruth;  // TUM: the folder's, in its own world frame
   std::string source;
   bool same_world_frame = false;
-  if (!simulated) {
+  if (o.live) {
+    int rc = kExitOk;
+    frames = open_live_source_for_command("track", o.live_device, o.intrinsics, o.max_frames, &rc);
+    if (!frames) return rc;
+    source = frames->name();
+  } else if (!simulated) {
     auto tum = open_tum_source_for_command("track", o.tum, o.intrinsics, o.stride, o.max_frames);
     if (!tum) return kExitBadInput;
     spdlog::info("TUM folder {}: {} frames (stride {}), intrinsics {}, {} ground-truth poses", o.tum.string(),
