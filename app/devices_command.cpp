@@ -19,8 +19,8 @@ int run_devices() {
   }
   for (size_t i = 0; i < list.devices.size(); ++i) {
     const auto& d = list.devices[i];
-    std::printf("%zu  %s %s  uri %s  usb %04x:%04x\n", i, d.vendor.c_str(), d.name.c_str(), d.uri.c_str(),
-                d.usb_vendor_id, d.usb_product_id);
+    std::printf("%zu  %s %s  uri %s  usb %04x:%04x\n", i, d.vendor.c_str(), d.name.c_str(),
+                d.uri.c_str(), d.usb_vendor_id, d.usb_product_id);
   }
   return kExitOk;
 }

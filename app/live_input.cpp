@@ -19,7 +19,8 @@ std::atomic<bool> g_interrupted{false};  // lock-free: set from the signal handl
 
 extern "C" void on_interrupt(int) {
   g_interrupted.store(true);
-  static const char kNote[] = "\nactivemap: interrupted: stopping the camera (Ctrl-C again to abort)\n";
+  static const char kNote[] =
+      "\nactivemap: interrupted: stopping the camera (Ctrl-C again to abort)\n";
   [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kNote, sizeof kNote - 1);
 }
 
@@ -71,9 +72,10 @@ class InterruptibleLiveSource final : public hw::FrameSource {
 
 }  // namespace
 
-std::unique_ptr<hw::FrameSource> open_live_source_for_command(const std::string& command, const std::string& device,
-                                                              const std::string& intrinsics, int max_frames,
-                                                              int* rc) {
+std::unique_ptr<hw::FrameSource> open_live_source_for_command(const std::string& command,
+                                                              const std::string& device,
+                                                              const std::string& intrinsics,
+                                                              int max_frames, int* rc) {
   hw::live::OpenNi2Options opt;
   opt.device = device;
   opt.max_frames = max_frames;
@@ -92,7 +94,8 @@ std::unique_ptr<hw::FrameSource> open_live_source_for_command(const std::string&
   auto camera = hw::live::OpenNi2FrameSource::open(opt);
   if (!camera) {
     const std::string& why = camera.why();
-    const bool which_device = why.starts_with("no OpenNI2 device") || why.starts_with("cannot open OpenNI2 device");
+    const bool which_device =
+        why.starts_with("no OpenNI2 device") || why.starts_with("cannot open OpenNI2 device");
     const std::string option = device.empty() ? "--live" : "--live " + device;
     std::fprintf(stderr, "activemap %s: %s: %s%s\n", command.c_str(), option.c_str(), why.c_str(),
                  which_device ? " (activemap devices lists them)" : "");
@@ -101,15 +104,19 @@ std::unique_ptr<hw::FrameSource> open_live_source_for_command(const std::string&
   }
   for (const auto& w : (*camera)->warnings()) spdlog::warn("{}", w);
   const slam::PinholeCamera K = (*camera)->intrinsics();
-  spdlog::info("live camera {}: intrinsics fx {:.1f} fy {:.1f} cx {:.1f} cy {:.1f} ({}); Ctrl-C ends the run",
-               (*camera)->name(), K.fx, K.fy, K.cx, K.cy, intrinsics.empty() ? "from the field of view" : intrinsics);
+  spdlog::info(
+      "live camera {}: intrinsics fx {:.1f} fy {:.1f} cx {:.1f} cy {:.1f} ({}); Ctrl-C ends the "
+      "run",
+      (*camera)->name(), K.fx, K.fy, K.cx, K.cy,
+      intrinsics.empty() ? "from the field of view" : intrinsics);
   return std::make_unique<InterruptibleLiveSource>(std::move(*camera));
 }
 
 bool live_poses_ok(const std::string& command, const std::string& poses) {
   if (poses.empty() || poses == "tracked") return true;
   std::fprintf(stderr,
-               "activemap %s: --poses %s: a live camera has no arm and no ground truth; use --poses tracked\n",
+               "activemap %s: --poses %s: a live camera has no arm and no ground truth; use "
+               "--poses tracked\n",
                command.c_str(), poses.c_str());
   return false;
 }

@@ -12,9 +12,10 @@
 
 namespace activemap::app {
 
-std::unique_ptr<hw::FrameSource> open_live_source_for_command(const std::string& command, const std::string& device,
-                                                              const std::string& intrinsics, int max_frames,
-                                                              int* rc);
+std::unique_ptr<hw::FrameSource> open_live_source_for_command(const std::string& command,
+                                                              const std::string& device,
+                                                              const std::string& intrinsics,
+                                                              int max_frames, int* rc);
 
 // A live camera has no arm and no ground truth: only tracked poses (or none given). Prints
 // the error otherwise.

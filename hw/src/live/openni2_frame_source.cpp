@@ -21,7 +21,8 @@ using SteadyClock = std::chrono::steady_clock;
 std::string oni_error() {
   std::string e = openni::OpenNI::getExtendedError();
   while (!e.empty() && (e.back() == '\n' || e.back() == ' ' || e.back() == '\t')) e.pop_back();
-  while (!e.empty() && (e.front() == '\n' || e.front() == ' ' || e.front() == '\t')) e.erase(e.begin());
+  while (!e.empty() && (e.front() == '\n' || e.front() == ' ' || e.front() == '\t'))
+    e.erase(e.begin());
   return e;
 }
 
@@ -36,7 +37,9 @@ class Runtime {
   Runtime(const Runtime&) = delete;
   Runtime& operator=(const Runtime&) = delete;
   bool ok() const { return status_ == openni::STATUS_OK; }
-  std::string why() const { return "OpenNI2 did not start" + (error_.empty() ? std::string() : ": " + error_); }
+  std::string why() const {
+    return "OpenNI2 did not start" + (error_.empty() ? std::string() : ": " + error_);
+  }
 
  private:
   openni::Status status_;
@@ -77,8 +80,8 @@ std::string mode_text(const openni::VideoMode& m) {
 // The supported mode nearest the wanted one among those of an accepted pixel format: the
 // resolution first (and, for depth, the colour image's aspect ratio), then the rate.
 std::optional<openni::VideoMode> nearest_mode(const openni::SensorInfo& sensor,
-                                              const std::vector<openni::PixelFormat>& formats, int width, int height,
-                                              int fps) {
+                                              const std::vector<openni::PixelFormat>& formats,
+                                              int width, int height, int fps) {
   const auto& modes = sensor.getSupportedVideoModes();
   std::optional<openni::VideoMode> best;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -88,9 +91,10 @@ std::optional<openni::VideoMode> nearest_mode(const openni::SensorInfo& sensor,
     if (f == formats.end()) continue;
     const bool same_aspect = static_cast<int64_t>(m.getResolutionX()) * height ==
                              static_cast<int64_t>(m.getResolutionY()) * width;
-    const double cost = (same_aspect ? 0.0 : 1e9) +
-                        1e3 * (std::abs(m.getResolutionX() - width) + std::abs(m.getResolutionY() - height)) +
-                        std::abs(m.getFps() - fps) + static_cast<double>(f - formats.begin());
+    const double cost =
+        (same_aspect ? 0.0 : 1e9) +
+        1e3 * (std::abs(m.getResolutionX() - width) + std::abs(m.getResolutionY() - height)) +
+        std::abs(m.getFps() - fps) + static_cast<double>(f - formats.begin());
     if (cost < best_cost) {
       best_cost = cost;
       best = m;
@@ -121,7 +125,8 @@ using Held = std::deque<openni::VideoFrameRef>;
 
 // The newest colour image and the depth image nearest it in time whose device times differ
 // by at most max_gap_us: their positions in the queues, or nullopt.
-std::optional<std::pair<size_t, size_t>> best_pair(const Held& colour, const Held& depth, double max_gap_us) {
+std::optional<std::pair<size_t, size_t>> best_pair(const Held& colour, const Held& depth,
+                                                   double max_gap_us) {
   for (size_t ci = colour.size(); ci-- > 0;) {
     const double tc = static_cast<double>(colour[ci].getTimestamp());
     std::optional<size_t> best;
@@ -178,7 +183,8 @@ struct OpenNi2FrameSource::Device {
     if (depth_started) depth.stop();
     // OpenNI2's own test driver (Dummy) lets its frame threads run to their next 33 ms tick
     // after stop() and crashes when the stream is destroyed first; 150 ms covers that.
-    if (colour_started || depth_started) std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    if (colour_started || depth_started)
+      std::this_thread::sleep_for(std::chrono::milliseconds(150));
     colour.destroy();
     depth.destroy();
     if (device.isValid()) device.close();
@@ -207,15 +213,17 @@ Status OpenNi2FrameSource::Device::open_streams() {
   const openni::SensorInfo* colour_info = device.getSensorInfo(openni::SENSOR_COLOR);
   const openni::SensorInfo* depth_info = device.getSensorInfo(openni::SENSOR_DEPTH);
   if (!colour_info || !depth_info)
-    return Status::bad_input("OpenNI2 device " + info.uri + " has no " + (colour_info ? "depth" : "colour") +
-                             " camera");
-  const auto colour_mode =
-      nearest_mode(*colour_info, {openni::PIXEL_FORMAT_RGB888}, options.width, options.height, options.fps);
-  if (!colour_mode) return Status::bad_input("OpenNI2 device " + info.uri + " has no RGB888 colour mode");
-  const auto depth_mode =
-      nearest_mode(*depth_info, {openni::PIXEL_FORMAT_DEPTH_1_MM, openni::PIXEL_FORMAT_DEPTH_100_UM},
-                   colour_mode->getResolutionX(), colour_mode->getResolutionY(), colour_mode->getFps());
-  if (!depth_mode) return Status::bad_input("OpenNI2 device " + info.uri + " has no millimetre depth mode");
+    return Status::bad_input("OpenNI2 device " + info.uri + " has no " +
+                             (colour_info ? "depth" : "colour") + " camera");
+  const auto colour_mode = nearest_mode(*colour_info, {openni::PIXEL_FORMAT_RGB888}, options.width,
+                                        options.height, options.fps);
+  if (!colour_mode)
+    return Status::bad_input("OpenNI2 device " + info.uri + " has no RGB888 colour mode");
+  const auto depth_mode = nearest_mode(
+      *depth_info, {openni::PIXEL_FORMAT_DEPTH_1_MM, openni::PIXEL_FORMAT_DEPTH_100_UM},
+      colour_mode->getResolutionX(), colour_mode->getResolutionY(), colour_mode->getFps());
+  if (!depth_mode)
+    return Status::bad_input("OpenNI2 device " + info.uri + " has no millimetre depth mode");
 
   if (colour.create(device, openni::SENSOR_COLOR) != openni::STATUS_OK)
     return Status::failure("OpenNI2 device " + info.uri + ": colour stream: " + oni_error());
@@ -223,11 +231,12 @@ Status OpenNi2FrameSource::Device::open_streams() {
     return Status::failure("OpenNI2 device " + info.uri + ": depth stream: " + oni_error());
   auto set_mode = [&](openni::VideoStream& s, const openni::VideoMode& m, const char* what) {
     const openni::VideoMode now = s.getVideoMode();
-    const bool same = now.getResolutionX() == m.getResolutionX() && now.getResolutionY() == m.getResolutionY() &&
-                      now.getFps() == m.getFps() && now.getPixelFormat() == m.getPixelFormat();
+    const bool same = now.getResolutionX() == m.getResolutionX() &&
+                      now.getResolutionY() == m.getResolutionY() && now.getFps() == m.getFps() &&
+                      now.getPixelFormat() == m.getPixelFormat();
     if (!same && s.setVideoMode(m) != openni::STATUS_OK)
-      warnings.push_back(std::string(what) + ": the device kept " + mode_text(s.getVideoMode()) + " instead of " +
-                         mode_text(m));
+      warnings.push_back(std::string(what) + ": the device kept " + mode_text(s.getVideoMode()) +
+                         " instead of " + mode_text(m));
   };
   set_mode(colour, *colour_mode, "colour");
   set_mode(depth, *depth_mode, "depth");
@@ -235,15 +244,18 @@ Status OpenNi2FrameSource::Device::open_streams() {
   colour.setMirroringEnabled(false);
   depth.setMirroringEnabled(false);
   if (device.isImageRegistrationModeSupported(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR) &&
-      device.setImageRegistrationMode(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR) == openni::STATUS_OK) {
+      device.setImageRegistrationMode(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR) ==
+          openni::STATUS_OK) {
     registered = true;
   } else {
-    warnings.push_back("OpenNI2 device " + info.uri +
-                       " does not register depth to colour: depth is the depth camera's own view, a few cm beside "
-                       "the colour camera's");
+    warnings.push_back(
+        "OpenNI2 device " + info.uri +
+        " does not register depth to colour: depth is the depth camera's own view, a few cm beside "
+        "the colour camera's");
   }
   if (device.setDepthColorSyncEnabled(true) != openni::STATUS_OK)
-    warnings.push_back("OpenNI2 device " + info.uri + " does not synchronise colour and depth: " + oni_error());
+    warnings.push_back("OpenNI2 device " + info.uri +
+                       " does not synchronise colour and depth: " + oni_error());
   const openni::VideoMode cm = colour.getVideoMode();
   depth_unit_m = metres_per_unit(depth.getVideoMode().getPixelFormat());
   mode = mode_text(cm);
@@ -253,27 +265,33 @@ Status OpenNi2FrameSource::Device::open_streams() {
     K.height = cm.getResolutionY();
   } else {
     auto fov_K = intrinsics_from_field_of_view(cm.getResolutionX(), cm.getResolutionY(),
-                                               colour.getHorizontalFieldOfView(), colour.getVerticalFieldOfView());
+                                               colour.getHorizontalFieldOfView(),
+                                               colour.getVerticalFieldOfView());
     if (!fov_K)
-      return Status::bad_input("OpenNI2 device " + info.uri + " reports no usable field of view (" + fov_K.why() +
-                               "): give --intrinsics fx,fy,cx,cy");
+      return Status::bad_input("OpenNI2 device " + info.uri + " reports no usable field of view (" +
+                               fov_K.why() + "): give --intrinsics fx,fy,cx,cy");
     K = *fov_K;
   }
   // Started last, once nothing can refuse the device (the Dummy driver's frame threads
   // do not stop when stopped right after they start).
   if (colour.start() != openni::STATUS_OK)
-    return Status::failure("OpenNI2 device " + info.uri + ": colour stream does not start: " + oni_error());
+    return Status::failure("OpenNI2 device " + info.uri +
+                           ": colour stream does not start: " + oni_error());
   colour_started = true;
   if (depth.start() != openni::STATUS_OK)
-    return Status::failure("OpenNI2 device " + info.uri + ": depth stream does not start: " + oni_error());
+    return Status::failure("OpenNI2 device " + info.uri +
+                           ": depth stream does not start: " + oni_error());
   depth_started = true;
   return Status();
 }
 
-Result<std::unique_ptr<OpenNi2FrameSource>> OpenNi2FrameSource::open(const OpenNi2Options& options) {
+Result<std::unique_ptr<OpenNi2FrameSource>> OpenNi2FrameSource::open(
+    const OpenNi2Options& options) {
   if (options.timeout_ms <= 0 || options.timeouts_to_end <= 0 || options.max_frames < 0 ||
-      options.width <= 0 || options.height <= 0 || options.fps <= 0 || !(options.max_pair_gap_s >= 0.0))
-    return Status::bad_input("OpenNI2 options: sizes, rates, timeouts and max_frames must be positive");
+      options.width <= 0 || options.height <= 0 || options.fps <= 0 ||
+      !(options.max_pair_gap_s >= 0.0))
+    return Status::bad_input(
+        "OpenNI2 options: sizes, rates, timeouts and max_frames must be positive");
   auto d = std::make_unique<Device>();
   d->options = options;
   if (!d->runtime.ok())
@@ -320,7 +338,8 @@ FrameRead OpenNi2FrameSource::next() {
   Device& d = *d_;
   const OpenNi2Options& o = d.options;
   if (!d.end_reason.empty()) return d.end(d.end_reason);
-  if (o.max_frames > 0 && d.frames >= o.max_frames) return d.end(std::to_string(d.frames) + " frames (max_frames)");
+  if (o.max_frames > 0 && d.frames >= o.max_frames)
+    return d.end(std::to_string(d.frames) + " frames (max_frames)");
   const auto deadline = SteadyClock::now() + std::chrono::milliseconds(o.timeout_ms);
   openni::VideoStream* streams[2] = {&d.colour, &d.depth};
   constexpr int kSliceMs = 100;  // how often a stop request and an unplugged device are noticed
@@ -328,7 +347,8 @@ FrameRead OpenNi2FrameSource::next() {
     if (o.stop && o.stop->load()) return d.end("interrupted");
     if (d.watch->gone()) return d.end("device disconnected (" + d.info.uri + ")");
     const auto left_ms =
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - SteadyClock::now()).count();
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - SteadyClock::now())
+            .count();
     if (left_ms <= 0) break;
     int ready = -1;
     const openni::Status st = openni::OpenNI::waitForAnyStream(
@@ -349,12 +369,18 @@ FrameRead OpenNi2FrameSource::next() {
     const openni::VideoFrameRef c = d.held_colour[pair->first];
     const openni::VideoFrameRef z = d.held_depth[pair->second];
     // These and everything older are used up.
-    d.held_colour.erase(d.held_colour.begin(), d.held_colour.begin() + static_cast<std::ptrdiff_t>(pair->first) + 1);
-    d.held_depth.erase(d.held_depth.begin(), d.held_depth.begin() + static_cast<std::ptrdiff_t>(pair->second) + 1);
-    ColourImageView colour_view{static_cast<const uint8_t*>(c.getData()), c.getWidth(), c.getHeight(), c.getStrideInBytes(),
-                       c.getTimestamp()};
-    DepthImageView depth_view{static_cast<const uint16_t*>(z.getData()), z.getWidth(), z.getHeight(), z.getStrideInBytes(),
-                      d.depth_unit_m, z.getTimestamp()};
+    d.held_colour.erase(d.held_colour.begin(),
+                        d.held_colour.begin() + static_cast<std::ptrdiff_t>(pair->first) + 1);
+    d.held_depth.erase(d.held_depth.begin(),
+                       d.held_depth.begin() + static_cast<std::ptrdiff_t>(pair->second) + 1);
+    ColourImageView colour_view{static_cast<const uint8_t*>(c.getData()), c.getWidth(),
+                                c.getHeight(), c.getStrideInBytes(), c.getTimestamp()};
+    DepthImageView depth_view{static_cast<const uint16_t*>(z.getData()),
+                              z.getWidth(),
+                              z.getHeight(),
+                              z.getStrideInBytes(),
+                              d.depth_unit_m,
+                              z.getTimestamp()};
     auto frame = assemble_live_frame(colour_view, depth_view, d.K, o.distortion, d.position);
     d.timeouts_in_row = 0;
     if (!frame) return d.bad(frame.why());
@@ -366,8 +392,8 @@ FrameRead OpenNi2FrameSource::next() {
     return r;
   }
   if (++d.timeouts_in_row >= o.timeouts_to_end)
-    return d.end("no frame from " + d.info.uri + " for " + std::to_string(d.timeouts_in_row) + " x " +
-                 std::to_string(o.timeout_ms) + " ms");
+    return d.end("no frame from " + d.info.uri + " for " + std::to_string(d.timeouts_in_row) +
+                 " x " + std::to_string(o.timeout_ms) + " ms");
   return d.bad("no frame within " + std::to_string(o.timeout_ms) + " ms");
 }
 

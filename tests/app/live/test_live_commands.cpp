@@ -55,18 +55,22 @@ TEST(LiveCommands, WithoutADeviceTrackAndMapSaySoAndExit2) {
   const TempDir tmp;
   const auto track = run_activemap("track --live --out " + (tmp.path() / "t").string());
   EXPECT_EQ(track.status, 2) << track.output;
-  EXPECT_NE(track.output.find(
-                "activemap track: --live: no OpenNI2 device connected (activemap devices lists them)"),
-            std::string::npos)
+  EXPECT_NE(
+      track.output.find(
+          "activemap track: --live: no OpenNI2 device connected (activemap devices lists them)"),
+      std::string::npos)
       << track.output;
   const auto map = run_activemap("map --live --detector onnx --out " + (tmp.path() / "m").string());
   EXPECT_EQ(map.status, 2) << map.output;
-  EXPECT_NE(map.output.find("activemap map: --live: no OpenNI2 device connected (activemap devices lists them)"),
-            std::string::npos)
+  EXPECT_NE(
+      map.output.find(
+          "activemap map: --live: no OpenNI2 device connected (activemap devices lists them)"),
+      std::string::npos)
       << map.output;
   const auto second = run_activemap("track --live 1 --out " + (tmp.path() / "t1").string());
   EXPECT_EQ(second.status, 2) << second.output;
-  EXPECT_NE(second.output.find("activemap track: --live 1: no OpenNI2 device connected"), std::string::npos)
+  EXPECT_NE(second.output.find("activemap track: --live 1: no OpenNI2 device connected"),
+            std::string::npos)
       << second.output;
   EXPECT_FALSE(std::filesystem::exists(tmp.path() / "t"));
 }
@@ -78,12 +82,14 @@ TEST(LiveCommands, OptionsALiveCameraCannotServeAreBadInput) {
     std::string args, message;
   };
   for (const Case& c : {
-           Case{"track --live --poses groundtruth" + out, "a live camera has no arm and no ground truth"},
+           Case{"track --live --poses groundtruth" + out,
+                "a live camera has no arm and no ground truth"},
            Case{"track --live --poses arm" + out, "a live camera has no arm and no ground truth"},
            Case{"map --live" + out, "with --live give --detector"},
            Case{"track --live --tum ../shared/data/rgbd/tum_fr1_xyz_37f" + out, "excludes"},
            Case{"track --live --intrinsics 1,2" + out, "--intrinsics"},
-           Case{"map --scene assets/scenes/default.yaml --detector onnx" + out, "need --tum or --live"},
+           Case{"map --scene assets/scenes/default.yaml --detector onnx" + out,
+                "need --tum or --live"},
        }) {
     const auto r = run_activemap(c.args);
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
@@ -95,29 +101,34 @@ TEST(LiveCommands, TrackOnTheDummyDeviceRunsToMaxFramesAndWritesItsOutputs) {
   if (!dummy_driver_installed()) GTEST_SKIP() << "no " << OPENNI2_DUMMY_DRIVER;
   const TempDir tmp;
   const auto out = tmp.path() / "track";
-  const auto r = run_activemap(std::string("track ") + kDummy + " --max-frames 12 --out " + out.string());
+  const auto r =
+      run_activemap(std::string("track ") + kDummy + " --max-frames 12 --out " + out.string());
   // The dummy shows a small disc on black: nothing to track, so exit 1 (no frame with a
   // pose), but every frame was read and the outputs are written.
   EXPECT_TRUE(r.status == 0 || r.status == 1) << r.output;
-  EXPECT_NE(r.output.find("live camera stopped after 12 frames: 12 frames (max_frames)"), std::string::npos)
+  EXPECT_NE(r.output.find("live camera stopped after 12 frames: 12 frames (max_frames)"),
+            std::string::npos)
       << r.output;
   ASSERT_TRUE(std::filesystem::exists(out / "tracking.txt")) << r.output;
   EXPECT_EQ(lines(read_text(out / "tracking.txt"), "#"), 12);
   EXPECT_TRUE(std::filesystem::exists(out / "trajectory.tum"));
   const auto run = nlohmann::json::parse(read_text(out / "run.json"));
-  EXPECT_NE(run["config"]["source"].get<std::string>().find("openni2:Dummy"), std::string::npos) << run.dump();
+  EXPECT_NE(run["config"]["source"].get<std::string>().find("openni2:Dummy"), std::string::npos)
+      << run.dump();
 }
 
 TEST(LiveCommands, MapOnTheDummyDeviceReadsItsFramesWithTheDetector) {
   if (!dummy_driver_installed()) GTEST_SKIP() << "no " << OPENNI2_DUMMY_DRIVER;
   const TempDir tmp;
-  const auto r = run_activemap(std::string("map ") + kDummy + " --detector onnx --max-frames 5 --out " +
-                               (tmp.path() / "map").string());
+  const auto r =
+      run_activemap(std::string("map ") + kDummy + " --detector onnx --max-frames 5 --out " +
+                    (tmp.path() / "map").string());
   // No desk in the dummy's images: no table plane, nothing mapped (exit 1, said so).
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("detections from FastestDet"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("live camera stopped after 5 frames"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("activemap map: no frame could be mapped"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("activemap map: no frame could be mapped"), std::string::npos)
+      << r.output;
 }
 
 TEST(LiveCommands, CtrlCStopsALiveTrackRunWhichStillWritesItsOutputs) {
@@ -131,13 +142,15 @@ TEST(LiveCommands, CtrlCStopsALiveTrackRunWhichStillWritesItsOutputs) {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(fd, STDOUT_FILENO);
     dup2(fd, STDERR_FILENO);
-    execl(ACTIVEMAP_BINARY, ACTIVEMAP_BINARY, "track", "--live", "Dummy", "--intrinsics", "290,290,159.5,119.5",
-          "--out", out.c_str(), static_cast<char*>(nullptr));
+    execl(ACTIVEMAP_BINARY, ACTIVEMAP_BINARY, "track", "--live", "Dummy", "--intrinsics",
+          "290,290,159.5,119.5", "--out", out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   // Wait until the camera runs (its first frames tracked), then Ctrl-C.
   const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  auto elapsed_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   while (read_text(log).find("Ctrl-C ends the run") == std::string::npos && elapsed_s() < 60)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   std::this_thread::sleep_for(std::chrono::milliseconds(1000));
@@ -152,12 +165,14 @@ TEST(LiveCommands, CtrlCStopsALiveTrackRunWhichStillWritesItsOutputs) {
     FAIL() << "still running 120 s after Ctrl-C:\n" << read_text(log);
   }
   const std::string text = read_text(log);
-  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0) << "\n"
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal "
+                                 << (WIFSIGNALED(status) ? WTERMSIG(status) : 0) << "\n"
                                  << text;
   EXPECT_TRUE(WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 1) << text;
   EXPECT_NE(text.find("frames: interrupted"), std::string::npos) << text;
   ASSERT_TRUE(std::filesystem::exists(out / "tracking.txt")) << text;
-  EXPECT_GT(lines(read_text(out / "tracking.txt"), "#"), 3) << text;  // about 30 frames a second for 1 s
+  EXPECT_GT(lines(read_text(out / "tracking.txt"), "#"), 3)
+      << text;  // about 30 frames a second for 1 s
   EXPECT_TRUE(std::filesystem::exists(out / "run.json")) << text;
 }
 

@@ -33,7 +33,8 @@ std::vector<uint16_t> depth_buffer(int w, int h, int pad_px) {
   std::vector<uint16_t> b(static_cast<size_t>((w + pad_px) * h), 0xFFFF);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      b[static_cast<size_t>(y * (w + pad_px) + x)] = x == y ? 0 : static_cast<uint16_t>(500 + 10 * x + y);
+      b[static_cast<size_t>(y * (w + pad_px) + x)] =
+          x == y ? 0 : static_cast<uint16_t>(500 + 10 * x + y);
   return b;
 }
 
@@ -61,7 +62,8 @@ TEST(DepthToMetres, RefusesAnEmptyViewAShortStrideAndABadUnit) {
   EXPECT_EQ(depth_to_metres({nullptr, 4, 4, 8, 1e-3, 0}).status().kind(), ErrorKind::kBadInput);
   EXPECT_EQ(depth_to_metres({buf.data(), 4, 4, 6, 1e-3, 0}).status().kind(), ErrorKind::kBadInput);
   EXPECT_EQ(depth_to_metres({buf.data(), 4, 4, 8, 0.0, 0}).status().kind(), ErrorKind::kBadInput);
-  EXPECT_EQ(depth_to_metres({buf.data(), 4, 4, 8, std::nan(""), 0}).status().kind(), ErrorKind::kBadInput);
+  EXPECT_EQ(depth_to_metres({buf.data(), 4, 4, 8, std::nan(""), 0}).status().kind(),
+            ErrorKind::kBadInput);
 }
 
 TEST(AssembleLiveFrame, PaddedRgbAndMillimetresBecomeAFrameTheSessionsAccept) {
@@ -95,7 +97,8 @@ TEST(AssembleLiveFrame, TheFrameOwnsItsBuffers) {
   const int w = 8, h = 6;
   auto rgb = rgb_buffer(w, h, 0);
   auto depth = depth_buffer(w, h, 0);
-  auto f = assemble_live_frame({rgb.data(), w, h, 3 * w, 0}, {depth.data(), w, h, 2 * w, 1e-3, 0}, camera(), {}, 0);
+  auto f = assemble_live_frame({rgb.data(), w, h, 3 * w, 0}, {depth.data(), w, h, 2 * w, 1e-3, 0},
+                               camera(), {}, 0);
   ASSERT_TRUE(f.ok()) << f.why();
   // The driver reuses its buffers for the next frame: the frame must not change.
   std::fill(rgb.begin(), rgb.end(), uint8_t{0});
@@ -107,18 +110,20 @@ TEST(AssembleLiveFrame, TheFrameOwnsItsBuffers) {
 TEST(AssembleLiveFrame, DepthOfHalfTheSizeIsResizedNearestAndAnotherAspectRatioRefused) {
   const auto rgb = rgb_buffer(16, 12, 0);
   const auto depth = depth_buffer(8, 6, 0);
-  auto f = assemble_live_frame({rgb.data(), 16, 12, 48, 0}, {depth.data(), 8, 6, 16, 1e-3, 0}, camera(), {}, 0);
+  auto f = assemble_live_frame({rgb.data(), 16, 12, 48, 0}, {depth.data(), 8, 6, 16, 1e-3, 0},
+                               camera(), {}, 0);
   ASSERT_TRUE(f.ok()) << f.why();
   ASSERT_EQ(f->depth.cols, 16);
   ASSERT_EQ(f->depth.rows, 12);
   for (int y = 0; y < 12; ++y)
     for (int x = 0; x < 16; ++x) {
       const int sx = x / 2, sy = y / 2;  // nearest: each depth pixel covers 2 x 2 colour pixels
-      EXPECT_NEAR(f->depth.at<float>(y, x), sx == sy ? 0.0 : (500 + 10 * sx + sy) * 1e-3, 1e-6) << x << "," << y;
+      EXPECT_NEAR(f->depth.at<float>(y, x), sx == sy ? 0.0 : (500 + 10 * sx + sy) * 1e-3, 1e-6)
+          << x << "," << y;
     }
   const auto wide = depth_buffer(8, 4, 0);
-  const auto refused =
-      assemble_live_frame({rgb.data(), 16, 12, 48, 0}, {wide.data(), 8, 4, 16, 1e-3, 0}, camera(), {}, 0);
+  const auto refused = assemble_live_frame({rgb.data(), 16, 12, 48, 0},
+                                           {wide.data(), 8, 4, 16, 1e-3, 0}, camera(), {}, 0);
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.status().kind(), ErrorKind::kBadInput);
   EXPECT_NE(refused.why().find("8x4"), std::string::npos) << refused.why();
@@ -130,7 +135,9 @@ TEST(AssembleLiveFrame, RefusesAnEmptyOrShortColourImage) {
   const DepthImageView d{depth.data(), 4, 4, 8, 1e-3, 0};
   EXPECT_FALSE(assemble_live_frame({nullptr, 4, 4, 12, 0}, d, camera(), {}, 0).ok());
   EXPECT_FALSE(assemble_live_frame({rgb.data(), 4, 4, 11, 0}, d, camera(), {}, 0).ok());
-  EXPECT_FALSE(assemble_live_frame({rgb.data(), 4, 4, 12, 0}, {nullptr, 4, 4, 8, 1e-3, 0}, camera(), {}, 0).ok());
+  EXPECT_FALSE(
+      assemble_live_frame({rgb.data(), 4, 4, 12, 0}, {nullptr, 4, 4, 8, 1e-3, 0}, camera(), {}, 0)
+          .ok());
 }
 
 TEST(IntrinsicsFromFieldOfView, TheImageEdgesAreAtHalfTheFieldOfView) {
@@ -155,7 +162,8 @@ TEST(IntrinsicsFromFieldOfView, TheImageEdgesAreAtHalfTheFieldOfView) {
 
 TEST(IntrinsicsFromFieldOfView, RefusesNoFieldOfViewAndNoSize) {
   // OpenNI2 reports 0 when a driver does not know its field of view.
-  EXPECT_EQ(intrinsics_from_field_of_view(640, 480, 0.0, 0.0).status().kind(), ErrorKind::kBadInput);
+  EXPECT_EQ(intrinsics_from_field_of_view(640, 480, 0.0, 0.0).status().kind(),
+            ErrorKind::kBadInput);
   EXPECT_FALSE(intrinsics_from_field_of_view(640, 480, std::numbers::pi, 0.8).ok());
   EXPECT_FALSE(intrinsics_from_field_of_view(0, 480, 1.0, 0.8).ok());
   EXPECT_FALSE(intrinsics_from_field_of_view(640, 480, std::nan(""), 0.8).ok());

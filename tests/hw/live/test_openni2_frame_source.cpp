@@ -26,7 +26,8 @@ OpenNi2Options dummy_options() {
 
 TEST(OpenNi2Devices, WithoutADeviceTheListIsEmptyAndOpeningSaysSo) {
   const DeviceList list = list_devices();
-  if (!list.devices.empty()) GTEST_SKIP() << "an OpenNI2 device is attached: " << list.devices[0].uri;
+  if (!list.devices.empty())
+    GTEST_SKIP() << "an OpenNI2 device is attached: " << list.devices[0].uri;
   for (const std::string device : {"", "0", "2"}) {
     OpenNi2Options o;
     o.device = device;
@@ -43,7 +44,8 @@ TEST(OpenNi2Devices, AnUnknownUriIsBadInputNamingIt) {
   const auto source = OpenNi2FrameSource::open(o);
   ASSERT_FALSE(source.ok());
   EXPECT_EQ(source.status().kind(), ErrorKind::kBadInput);
-  EXPECT_NE(source.why().find("cannot open OpenNI2 device 1d27/0601@9/99"), std::string::npos) << source.why();
+  EXPECT_NE(source.why().find("cannot open OpenNI2 device 1d27/0601@9/99"), std::string::npos)
+      << source.why();
 }
 
 TEST(OpenNi2FrameSource, DummyDeviceGivesMetricDepthBgrColourAndDeviceTimes) {
@@ -71,7 +73,8 @@ TEST(OpenNi2FrameSource, DummyDeviceGivesMetricDepthBgrColourAndDeviceTimes) {
     ASSERT_EQ(f.depth.rows, 240);
     EXPECT_EQ(f.K.fy, 291.0);
     // Row 0 of the dummy's depth is 2000 mm: 2 m, in every kept frame (its own buffer).
-    for (int x = 0; x < 320; x += 40) EXPECT_FLOAT_EQ(f.depth.at<float>(0, x), 2.0f) << i << " " << x;
+    for (int x = 0; x < 320; x += 40)
+      EXPECT_FLOAT_EQ(f.depth.at<float>(0, x), 2.0f) << i << " " << x;
     // Its colour pixel (0, 0) is blue only: B = 255 first in BGR.
     EXPECT_EQ(f.bgr.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 0, 0)) << i;
     // The device stamps both images frame * 33 ms: paired, no offset; times in seconds.
@@ -113,7 +116,8 @@ TEST(OpenNi2FrameSource, DummyDeviceEndsAfterMaxFramesAndOnAStopRequest) {
   stop.store(true);
   const auto t0 = std::chrono::steady_clock::now();
   const hw::FrameRead end = (*again)->next();
-  const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double waited_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(end.kind, hw::FrameRead::Kind::kEnd);
   EXPECT_EQ(end.why, "interrupted");
   EXPECT_LT(waited_s, 0.5);

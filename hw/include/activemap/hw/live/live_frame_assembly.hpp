@@ -16,10 +16,10 @@ namespace activemap::hw::live {
 // An 8-bit RGB image (R, G, B per pixel) in a driver's buffer.
 struct ColourImageView {
   const uint8_t* rgb = nullptr;
-  int width = 0;             // px
-  int height = 0;            // px
-  int stride_bytes = 0;      // bytes from one row to the next (>= 3 * width)
-  uint64_t timestamp_us = 0; // device clock, microseconds
+  int width = 0;              // px
+  int height = 0;             // px
+  int stride_bytes = 0;       // bytes from one row to the next (>= 3 * width)
+  uint64_t timestamp_us = 0;  // device clock, microseconds
 };
 
 // A 16-bit depth image in a driver's buffer: depth along the optical axis in units of
@@ -28,7 +28,7 @@ struct DepthImageView {
   const uint16_t* depth = nullptr;
   int width = 0;
   int height = 0;
-  int stride_bytes = 0;      // >= 2 * width
+  int stride_bytes = 0;  // >= 2 * width
   double metres_per_unit = 0.001;
   uint64_t timestamp_us = 0;
 };
@@ -43,9 +43,11 @@ Result<cv::Mat> depth_to_metres(const DepthImageView& depth);
 // colour image's (s), depth_time_offset = depth - colour (s), K at the colour size. The
 // frame owns its buffers. Bad input when a view is empty or malformed or the aspect ratios
 // differ (depth that is not registered to this colour image).
-Result<slam::RgbdFrame> assemble_live_frame(const ColourImageView& colour, const DepthImageView& depth,
+Result<slam::RgbdFrame> assemble_live_frame(const ColourImageView& colour,
+                                            const DepthImageView& depth,
                                             const slam::PinholeCamera& K,
-                                            const std::array<double, 5>& distortion, uint64_t index);
+                                            const std::array<double, 5>& distortion,
+                                            uint64_t index);
 
 // The pinhole intrinsics of a width x height image spanning hfov x vfov (rad): fx =
 // (width / 2) / tan(hfov / 2), fy likewise, principal point at the image centre
