@@ -162,6 +162,7 @@ struct OpenNi2FrameSource::Device {
   openni::Device device;
   openni::VideoStream colour, depth;
   bool colour_started = false, depth_started = false;
+  SteadyClock::time_point started_at{};
   std::unique_ptr<DisconnectWatch> watch;
   DeviceInfo info;
   slam::PinholeCamera K;
@@ -179,10 +180,15 @@ struct OpenNi2FrameSource::Device {
     if (watch) openni::OpenNI::removeDeviceDisconnectedListener(watch.get());
     held_colour.clear();
     held_depth.clear();
+    // OpenNI2's own test driver (Dummy) has two races, covered here at the cost of at most
+    // a quarter of a second when a source closes: a frame thread that is stopped before
+    // it has begun runs on (so streams stop no sooner than 100 ms after they started), and
+    // a stopped thread runs to its next 33 ms tick (so streams are destroyed 150 ms after
+    // they stopped).
+    if (colour_started || depth_started)
+      std::this_thread::sleep_until(started_at + std::chrono::milliseconds(100));
     if (colour_started) colour.stop();
     if (depth_started) depth.stop();
-    // OpenNI2's own test driver (Dummy) lets its frame threads run to their next 33 ms tick
-    // after stop() and crashes when the stream is destroyed first; 150 ms covers that.
     if (colour_started || depth_started)
       std::this_thread::sleep_for(std::chrono::milliseconds(150));
     colour.destroy();
@@ -273,7 +279,8 @@ Status OpenNi2FrameSource::Device::open_streams() {
     K = *fov_K;
   }
   // Started last, once nothing can refuse the device (the Dummy driver's frame threads
-  // do not stop when stopped right after they start).
+  // do not stop when stopped right after they start; ~Device waits for them).
+  started_at = SteadyClock::now();
   if (colour.start() != openni::STATUS_OK)
     return Status::failure("OpenNI2 device " + info.uri +
                            ": colour stream does not start: " + oni_error());

@@ -124,6 +124,30 @@ TEST(OpenNi2FrameSource, DummyDeviceEndsAfterMaxFramesAndOnAStopRequest) {
   EXPECT_EQ((*again)->next().kind, hw::FrameRead::Kind::kEnd);  // and stays ended
 }
 
+TEST(OpenNi2FrameSource, DummyDeviceWaitsAreBoundedBadFramesThenTheEnd) {
+  if (!dummy_driver_installed()) GTEST_SKIP() << "no " << OPENNI2_DUMMY_DRIVER;
+  // 1 ms waits on a 30 Hz device: most find no colour + depth pair (a bad frame that says
+  // so, the source goes on); the third in a row ends the source.
+  OpenNi2Options o = dummy_options();
+  o.timeout_ms = 1;
+  o.timeouts_to_end = 3;
+  auto source = OpenNi2FrameSource::open(o);
+  ASSERT_TRUE(source.ok()) << source.why();
+  int bad = 0;
+  hw::FrameRead r;
+  for (int i = 0; i < 200; ++i) {
+    r = (*source)->next();
+    if (r.kind == hw::FrameRead::Kind::kEnd) break;
+    if (r.kind == hw::FrameRead::Kind::kBad) {
+      EXPECT_EQ(r.why, "no frame within 1 ms");
+      ++bad;
+    }
+  }
+  ASSERT_EQ(r.kind, hw::FrameRead::Kind::kEnd) << "200 reads without an end";
+  EXPECT_EQ(r.why, "no frame from Dummy for 3 x 1 ms");
+  EXPECT_GE(bad, 2);  // the third timeout in a row is the end
+}
+
 TEST(OpenNi2FrameSource, DummyDeviceWithoutAFieldOfViewNeedsIntrinsics) {
   if (!dummy_driver_installed()) GTEST_SKIP() << "no " << OPENNI2_DUMMY_DRIVER;
   OpenNi2Options o;
