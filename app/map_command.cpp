@@ -132,7 +132,8 @@ int run_map(const MapOptions& o) {
     return kExitBadInput;
   }
   if (o.live && (o.detector.empty() || !o.detections.empty())) {
-    std::fprintf(stderr, "activemap map: with --live give --detector onnx|MODEL (detection files need recorded frames)\n");
+    std::fprintf(stderr,
+                 "activemap map: with --live give --detector onnx|MODEL (detection files need recorded frames)\n");
     return kExitBadInput;
   }
   if (o.live && !live_poses_ok("map", o.poses)) return kExitBadInput;

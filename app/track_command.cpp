@@ -1,7 +1,7 @@
 // activemap track: the camera's path (pipeline::TrackingSession) on a TUM RGB-D folder, on
-// the simulator along a scripted path or on a live OpenNI2 camera (until Ctrl-C), with tracked, ground-truth or arm (FK) poses; writes
-// the trajectory, keyframes and point map (tracked), the per-frame log and, with truth,
-// the errors.
+// the simulator along a scripted path or on a live OpenNI2 camera (until Ctrl-C), with
+// tracked, ground-truth or arm (FK) poses; writes the trajectory, keyframes and point map
+// (tracked), the per-frame log and, with truth, the errors.
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
