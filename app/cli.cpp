@@ -160,6 +160,10 @@ int run_cli(int argc, char** argv) {
   map_cmd->add_option("--intrinsics", map.intrinsics, "TUM: fr1|fr2|fr3|fx,fy,cx,cy")->needs(map_tum);
   map_cmd->add_option("--stride", map.stride, "TUM: use every n-th frame")->check(CLI::PositiveNumber)->needs(map_tum);
   map_cmd->add_option("--max-frames", map.max_frames, "TUM: at most this many frames (0 = all)")->needs(map_tum);
+  map_cmd->add_option("--truth", map.truth,
+                      "Recorded input: true objects (YAML, docs/formats.md) in the ground-truth trajectory's frame;\n"
+                      "scores the map (metrics.json), tracked maps aligned to the ground truth first")
+      ->excludes(map_scene);
   map_cmd->add_flag("--no-noise", map.no_noise, "Simulator: turn the sensor and detector noise off");
   map_cmd->add_option("--seed", map.seed, "Seed of the noise, the tracker and the mapper (default: the scene's)");
   map_cmd->add_option("--out", map.out, "Output folder (created)")->required();

@@ -86,6 +86,7 @@ struct MapOptions {
   std::string intrinsics;        // TUM: fr1|fr2|fr3|fx,fy,cx,cy (default: intrinsics.yaml or the folder name)
   int stride = 1;                // TUM: every n-th frame
   int max_frames = 0;            // TUM: 0 = all
+  std::filesystem::path truth;   // recorded input: true objects (YAML) to score the map against
   bool no_noise = false;
   std::optional<uint64_t> seed;  // sensor, detector, tracker and mapper seeds
   std::filesystem::path out;

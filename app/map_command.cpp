@@ -7,6 +7,8 @@
 //   --poses tracked|groundtruth|arm   the tracker (with the arm's FK prior where the frames
 //                                     have one), the ground truth (the simulator's, a TUM
 //                                     folder's groundtruth.txt) or the arm's FK alone
+//   --truth FILE                      recorded input: true objects to score the map against
+//                                     (app/truth_input.hpp)
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -27,6 +29,7 @@
 #include "sim_input.hpp"
 #include "run_info.hpp"
 #include "scene_input.hpp"
+#include "truth_input.hpp"
 #include "tum_input.hpp"
 
 namespace activemap::app {
@@ -41,6 +44,8 @@ struct MapInputs {
   std::unique_ptr<pipeline::PoseSource> poses;
   pipeline::TrackedPoseOptions tracked;
   std::unique_ptr<pipeline::Evaluation> evaluation;
+  pipeline::RecordingEvaluation* recording_truth = nullptr;  // --truth: the evaluation, as what it is
+  std::vector<slam::eval::StampedPose> groundtruth;          // a recording's ground-truth trajectory
   pipeline::MappingOptions options;
 };
 
@@ -101,6 +106,7 @@ int recorded_inputs(const MapOptions& o, const std::string& poses, MapInputs* in
   in->options.map_every = o.map_every;  // 0: the pose source's keyframes
   spdlog::info("TUM folder {}: {} frames, {} poses, detections from {}", o.tum.string(), *source->size(), poses,
                in->detections->name());
+  in->groundtruth = source->reader().groundtruth();
   in->frames = std::make_unique<hw::replay::TumFrameSource>(std::move(*source));
   return kExitOk;
 }
@@ -127,7 +133,18 @@ int run_map(const MapOptions& o) {
   }
   MapInputs in;
   in.options.map.mapper.seed = o.seed.value_or(1);
+  if (simulated && !o.truth.empty()) {
+    std::fprintf(stderr, "activemap map: --truth is for recorded input; a scene file has its own truth\n");
+    return kExitBadInput;
+  }
   if (const int rc = simulated ? simulated_inputs(o, *poses, &in) : recorded_inputs(o, *poses, &in)) return rc;
+  if (!o.truth.empty()) {
+    int rc = kExitOk;
+    auto truth = open_truth_for_command("map", o.truth, in.groundtruth, *poses, in.frames->name(), &rc);
+    if (!truth) return rc;
+    in.recording_truth = truth.get();
+    in.evaluation = std::move(truth);
+  }
   if (*poses == "tracked") {
     if (o.seed) in.tracked.tracker.seed = *o.seed;
     in.poses = std::make_unique<pipeline::TrackedPoses>(in.tracked);
@@ -144,12 +161,16 @@ int run_map(const MapOptions& o) {
   }
 
   const slam::ObjectMap& map = result.map;
+  if (in.recording_truth && !align_map_to_truth("map", *in.poses, result.mapped_poses, in.recording_truth))
+    return kExitFailure;
   const auto metrics = in.evaluation ? in.evaluation->score(map) : std::nullopt;
   write_map_results(o.out, map, session.builder().last_frame(), session.builder().last_pose(),
                     metrics ? &*metrics : nullptr,
                     in.scene ? "Object map of " + in.scene->file.filename().string() + " (" + o.views + " views, " +
                                    *poses + " poses)"
-                             : std::string());
+                             : "Object map of " + in.frames->name() + " (" + *poses + " poses) against " +
+                                   o.truth.filename().string(),
+                    in.recording_truth ? truth_metrics_fields(*in.recording_truth) : nlohmann::json::object());
   std::string written = "map.json, map.glb, overlay.png";
   RunInfo info;
   info.command = "map";
@@ -160,11 +181,19 @@ int run_map(const MapOptions& o) {
                  {"mapping", pipeline::to_json(in.options)}};
   if (*poses == "tracked") info.config["tracking"] = pipeline::to_json(in.tracked);
   if (*poses == "groundtruth") info.config["groundtruth"] = pipeline::to_json(pipeline::TrajectoryPoseOptions{});
+  if (!o.truth.empty()) info.config["truth"] = o.truth.string();
   if (metrics) {
     written += ", metrics.json, metrics.md";
     std::printf("%zu objects (of %zu true): mean 3D IoU %.3f, 2D IoU %.3f, CDE %.2f cm, YAE %.1f deg, %d missed\n",
-                map.objects.size(), in.scene->objects.size(), metrics->mean_iou3d, metrics->mean_iou2d,
+                map.objects.size(), metrics->rows.size(), metrics->mean_iou3d, metrics->mean_iou2d,
                 metrics->mean_cde_cm, metrics->mean_yae_deg, metrics->missed);
+    if (in.recording_truth)
+      for (const auto& r : metrics->rows)
+        std::printf("  %-12s %-8s %s\n", r.name.c_str(), to_string(r.shape),
+                    r.matched ? ("<- " + r.estimated_name + ": 3D IoU " + std::to_string(r.iou3d).substr(0, 5) +
+                                 ", CDE " + std::to_string(*r.cde_cm).substr(0, 5) + " cm")
+                                    .c_str()
+                              : "missed");
   } else {
     std::printf("%zu objects from %d keyframes (%s poses)\n", map.objects.size(), result.mapped_frames,
                 poses->c_str());

@@ -62,8 +62,8 @@ cv::Mat draw_map_overlay(const cv::Mat& bgr, const slam::ObjectMap& map, const s
   return out;
 }
 
-std::string metrics_json(const slam::eval::SceneObjectMetrics& m) {
-  nlohmann::json j;
+std::string metrics_json(const slam::eval::SceneObjectMetrics& m, const nlohmann::json& extra) {
+  nlohmann::json j = extra.is_object() ? extra : nlohmann::json::object();
   j["mean"] = {{"iou3d", m.mean_iou3d}, {"iou2d", m.mean_iou2d}, {"cde_cm", m.mean_cde_cm},
                {"yae_deg", m.mean_yae_deg}, {"missed", m.missed}, {"matched", m.matched},
                {"false_positives", m.false_positives}};
