@@ -127,7 +127,7 @@ int run_cli(int argc, char** argv) {
       "Build the object map (cuboids and cylinders, 9-DoF poses) from RGB-D frames with detections: the\n"
       "simulated desk (--scene, metrics against the truth) or a recorded TUM folder (--tum, FastestDet or\n"
       "detection files), with tracked, ground-truth or arm (FK) poses. Writes map.json, map.glb, overlay.png,\n"
-      "run.json and on the simulator metrics.json and metrics.md");
+      "run.json and on the simulator (or with --truth) metrics.json and metrics.md");
   auto* map_scene = map_cmd->add_option("--scene", map.scene, "Scene YAML file (the simulated desk)")
                         ->check(CLI::ExistingFile);
   auto* map_tum = map_cmd->add_option("--tum", map.tum, "TUM RGB-D folder (rgb.txt, depth.txt, ...)")

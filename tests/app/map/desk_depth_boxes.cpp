@@ -98,6 +98,7 @@ std::vector<DepthBox> boxes_above_table(const std::vector<Eigen::Vector3d>& clou
   for (const auto& p : cloud) {
     const double h = table.height(p);
     if (h < o.min_height_m || h > o.max_height_m) continue;
+    if (!o.window.isEmpty() && !o.window.contains(p.head<2>())) continue;
     Cell& c = cells[{static_cast<int>(std::floor(p.x() / o.cell_m)), static_cast<int>(std::floor(p.y() / o.cell_m))}];
     ++c.points;
     c.heights.push_back(h);
@@ -147,6 +148,50 @@ std::vector<DepthBox> boxes_above_table(const std::vector<Eigen::Vector3d>& clou
   }
   std::sort(boxes.begin(), boxes.end(), [](const DepthBox& a, const DepthBox& b) { return a.cells > b.cells; });
   return boxes;
+}
+
+std::optional<DepthBox> box_in_window(const std::vector<Eigen::Vector3d>& cloud, const TableFit& table,
+                                      const Eigen::AlignedBox2d& window, DepthBoxOptions options) {
+  options.window = window;
+  options.min_cells = 1;
+  const auto boxes = boxes_above_table(cloud, table, options);
+  if (boxes.empty()) return std::nullopt;
+  return boxes.front();
+}
+
+std::optional<DepthCylinder> cylinder_in_window(const std::vector<Eigen::Vector3d>& cloud, const TableFit& table,
+                                                const Eigen::AlignedBox2d& window, double band_low_m,
+                                                double band_high_m) {
+  std::vector<Eigen::Vector2d> band;
+  for (const auto& p : cloud) {
+    const double h = table.height(p);
+    if (h >= band_low_m && h <= band_high_m && window.contains(p.head<2>())) band.push_back(p.head<2>());
+  }
+  if (band.size() < 50) return std::nullopt;
+  // x^2 + y^2 + a x + b y + c = 0.
+  Eigen::MatrixXd A(band.size(), 3);
+  Eigen::VectorXd rhs(band.size());
+  for (size_t i = 0; i < band.size(); ++i) {
+    A.row(static_cast<Eigen::Index>(i)) << band[i].x(), band[i].y(), 1.0;
+    rhs(static_cast<Eigen::Index>(i)) = -band[i].squaredNorm();
+  }
+  const Eigen::Vector3d s = A.colPivHouseholderQr().solve(rhs);
+  const Eigen::Vector2d c(-s(0) / 2.0, -s(1) / 2.0);
+  const double r = std::sqrt(std::max(0.0, c.squaredNorm() - s(2)));
+  std::vector<double> heights;
+  for (const auto& p : cloud) {
+    const double h = table.height(p);
+    if (h > band_low_m && h <= band_high_m + 0.01 && (p.head<2>() - c).norm() <= r) heights.push_back(h);
+  }
+  if (heights.empty()) return std::nullopt;
+  std::sort(heights.begin(), heights.end());
+  DepthCylinder out;
+  out.height_m = heights[static_cast<size_t>(0.98 * (heights.size() - 1))];
+  out.diameter_m = 2.0 * r;
+  const double z_table = -(table.normal.x() * c.x() + table.normal.y() * c.y() + table.d) / table.normal.z();
+  out.centre = Eigen::Vector3d(c.x(), c.y(), z_table + out.height_m / 2.0);
+  out.points = static_cast<int>(band.size());
+  return out;
 }
 
 }  // namespace activemap::testing

@@ -6,6 +6,7 @@
 // minimum-area rectangle of its cells, the height of its highest points). How
 // tests/data/tum_fr1_xyz_truth.yaml was measured, and how its test checks it.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -50,10 +51,31 @@ struct DepthBoxOptions {
   int min_points_per_cell = 4;
   int min_cells = 12;
   double top_quantile = 0.98;  // the box's top: this quantile of its points' heights
+  // Only points whose x, y lie in this window (m, ground-truth frame; empty: everywhere).
+  Eigen::AlignedBox2d window;
 };
 
 // The boxes of the connected groups of cells above the table, largest first.
 std::vector<DepthBox> boxes_above_table(const std::vector<Eigen::Vector3d>& cloud, const TableFit& table,
                                         const DepthBoxOptions& options = {});
+
+// The box of the largest group of cells above the table inside `window` (x, y, m): one
+// object, measured inside a window drawn around it on the height map. nullopt: nothing.
+std::optional<DepthBox> box_in_window(const std::vector<Eigen::Vector3d>& cloud, const TableFit& table,
+                                      const Eigen::AlignedBox2d& window, DepthBoxOptions options = {});
+
+struct DepthCylinder {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // m, ground-truth frame
+  double diameter_m = 0.0, height_m = 0.0;
+  int points = 0;
+};
+
+// A cylinder (a cup) inside `window`: the circle fitted (algebraic, Kasa) to the x, y of
+// the points between band_low_m and band_high_m above the table (its wall and rim), its
+// height the 0.98 quantile of the heights of the points inside that circle up to
+// band_high_m + 1 cm. nullopt: fewer than 50 points in the band.
+std::optional<DepthCylinder> cylinder_in_window(const std::vector<Eigen::Vector3d>& cloud, const TableFit& table,
+                                                const Eigen::AlignedBox2d& window, double band_low_m,
+                                                double band_high_m);
 
 }  // namespace activemap::testing
