@@ -10,8 +10,8 @@ namespace activemap::app {
 
 std::unique_ptr<pipeline::RecordingEvaluation> open_truth_for_command(
     const std::string& command, const std::filesystem::path& truth_file,
-    std::vector<slam::eval::StampedPose> groundtruth, const std::string& poses, const std::string& source_name,
-    int* rc) {
+    std::vector<slam::eval::StampedPose> groundtruth, const std::string& poses,
+    const std::string& source_name, int* rc) {
   *rc = kExitBadInput;
   auto truth = pipeline::read_truth_objects(truth_file);
   if (!truth) {
@@ -19,20 +19,21 @@ std::unique_ptr<pipeline::RecordingEvaluation> open_truth_for_command(
     return nullptr;
   }
   if (truth->solids.empty()) {
-    std::fprintf(stderr, "activemap %s: --truth %s: no objects to score the map against\n", command.c_str(),
-                 truth_file.string().c_str());
+    std::fprintf(stderr, "activemap %s: --truth %s: no objects to score the map against\n",
+                 command.c_str(), truth_file.string().c_str());
     return nullptr;
   }
   if (poses != "groundtruth" && groundtruth.empty()) {
     std::fprintf(stderr,
-                 "activemap %s: --truth %s: %s has no ground-truth trajectory (groundtruth.txt) to align the %s "
+                 "activemap %s: --truth %s: %s has no ground-truth trajectory (groundtruth.txt) to "
+                 "align the %s "
                  "map to the truth frame (with one, or give --poses groundtruth)\n",
                  command.c_str(), truth_file.string().c_str(), source_name.c_str(), poses.c_str());
     return nullptr;
   }
   const size_t n = truth->solids.size();
-  auto evaluation =
-      std::make_unique<pipeline::RecordingEvaluation>(std::move(*truth), std::move(groundtruth), source_name);
+  auto evaluation = std::make_unique<pipeline::RecordingEvaluation>(
+      std::move(*truth), std::move(groundtruth), source_name);
   if (poses == "groundtruth") evaluation->set_alignment(pipeline::TrajectoryAlignment::none(poses));
   spdlog::info("truth: {} objects from {}", n, truth_file.string());
   *rc = kExitOk;
@@ -57,8 +58,8 @@ bool align_map_to_truth(const std::string& command, const pipeline::PoseSource& 
   if (a.aligned) {
     const Eigen::Vector3d t = a.T_truth_world.translation();
     const Eigen::AngleAxisd r(a.T_truth_world.linear());
-    spdlog::info("T_truth_world: t = ({:.3f}, {:.3f}, {:.3f}) m, rotation {:.1f} deg", t.x(), t.y(), t.z(),
-                 r.angle() * 180.0 / M_PI);
+    spdlog::info("T_truth_world: t = ({:.3f}, {:.3f}, {:.3f}) m, rotation {:.1f} deg", t.x(), t.y(),
+                 t.z(), r.angle() * 180.0 / M_PI);
   }
   return true;
 }

@@ -19,8 +19,8 @@ namespace activemap::app {
 // ..." and returns null with *rc = 2. With ground-truth poses the alignment is set (none).
 std::unique_ptr<pipeline::RecordingEvaluation> open_truth_for_command(
     const std::string& command, const std::filesystem::path& truth_file,
-    std::vector<slam::eval::StampedPose> groundtruth, const std::string& poses, const std::string& source_name,
-    int* rc);
+    std::vector<slam::eval::StampedPose> groundtruth, const std::string& poses,
+    const std::string& source_name, int* rc);
 
 // After the run: unless the map was made with the ground-truth poses, aligns the poses the
 // map was made with (the pose source's final trajectory, else `mapped_poses`) to the ground

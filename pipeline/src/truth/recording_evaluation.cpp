@@ -17,8 +17,8 @@ TrajectoryAlignment TrajectoryAlignment::none(std::string poses_name) {
 std::string TrajectoryAlignment::describe() const {
   if (!aligned) return "none (" + poses_name + " poses)";
   char buf[160];
-  std::snprintf(buf, sizeof buf, "se3 from %d %s poses (ATE rmse %.1f mm)", pairs, poses_name.c_str(),
-                ate_rmse_m * 1e3);
+  std::snprintf(buf, sizeof buf, "se3 from %d %s poses (ATE rmse %.1f mm)", pairs,
+                poses_name.c_str(), ate_rmse_m * 1e3);
   return buf;
 }
 
@@ -30,10 +30,10 @@ Result<TrajectoryAlignment> align_to_truth(const std::vector<slam::eval::Stamped
   const slam::eval::TrajectoryPair pair = slam::eval::associate(estimate, truth, max_gap_s);
   const int n = static_cast<int>(pair.estimate.size());
   if (n < 3)
-    return Status::failure("cannot align the " + poses_name + " trajectory to the ground truth: " + std::to_string(n) +
-                           " of its " + std::to_string(estimate.size()) +
-                           " poses have a ground-truth pose within " + std::to_string(max_gap_s * 1e3).substr(0, 4) +
-                           " ms (3 needed)");
+    return Status::failure(
+        "cannot align the " + poses_name + " trajectory to the ground truth: " + std::to_string(n) +
+        " of its " + std::to_string(estimate.size()) + " poses have a ground-truth pose within " +
+        std::to_string(max_gap_s * 1e3).substr(0, 4) + " ms (3 needed)");
   std::vector<Eigen::Vector3d> src, dst;
   for (int i = 0; i < n; ++i) {
     src.push_back(pair.estimate[i].T.translation());
@@ -41,8 +41,9 @@ Result<TrajectoryAlignment> align_to_truth(const std::vector<slam::eval::Stamped
   }
   const auto T = slam::eval::align_rigid(src, dst);
   if (!T)
-    return Status::failure("cannot align the " + poses_name + " trajectory to the ground truth: its " +
-                           std::to_string(n) + " paired positions are collinear");
+    return Status::failure("cannot align the " + poses_name +
+                           " trajectory to the ground truth: its " + std::to_string(n) +
+                           " paired positions are collinear");
   TrajectoryAlignment a;
   a.aligned = true;
   a.poses_name = poses_name;
@@ -54,24 +55,30 @@ Result<TrajectoryAlignment> align_to_truth(const std::vector<slam::eval::Stamped
   return a;
 }
 
-RecordingEvaluation::RecordingEvaluation(TruthObjects truth, std::vector<slam::eval::StampedPose> groundtruth,
+RecordingEvaluation::RecordingEvaluation(TruthObjects truth,
+                                         std::vector<slam::eval::StampedPose> groundtruth,
                                          std::string source_name)
-    : truth_(std::move(truth)), groundtruth_(std::move(groundtruth)), source_name_(std::move(source_name)) {
-  std::sort(groundtruth_.begin(), groundtruth_.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
+    : truth_(std::move(truth)),
+      groundtruth_(std::move(groundtruth)),
+      source_name_(std::move(source_name)) {
+  std::sort(groundtruth_.begin(), groundtruth_.end(),
+            [](const auto& a, const auto& b) { return a.t < b.t; });
 }
 
 std::string RecordingEvaluation::name() const {
   return "the truth of " + truth_.file.filename().string() + " on " + source_name_;
 }
 
-std::optional<slam::Isometry3> RecordingEvaluation::truth_T_world_camera(const slam::RgbdFrame& frame) const {
+std::optional<slam::Isometry3> RecordingEvaluation::truth_T_world_camera(
+    const slam::RgbdFrame& frame) const {
   if (!alignment_ || groundtruth_.empty()) return std::nullopt;
   const auto T_truth_camera = slam::eval::interpolate_pose(groundtruth_, frame.timestamp);
   if (!T_truth_camera) return std::nullopt;
   return alignment_->T_truth_world.inverse() * *T_truth_camera;
 }
 
-std::optional<slam::eval::SceneObjectMetrics> RecordingEvaluation::score(const slam::ObjectMap& map) const {
+std::optional<slam::eval::SceneObjectMetrics> RecordingEvaluation::score(
+    const slam::ObjectMap& map) const {
   if (!alignment_) return std::nullopt;
   std::vector<slam::eval::ObjectSolid> estimated = slam::eval::map_solids(map);
   const slam::Isometry3& T = alignment_->T_truth_world;

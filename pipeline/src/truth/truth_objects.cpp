@@ -46,7 +46,8 @@ class ObjectReader {
   Status text(const char* key, bool required, std::string* out) const {
     const YAML::Node n = node_[key];
     if (!n) return required ? error(node_, std::string("missing field '") + key + "'") : Status();
-    if (!n.IsScalar() || n.Scalar().empty()) return error(n, std::string(key) + ": expected a word");
+    if (!n.IsScalar() || n.Scalar().empty())
+      return error(n, std::string(key) + ": expected a word");
     *out = n.Scalar();
     return {};
   }
@@ -65,7 +66,8 @@ class ObjectReader {
   }
 
   // A list of `sizes` numbers (one of them).
-  Status numbers(const char* key, std::initializer_list<size_t> sizes, std::vector<double>* out) const {
+  Status numbers(const char* key, std::initializer_list<size_t> sizes,
+                 std::vector<double>* out) const {
     const YAML::Node n = node_[key];
     if (!n) return error(node_, std::string("missing field '") + key + "'");
     bool size_ok = false;
@@ -77,7 +79,8 @@ class ObjectReader {
     }
     out->assign(n.size(), 0.0);
     for (size_t i = 0; i < n.size(); ++i)
-      if (Status s = number(n[i], std::string(key) + "[" + std::to_string(i) + "]", &(*out)[i]); !s) return s;
+      if (Status s = number(n[i], std::string(key) + "[" + std::to_string(i) + "]", &(*out)[i]); !s)
+        return s;
     return {};
   }
 
@@ -89,15 +92,22 @@ class ObjectReader {
   std::string where_;
 };
 
-Result<slam::eval::ObjectSolid> read_object(const std::filesystem::path& file, const YAML::Node& node, size_t index) {
+Result<slam::eval::ObjectSolid> read_object(const std::filesystem::path& file,
+                                            const YAML::Node& node, size_t index) {
   std::string where = "objects[" + std::to_string(index) + "]";
   if (!node.IsMap())
-    return Status::bad_input(at(file, node) + where + ": expected a mapping (class, shape, centre, size, ...)");
+    return Status::bad_input(at(file, node) + where +
+                             ": expected a mapping (class, shape, centre, size, ...)");
   std::string name, class_name, shape;
-  if (const YAML::Node n = node["name"]; n && n.IsScalar()) where += " (" + n.Scalar() + ")";
-  else if (const YAML::Node c = node["class"]; c && c.IsScalar()) where += " (" + c.Scalar() + ")";
+  if (const YAML::Node n = node["name"]; n && n.IsScalar())
+    where += " (" + n.Scalar() + ")";
+  else if (const YAML::Node c = node["class"]; c && c.IsScalar())
+    where += " (" + c.Scalar() + ")";
   const ObjectReader r(file, node, where);
-  if (Status s = r.known_keys({"name", "class", "shape", "centre", "yaw_deg", "yaw_rad", "size", "note"}); !s) return s;
+  if (Status s =
+          r.known_keys({"name", "class", "shape", "centre", "yaw_deg", "yaw_rad", "size", "note"});
+      !s)
+    return s;
   if (Status s = r.text("name", false, &name); !s) return s;
   if (Status s = r.text("class", true, &class_name); !s) return s;
   if (Status s = r.text("shape", true, &shape); !s) return s;
@@ -108,8 +118,9 @@ Result<slam::eval::ObjectSolid> read_object(const std::filesystem::path& file, c
   if (Status s = r.numbers("centre", {3}, &centre); !s) return s;
   const Eigen::Vector3d c(centre[0], centre[1], centre[2]);
   const bool cylinder = shape == "cylinder";
-  if (Status s = r.numbers("size", cylinder ? std::initializer_list<size_t>{2, 3} : std::initializer_list<size_t>{3},
-                           &size);
+  if (Status s = r.numbers(
+          "size", cylinder ? std::initializer_list<size_t>{2, 3} : std::initializer_list<size_t>{3},
+          &size);
       !s)
     return s;
   for (size_t i = 0; i < size.size(); ++i)
@@ -120,12 +131,15 @@ Result<slam::eval::ObjectSolid> read_object(const std::filesystem::path& file, c
     if (node["yaw_deg"] || node["yaw_rad"])
       return r.error(node["yaw_deg"] ? node["yaw_deg"] : node["yaw_rad"], "a cylinder has no yaw");
     if (size.size() == 3 && std::abs(size[0] - size[1]) > 1e-9)
-      return r.error(node["size"], "size: a cylinder's is [d, h] or [d, d, h], not two different diameters");
+      return r.error(node["size"],
+                     "size: a cylinder's is [d, h] or [d, d, h], not two different diameters");
     const double d = size[0], h = size.back();
     return slam::eval::ObjectSolid::cylinder(name, class_name, c, d / 2.0, h / 2.0);
   }
-  if (node["yaw_deg"] && node["yaw_rad"]) return r.error(node["yaw_rad"], "give yaw_deg or yaw_rad, not both");
-  if (!node["yaw_deg"] && !node["yaw_rad"]) return r.error(node, "missing field 'yaw_deg' (or 'yaw_rad') of a cuboid");
+  if (node["yaw_deg"] && node["yaw_rad"])
+    return r.error(node["yaw_rad"], "give yaw_deg or yaw_rad, not both");
+  if (!node["yaw_deg"] && !node["yaw_rad"])
+    return r.error(node, "missing field 'yaw_deg' (or 'yaw_rad') of a cuboid");
   double yaw = 0.0;
   if (node["yaw_deg"]) {
     if (Status s = r.number(node["yaw_deg"], "yaw_deg", &yaw); !s) return s;
@@ -133,27 +147,34 @@ Result<slam::eval::ObjectSolid> read_object(const std::filesystem::path& file, c
   } else if (Status s = r.number(node["yaw_rad"], "yaw_rad", &yaw); !s) {
     return s;
   }
-  return slam::eval::ObjectSolid::cuboid(name, class_name, c, yaw, Eigen::Vector3d(size[0], size[1], size[2]) / 2.0);
+  return slam::eval::ObjectSolid::cuboid(name, class_name, c, yaw,
+                                         Eigen::Vector3d(size[0], size[1], size[2]) / 2.0);
 }
 
 }  // namespace
 
-Result<TruthObjects> parse_truth_objects(const std::string& yaml_text, const std::filesystem::path& file) {
+Result<TruthObjects> parse_truth_objects(const std::string& yaml_text,
+                                         const std::filesystem::path& file) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    return Status::bad_input(file.string() + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    return Status::bad_input(file.string() + ":" + std::to_string(e.mark.line + 1) +
+                             ": YAML syntax error: " + e.msg);
   }
-  if (!root.IsMap()) return Status::bad_input(file.string() + ": expected a mapping with 'objects' (a list)");
+  if (!root.IsMap())
+    return Status::bad_input(file.string() + ": expected a mapping with 'objects' (a list)");
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>("");
     if (k != "objects" && k != "frame")
-      return Status::bad_input(at(file, kv.first) + "unknown key '" + k + "' (known: frame, objects)");
+      return Status::bad_input(at(file, kv.first) + "unknown key '" + k +
+                               "' (known: frame, objects)");
   }
   const YAML::Node objects = root["objects"];
-  if (!objects) return Status::bad_input(file.string() + ": missing field 'objects' (a list of true objects)");
-  if (!objects.IsSequence()) return Status::bad_input(at(file, objects) + "objects: expected a list");
+  if (!objects)
+    return Status::bad_input(file.string() + ": missing field 'objects' (a list of true objects)");
+  if (!objects.IsSequence())
+    return Status::bad_input(at(file, objects) + "objects: expected a list");
   TruthObjects t;
   t.file = file;
   std::set<std::string> names;
@@ -161,8 +182,8 @@ Result<TruthObjects> parse_truth_objects(const std::string& yaml_text, const std
     auto solid = read_object(file, objects[i], i);
     if (!solid) return solid.status();
     if (!names.insert(solid->name).second)
-      return Status::bad_input(at(file, objects[i]) + "objects[" + std::to_string(i) + "]: duplicate name '" +
-                               solid->name + "'");
+      return Status::bad_input(at(file, objects[i]) + "objects[" + std::to_string(i) +
+                               "]: duplicate name '" + solid->name + "'");
     t.solids.push_back(std::move(*solid));
   }
   return t;
@@ -170,7 +191,8 @@ Result<TruthObjects> parse_truth_objects(const std::string& yaml_text, const std
 
 Result<TruthObjects> read_truth_objects(const std::filesystem::path& file) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) return Status::bad_input(file.string() + ": not a readable file");
+  if (!std::filesystem::is_regular_file(file, ec))
+    return Status::bad_input(file.string() + ": not a readable file");
   if (std::filesystem::file_size(file, ec) > (1u << 20))
     return Status::bad_input(file.string() + ": over 1 MiB: not a truth file");
   std::ifstream in(file);

@@ -14,7 +14,8 @@
 namespace activemap::testing {
 
 std::optional<std::vector<Eigen::Vector3d>> groundtruth_cloud(const std::filesystem::path& tum_dir,
-                                                              const DeskCloudOptions& options, std::string* why) {
+                                                              const DeskCloudOptions& options,
+                                                              std::string* why) {
   hw::replay::TumReaderOptions ro;
   auto reader = hw::replay::TumFolderReader::open(tum_dir, ro, why);
   if (!reader) return std::nullopt;
@@ -25,7 +26,8 @@ std::optional<std::vector<Eigen::Vector3d>> groundtruth_cloud(const std::filesys
   std::vector<slam::eval::StampedPose> truth = reader->groundtruth();
   std::sort(truth.begin(), truth.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
   std::vector<Eigen::Vector3d> cloud;
-  std::vector<cv::Point2f> pixels, rays;  // the sampled pixels and their undistorted rays (x/z, y/z)
+  std::vector<cv::Point2f> pixels,
+      rays;  // the sampled pixels and their undistorted rays (x/z, y/z)
   for (size_t i = 0; i < reader->size(); i += static_cast<size_t>(options.frame_step)) {
     std::string frame_why;
     const auto frame = reader->read(i, &frame_why);
@@ -41,7 +43,8 @@ std::optional<std::vector<Eigen::Vector3d>> groundtruth_cloud(const std::filesys
       cv::undistortPoints(pixels, rays, K, dist);
     }
     for (size_t k = 0; k < pixels.size(); ++k) {
-      const float z = frame->depth.at<float>(static_cast<int>(pixels[k].y), static_cast<int>(pixels[k].x));
+      const float z =
+          frame->depth.at<float>(static_cast<int>(pixels[k].y), static_cast<int>(pixels[k].x));
       if (!(z > 0.1f) || z > options.max_depth_m) continue;
       cloud.push_back(*T * Eigen::Vector3d(rays[k].x * z, rays[k].y * z, z));
     }
@@ -87,8 +90,8 @@ TableFit fit_table(const std::vector<Eigen::Vector3d>& cloud, unsigned seed) {
   return {n, -n.dot(mean), static_cast<int>(in.size())};
 }
 
-std::vector<DepthBox> boxes_above_table(const std::vector<Eigen::Vector3d>& cloud, const TableFit& table,
-                                        const DepthBoxOptions& o) {
+std::vector<DepthBox> boxes_above_table(const std::vector<Eigen::Vector3d>& cloud,
+                                        const TableFit& table, const DepthBoxOptions& o) {
   struct Cell {
     int points = 0;
     std::vector<double> heights;
@@ -99,7 +102,8 @@ std::vector<DepthBox> boxes_above_table(const std::vector<Eigen::Vector3d>& clou
     const double h = table.height(p);
     if (h < o.min_height_m || h > o.max_height_m) continue;
     if (!o.window.isEmpty() && !o.window.contains(p.head<2>())) continue;
-    Cell& c = cells[{static_cast<int>(std::floor(p.x() / o.cell_m)), static_cast<int>(std::floor(p.y() / o.cell_m))}];
+    Cell& c = cells[{static_cast<int>(std::floor(p.x() / o.cell_m)),
+                     static_cast<int>(std::floor(p.y() / o.cell_m))}];
     ++c.points;
     c.heights.push_back(h);
   }
@@ -117,7 +121,9 @@ std::vector<DepthBox> boxes_above_table(const std::vector<Eigen::Vector3d>& clou
       for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy) {
           auto it = cells.find({k.first + dx, k.second + dy});
-          if (it == cells.end() || it->second.component >= 0 || it->second.points < o.min_points_per_cell) continue;
+          if (it == cells.end() || it->second.component >= 0 ||
+              it->second.points < o.min_points_per_cell)
+            continue;
           it->second.component = next;
           todo.push_back(it->first);
         }
@@ -128,7 +134,8 @@ std::vector<DepthBox> boxes_above_table(const std::vector<Eigen::Vector3d>& clou
     std::vector<double> heights;
     DepthBox b;
     for (const auto& k : members) {
-      centres.emplace_back(static_cast<float>((k.first + 0.5) * o.cell_m), static_cast<float>((k.second + 0.5) * o.cell_m));
+      centres.emplace_back(static_cast<float>((k.first + 0.5) * o.cell_m),
+                           static_cast<float>((k.second + 0.5) * o.cell_m));
       const Cell& c = cells[k];
       heights.insert(heights.end(), c.heights.begin(), c.heights.end());
       b.points += c.points;
@@ -142,16 +149,19 @@ std::vector<DepthBox> boxes_above_table(const std::vector<Eigen::Vector3d>& clou
     const Eigen::Vector2d xy(r.center.x, r.center.y);
     // The table's height under the centre, then half the box's height above it (along z:
     // the table is within a few degrees of level).
-    const double z_table = -(table.normal.x() * xy.x() + table.normal.y() * xy.y() + table.d) / table.normal.z();
+    const double z_table =
+        -(table.normal.x() * xy.x() + table.normal.y() * xy.y() + table.d) / table.normal.z();
     b.centre = Eigen::Vector3d(xy.x(), xy.y(), z_table + top / 2.0);
     boxes.push_back(b);
   }
-  std::sort(boxes.begin(), boxes.end(), [](const DepthBox& a, const DepthBox& b) { return a.cells > b.cells; });
+  std::sort(boxes.begin(), boxes.end(),
+            [](const DepthBox& a, const DepthBox& b) { return a.cells > b.cells; });
   return boxes;
 }
 
-std::optional<DepthBox> box_in_window(const std::vector<Eigen::Vector3d>& cloud, const TableFit& table,
-                                      const Eigen::AlignedBox2d& window, DepthBoxOptions options) {
+std::optional<DepthBox> box_in_window(const std::vector<Eigen::Vector3d>& cloud,
+                                      const TableFit& table, const Eigen::AlignedBox2d& window,
+                                      DepthBoxOptions options) {
   options.window = window;
   options.min_cells = 1;
   const auto boxes = boxes_above_table(cloud, table, options);
@@ -159,13 +169,15 @@ std::optional<DepthBox> box_in_window(const std::vector<Eigen::Vector3d>& cloud,
   return boxes.front();
 }
 
-std::optional<DepthCylinder> cylinder_in_window(const std::vector<Eigen::Vector3d>& cloud, const TableFit& table,
-                                                const Eigen::AlignedBox2d& window, double band_low_m,
-                                                double band_high_m) {
+std::optional<DepthCylinder> cylinder_in_window(const std::vector<Eigen::Vector3d>& cloud,
+                                                const TableFit& table,
+                                                const Eigen::AlignedBox2d& window,
+                                                double band_low_m, double band_high_m) {
   std::vector<Eigen::Vector2d> band;
   for (const auto& p : cloud) {
     const double h = table.height(p);
-    if (h >= band_low_m && h <= band_high_m && window.contains(p.head<2>())) band.push_back(p.head<2>());
+    if (h >= band_low_m && h <= band_high_m && window.contains(p.head<2>()))
+      band.push_back(p.head<2>());
   }
   if (band.size() < 50) return std::nullopt;
   // x^2 + y^2 + a x + b y + c = 0.
@@ -181,14 +193,16 @@ std::optional<DepthCylinder> cylinder_in_window(const std::vector<Eigen::Vector3
   std::vector<double> heights;
   for (const auto& p : cloud) {
     const double h = table.height(p);
-    if (h > band_low_m && h <= band_high_m + 0.01 && (p.head<2>() - c).norm() <= r) heights.push_back(h);
+    if (h > band_low_m && h <= band_high_m + 0.01 && (p.head<2>() - c).norm() <= r)
+      heights.push_back(h);
   }
   if (heights.empty()) return std::nullopt;
   std::sort(heights.begin(), heights.end());
   DepthCylinder out;
   out.height_m = heights[static_cast<size_t>(0.98 * (heights.size() - 1))];
   out.diameter_m = 2.0 * r;
-  const double z_table = -(table.normal.x() * c.x() + table.normal.y() * c.y() + table.d) / table.normal.z();
+  const double z_table =
+      -(table.normal.x() * c.x() + table.normal.y() * c.y() + table.d) / table.normal.z();
   out.centre = Eigen::Vector3d(c.x(), c.y(), z_table + out.height_m / 2.0);
   out.points = static_cast<int>(band.size());
   return out;

@@ -15,15 +15,16 @@
 namespace activemap::testing {
 
 struct DeskCloudOptions {
-  int frame_step = 1;   // every n-th frame of the folder
-  int pixel_step = 2;   // every n-th pixel in u and v
+  int frame_step = 1;  // every n-th frame of the folder
+  int pixel_step = 2;  // every n-th pixel in u and v
   double max_depth_m = 2.0;
 };
 
 // The back-projected depth in the ground-truth frame (m). nullopt with *why when the folder
 // cannot be read or has no ground truth.
 std::optional<std::vector<Eigen::Vector3d>> groundtruth_cloud(const std::filesystem::path& tum_dir,
-                                                              const DeskCloudOptions& options, std::string* why);
+                                                              const DeskCloudOptions& options,
+                                                              std::string* why);
 
 struct TableFit {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, up
@@ -39,8 +40,9 @@ TableFit fit_table(const std::vector<Eigen::Vector3d>& cloud, unsigned seed = 1)
 struct DepthBox {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the box's centre (m, ground-truth frame)
   double yaw_rad = 0.0;                              // of its x extent
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();    // full extents x, y (footprint), z (from the table), m
-  int cells = 0;                                     // 1 cm cells
+  Eigen::Vector3d size =
+      Eigen::Vector3d::Zero();  // full extents x, y (footprint), z (from the table), m
+  int cells = 0;                // 1 cm cells
   int points = 0;
 };
 
@@ -56,13 +58,14 @@ struct DepthBoxOptions {
 };
 
 // The boxes of the connected groups of cells above the table, largest first.
-std::vector<DepthBox> boxes_above_table(const std::vector<Eigen::Vector3d>& cloud, const TableFit& table,
-                                        const DepthBoxOptions& options = {});
+std::vector<DepthBox> boxes_above_table(const std::vector<Eigen::Vector3d>& cloud,
+                                        const TableFit& table, const DepthBoxOptions& options = {});
 
 // The box of the largest group of cells above the table inside `window` (x, y, m): one
 // object, measured inside a window drawn around it on the height map. nullopt: nothing.
-std::optional<DepthBox> box_in_window(const std::vector<Eigen::Vector3d>& cloud, const TableFit& table,
-                                      const Eigen::AlignedBox2d& window, DepthBoxOptions options = {});
+std::optional<DepthBox> box_in_window(const std::vector<Eigen::Vector3d>& cloud,
+                                      const TableFit& table, const Eigen::AlignedBox2d& window,
+                                      DepthBoxOptions options = {});
 
 struct DepthCylinder {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // m, ground-truth frame
@@ -74,8 +77,9 @@ struct DepthCylinder {
 // the points between band_low_m and band_high_m above the table (its wall and rim), its
 // height the 0.98 quantile of the heights of the points inside that circle up to
 // band_high_m + 1 cm. nullopt: fewer than 50 points in the band.
-std::optional<DepthCylinder> cylinder_in_window(const std::vector<Eigen::Vector3d>& cloud, const TableFit& table,
-                                                const Eigen::AlignedBox2d& window, double band_low_m,
-                                                double band_high_m);
+std::optional<DepthCylinder> cylinder_in_window(const std::vector<Eigen::Vector3d>& cloud,
+                                                const TableFit& table,
+                                                const Eigen::AlignedBox2d& window,
+                                                double band_low_m, double band_high_m);
 
 }  // namespace activemap::testing

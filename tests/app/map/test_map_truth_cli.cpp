@@ -15,7 +15,8 @@
 namespace activemap::testing {
 namespace {
 
-const std::filesystem::path kTum = std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_xyz_37f";
+const std::filesystem::path kTum =
+    std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_xyz_37f";
 const std::string kTruth = (source_dir() / "tests/data/tum_fr1_xyz_truth.yaml").string();
 
 nlohmann::json read_json(const std::filesystem::path& p) {
@@ -48,10 +49,12 @@ void expect_scored(const nlohmann::json& m, const std::string& output) {
 TEST(MapTruth, GroundTruthPosesScoreTheMapWithoutAlignment) {
   if (!std::filesystem::exists(kTum)) GTEST_SKIP() << "no shared data";
   TempDir dir;
-  const auto r = run_activemap("map --tum " + kTum.string() + " --detector onnx --poses groundtruth --truth " + kTruth +
-                               " --out " + dir.path().string());
+  const auto r =
+      run_activemap("map --tum " + kTum.string() + " --detector onnx --poses groundtruth --truth " +
+                    kTruth + " --out " + dir.path().string());
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("truth alignment: none (groundtruth poses)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("truth alignment: none (groundtruth poses)"), std::string::npos)
+      << r.output;
   const auto m = read_json(dir.path() / "metrics.json");
   expect_scored(m, r.output);
   EXPECT_EQ(m["alignment"]["kind"], "none");
@@ -63,8 +66,8 @@ TEST(MapTruth, GroundTruthPosesScoreTheMapWithoutAlignment) {
 TEST(MapTruth, TrackedPosesAreAlignedToTheGroundTruthBeforeScoring) {
   if (!std::filesystem::exists(kTum)) GTEST_SKIP() << "no shared data";
   TempDir dir;
-  const auto r = run_activemap("map --tum " + kTum.string() + " --detector onnx --truth " + kTruth + " --out " +
-                               dir.path().string());
+  const auto r = run_activemap("map --tum " + kTum.string() + " --detector onnx --truth " + kTruth +
+                               " --out " + dir.path().string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("truth alignment: se3 from"), std::string::npos) << r.output;
   const auto m = read_json(dir.path() / "metrics.json");
@@ -83,10 +86,11 @@ TEST(MapTruth, TrackedPosesAreAlignedToTheGroundTruthBeforeScoring) {
 }
 
 // Writes `text` as truth.yaml and runs map on it; the exit status and the output.
-CommandResult map_with_truth(const TempDir& dir, const std::string& text, const std::string& more = "") {
+CommandResult map_with_truth(const TempDir& dir, const std::string& text,
+                             const std::string& more = "") {
   const auto file = dir.write("truth.yaml", text);
-  return run_activemap("map --tum " + kTum.string() + " --detector onnx --truth " + file.string() + more + " --out " +
-                       (dir.path() / "out").string());
+  return run_activemap("map --tum " + kTum.string() + " --detector onnx --truth " + file.string() +
+                       more + " --out " + (dir.path() / "out").string());
 }
 
 TEST(MapTruth, ABadTruthFileIsBadInputNamingTheObject) {
@@ -96,12 +100,15 @@ TEST(MapTruth, ABadTruthFileIsBadInputNamingTheObject) {
   const struct {
     std::string text, says;
   } cases[] = {
-      {head + "    shape: cuboid\n    centre: [1, 0, 0.8]\n    yaw_deg: 0\n", "objects[0] (kb): missing field 'size'"},
+      {head + "    shape: cuboid\n    centre: [1, 0, 0.8]\n    yaw_deg: 0\n",
+       "objects[0] (kb): missing field 'size'"},
       {head + "    shape: cone\n    centre: [1, 0, 0.8]\n    size: [0.4, 0.1, 0.03]\n",
        "objects[0] (kb): shape: unknown shape 'cone'"},
-      {head + "    shape: cuboid\n    centre: [1, 0, 0.8]\n    yaw_deg: 0\n    size: [0.4, -0.1, 0.03]\n",
+      {head + "    shape: cuboid\n    centre: [1, 0, 0.8]\n    yaw_deg: 0\n    size: [0.4, -0.1, "
+              "0.03]\n",
        "objects[0] (kb): size[1]"},
-      {head + "    shape: cuboid\n    centre: [1, .nan, 0.8]\n    yaw_deg: 0\n    size: [0.4, 0.1, 0.03]\n",
+      {head + "    shape: cuboid\n    centre: [1, .nan, 0.8]\n    yaw_deg: 0\n    size: [0.4, 0.1, "
+              "0.03]\n",
        "objects[0] (kb): centre[1]: not a finite number"},
       {"objects: []\n", "no objects"},
       {"objects: [\n", "YAML syntax error"},
@@ -109,11 +116,13 @@ TEST(MapTruth, ABadTruthFileIsBadInputNamingTheObject) {
   for (const auto& c : cases) {
     const auto r = map_with_truth(dir, c.text);
     EXPECT_EQ(r.status, 2) << c.text << r.output;
-    EXPECT_NE(r.output.find("activemap map: --truth " + (dir.path() / "truth.yaml").string()), std::string::npos)
+    EXPECT_NE(r.output.find("activemap map: --truth " + (dir.path() / "truth.yaml").string()),
+              std::string::npos)
         << r.output;
     EXPECT_NE(r.output.find(c.says), std::string::npos) << c.says << "\n" << r.output;
   }
-  EXPECT_EQ(run_activemap("map --tum " + kTum.string() + " --detector onnx --truth /nonexistent.yaml --out " +
+  EXPECT_EQ(run_activemap("map --tum " + kTum.string() +
+                          " --detector onnx --truth /nonexistent.yaml --out " +
                           (dir.path() / "out").string())
                 .status,
             2);
@@ -130,11 +139,14 @@ TEST(MapTruth, TrackedPosesWithoutAGroundTruthTrajectoryAreBadInput) {
   TempDir dir;
   const auto bare = dir.path() / "bare";
   std::filesystem::create_directories(bare);
-  for (const char* f : {"rgb", "depth", "rgb.txt", "depth.txt"}) std::filesystem::create_symlink(kTum / f, bare / f);
-  const auto r = run_activemap("map --tum " + bare.string() + " --intrinsics fr1 --detector onnx --truth " + kTruth +
-                               " --out " + (dir.path() / "out").string());
+  for (const char* f : {"rgb", "depth", "rgb.txt", "depth.txt"})
+    std::filesystem::create_symlink(kTum / f, bare / f);
+  const auto r =
+      run_activemap("map --tum " + bare.string() + " --intrinsics fr1 --detector onnx --truth " +
+                    kTruth + " --out " + (dir.path() / "out").string());
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("no ground-truth trajectory (groundtruth.txt)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no ground-truth trajectory (groundtruth.txt)"), std::string::npos)
+      << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "out" / "map.json"));
 }
 

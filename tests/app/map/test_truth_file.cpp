@@ -17,7 +17,8 @@
 namespace activemap::testing {
 namespace {
 
-const std::filesystem::path kTum = std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_xyz_37f";
+const std::filesystem::path kTum =
+    std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_xyz_37f";
 
 // How each object of the file was measured: its window (x0 y0 x1 y1, m) and, for a
 // cylinder, the height band of its wall (m above the table).
@@ -45,8 +46,9 @@ TEST(TumFr1XyzTruth, ItsObjectsAreTheDepthsMeasurementsInTheGroundTruthFrame) {
   ASSERT_TRUE(cloud) << why;
   const TableFit table = fit_table(*cloud);
   const double tilt_deg = std::acos(table.normal.z()) * 180.0 / M_PI;
-  std::printf("table: n = (%.4f %.4f %.4f), d = %.4f, tilt %.2f deg, %d inliers of %zu points\n", table.normal.x(),
-              table.normal.y(), table.normal.z(), table.d, tilt_deg, table.inliers, cloud->size());
+  std::printf("table: n = (%.4f %.4f %.4f), d = %.4f, tilt %.2f deg, %d inliers of %zu points\n",
+              table.normal.x(), table.normal.y(), table.normal.z(), table.d, tilt_deg,
+              table.inliers, cloud->size());
   EXPECT_LT(tilt_deg, 3.0);  // the ground-truth frame's z is up: the table is about level in it
   ASSERT_EQ(truth->solids.size(), std::size(kRecipes));
   for (size_t i = 0; i < truth->solids.size(); ++i) {
@@ -58,8 +60,9 @@ TEST(TumFr1XyzTruth, ItsObjectsAreTheDepthsMeasurementsInTheGroundTruthFrame) {
     if (s.is_cylinder()) {
       const auto c = cylinder_in_window(*cloud, table, r.window, r.band_low, r.band_high);
       ASSERT_TRUE(c);
-      std::printf("%-10s cylinder: centre %.3f %.3f %.3f  d %.3f  h %.3f  (%d points)\n", s.name.c_str(),
-                  c->centre.x(), c->centre.y(), c->centre.z(), c->diameter_m, c->height_m, c->points);
+      std::printf("%-10s cylinder: centre %.3f %.3f %.3f  d %.3f  h %.3f  (%d points)\n",
+                  s.name.c_str(), c->centre.x(), c->centre.y(), c->centre.z(), c->diameter_m,
+                  c->height_m, c->points);
       centre = c->centre;
       size = Eigen::Vector3d(c->diameter_m, c->diameter_m, c->height_m);
     } else {
@@ -68,16 +71,18 @@ TEST(TumFr1XyzTruth, ItsObjectsAreTheDepthsMeasurementsInTheGroundTruthFrame) {
       o.min_points_per_cell = 40;
       const auto b = box_in_window(*cloud, table, r.window, o);
       ASSERT_TRUE(b);
-      std::printf("%-10s cuboid: centre %.3f %.3f %.3f  yaw %.1f deg  size %.3f %.3f %.3f  (%d cells)\n",
-                  s.name.c_str(), b->centre.x(), b->centre.y(), b->centre.z(), b->yaw_rad * 180.0 / M_PI,
-                  b->size.x(), b->size.y(), b->size.z(), b->cells);
+      std::printf(
+          "%-10s cuboid: centre %.3f %.3f %.3f  yaw %.1f deg  size %.3f %.3f %.3f  (%d cells)\n",
+          s.name.c_str(), b->centre.x(), b->centre.y(), b->centre.z(), b->yaw_rad * 180.0 / M_PI,
+          b->size.x(), b->size.y(), b->size.z(), b->cells);
       centre = b->centre;
       size = b->size;
       // The long axis' direction, modulo 180 deg.
       const double yaw_long = b->size.x() >= b->size.y() ? b->yaw_rad : b->yaw_rad + M_PI / 2;
-      const double d = std::remainder(yaw_long - slam::eval::ObjectSolid(s).yaw() -
-                                          (s.half_extents.x() >= s.half_extents.y() ? 0.0 : M_PI / 2),
-                                      M_PI);
+      const double d =
+          std::remainder(yaw_long - slam::eval::ObjectSolid(s).yaw() -
+                             (s.half_extents.x() >= s.half_extents.y() ? 0.0 : M_PI / 2),
+                         M_PI);
       EXPECT_LT(std::abs(d) * 180.0 / M_PI, 3.0);
     }
     EXPECT_LT((centre - s.centre).norm(), 0.015);

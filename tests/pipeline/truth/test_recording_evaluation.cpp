@@ -15,7 +15,8 @@ namespace {
 // down) and z, and away from the truth frame's origin.
 slam::Isometry3 T_world_truth() {
   slam::Isometry3 T = slam::Isometry3::Identity();
-  T.linear() = (Eigen::AngleAxisd(1.9, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()))
+  T.linear() = (Eigen::AngleAxisd(1.9, Eigen::Vector3d::UnitX()) *
+                Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()))
                    .toRotationMatrix();
   T.translation() = Eigen::Vector3d(-0.4, 1.1, 0.3);
   return T;
@@ -27,14 +28,16 @@ std::vector<slam::eval::StampedPose> truth_path() {
   for (int i = 0; i < 20; ++i) {
     slam::Isometry3 T = slam::Isometry3::Identity();
     const double a = 0.1 * i;
-    T.translation() = Eigen::Vector3d(1.3 + 0.2 * std::cos(a), 0.6 + 0.2 * std::sin(a), 1.6 + 0.01 * i);
+    T.translation() =
+        Eigen::Vector3d(1.3 + 0.2 * std::cos(a), 0.6 + 0.2 * std::sin(a), 1.6 + 0.01 * i);
     T.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     p.push_back({100.0 + i / 30.0, T});
   }
   return p;
 }
 
-std::vector<slam::eval::StampedPose> moved(const std::vector<slam::eval::StampedPose>& path, const slam::Isometry3& A) {
+std::vector<slam::eval::StampedPose> moved(const std::vector<slam::eval::StampedPose>& path,
+                                           const slam::Isometry3& A) {
   auto out = path;
   for (auto& p : out) p.T = A * p.T;
   return out;
@@ -43,9 +46,11 @@ std::vector<slam::eval::StampedPose> moved(const std::vector<slam::eval::Stamped
 TruthObjects truth_objects() {
   TruthObjects t;
   t.file = "truth.yaml";
-  t.solids.push_back(slam::eval::ObjectSolid::cuboid("keyboard", "keyboard", Eigen::Vector3d(1.0, 0.5, 0.75), 0.3,
+  t.solids.push_back(slam::eval::ObjectSolid::cuboid("keyboard", "keyboard",
+                                                     Eigen::Vector3d(1.0, 0.5, 0.75), 0.3,
                                                      Eigen::Vector3d(0.22, 0.08, 0.015)));
-  t.solids.push_back(slam::eval::ObjectSolid::cylinder("cup", "cup", Eigen::Vector3d(0.8, 0.7, 0.79), 0.035, 0.045));
+  t.solids.push_back(slam::eval::ObjectSolid::cylinder(
+      "cup", "cup", Eigen::Vector3d(0.8, 0.7, 0.79), 0.035, 0.045));
   return t;
 }
 
@@ -74,7 +79,8 @@ TEST(AlignToTruth, RecoversTheTrackersWorldFromItsTrajectory) {
   EXPECT_EQ(a->pairs, 20);
   EXPECT_LT(a->ate_rmse_m, 1e-9);
   EXPECT_LT((a->T_truth_world.matrix() - T_world_truth().inverse().matrix()).norm(), 1e-9);
-  EXPECT_EQ(a->describe().rfind("se3 from 20 tracked poses (ATE rmse 0.0 mm)", 0), 0u) << a->describe();
+  EXPECT_EQ(a->describe().rfind("se3 from 20 tracked poses (ATE rmse 0.0 mm)", 0), 0u)
+      << a->describe();
   EXPECT_EQ(TrajectoryAlignment::none().describe(), "none (groundtruth poses)");
 }
 
@@ -90,7 +96,8 @@ TEST(AlignToTruth, NeedsThreePairedPosesNotOnALine) {
   for (auto& p : late) p.t += 60.0;
   EXPECT_FALSE(align_to_truth(late, truth, "tracked"));
   auto line = truth;
-  for (size_t i = 0; i < line.size(); ++i) line[i].T.translation() = Eigen::Vector3d(0.01 * i, 0.0, 1.0);
+  for (size_t i = 0; i < line.size(); ++i)
+    line[i].T.translation() = Eigen::Vector3d(0.01 * i, 0.0, 1.0);
   const auto collinear = align_to_truth(line, line, "tracked");
   ASSERT_FALSE(collinear);
   EXPECT_NE(collinear.why().find("collinear"), std::string::npos) << collinear.why();

@@ -72,14 +72,16 @@ std::string error_of(const std::string& from, const std::string& to) {
 TEST(TruthObjects, RefusesABadFileNamingTheFileLineObjectAndField) {
   // A missing field.
   std::string e = error_of("    class: keyboard\n", "");
-  EXPECT_NE(e.find("truth.yaml:3: objects[0] (keyboard): missing field 'class'"), std::string::npos) << e;
+  EXPECT_NE(e.find("truth.yaml:3: objects[0] (keyboard): missing field 'class'"), std::string::npos)
+      << e;
   e = error_of("    yaw_deg: 90\n", "");
   EXPECT_NE(e.find("objects[0] (keyboard): missing field 'yaw_deg'"), std::string::npos) << e;
   e = error_of("    centre: [0.8, 0.4, 0.78]\n", "");
   EXPECT_NE(e.find("objects[1] (cup): missing field 'centre'"), std::string::npos) << e;
   // An unknown shape.
   e = error_of("shape: cuboid\n    centre: [1.0", "shape: sphere\n    centre: [1.0");
-  EXPECT_NE(e.find("truth.yaml:5: objects[0] (keyboard): shape: unknown shape 'sphere' (cuboid or cylinder)"),
+  EXPECT_NE(e.find("truth.yaml:5: objects[0] (keyboard): shape: unknown shape 'sphere' (cuboid or "
+                   "cylinder)"),
             std::string::npos)
       << e;
   // A size that is not positive, or the wrong length.
@@ -91,10 +93,13 @@ TEST(TruthObjects, RefusesABadFileNamingTheFileLineObjectAndField) {
   e = error_of("[0.45, 0.16, 0.03]", "[0.45, 0.16]");
   EXPECT_NE(e.find("size: expected a list of 3 numbers"), std::string::npos) << e;
   e = error_of("[0.066, 0.066, 0.12]", "[0.066, 0.05, 0.12]");
-  EXPECT_NE(e.find("objects[2] (can): size: a cylinder's is [d, h] or [d, d, h]"), std::string::npos) << e;
+  EXPECT_NE(e.find("objects[2] (can): size: a cylinder's is [d, h] or [d, d, h]"),
+            std::string::npos)
+      << e;
   // Not a finite number.
   e = error_of("[1.0, 0.5, 0.75]", "[1.0, .nan, 0.75]");
-  EXPECT_NE(e.find("objects[0] (keyboard): centre[1]: not a finite number"), std::string::npos) << e;
+  EXPECT_NE(e.find("objects[0] (keyboard): centre[1]: not a finite number"), std::string::npos)
+      << e;
   e = error_of("yaw_deg: 90", "yaw_deg: .inf");
   EXPECT_NE(e.find("yaw_deg: not a finite number"), std::string::npos) << e;
   e = error_of("[1.0, 0.5, 0.75]", "[1.0, half, 0.75]");
@@ -113,7 +118,8 @@ TEST(TruthObjects, RefusesABadFileNamingTheFileLineObjectAndField) {
 }
 
 TEST(TruthObjects, RefusesWhatIsNotATruthFile) {
-  for (const char* text : {"", "objects: 3", "- a\n- b", "objects: [1, 2]", "objects: [{class: cup"}) {
+  for (const char* text :
+       {"", "objects: 3", "- a\n- b", "objects: [1, 2]", "objects: [{class: cup"}) {
     auto t = parse_truth_objects(text, "t.yaml");
     EXPECT_FALSE(t) << text;
     if (!t) {

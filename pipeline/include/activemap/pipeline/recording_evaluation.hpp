@@ -26,9 +26,9 @@ inline constexpr double kTruthMatchGate_m = 0.10;
 
 // How the map's world was put into the truth frame.
 struct TrajectoryAlignment {
-  bool aligned = false;  // false: none, the map's world is the truth frame
+  bool aligned = false;                    // false: none, the map's world is the truth frame
   std::string poses_name = "groundtruth";  // the poses the map was made with
-  int pairs = 0;         // estimated poses paired with a ground-truth pose
+  int pairs = 0;                           // estimated poses paired with a ground-truth pose
   slam::Isometry3 T_truth_world = slam::Isometry3::Identity();
   double ate_rmse_m = 0.0;  // of the paired poses after the alignment
 
@@ -48,7 +48,8 @@ class RecordingEvaluation final : public Evaluation {
  public:
   // `groundtruth` may be empty (no true poses; then only TrajectoryAlignment::none()
   // applies). Starts with no alignment: set one before score().
-  RecordingEvaluation(TruthObjects truth, std::vector<slam::eval::StampedPose> groundtruth, std::string source_name);
+  RecordingEvaluation(TruthObjects truth, std::vector<slam::eval::StampedPose> groundtruth,
+                      std::string source_name);
 
   std::string name() const override;
   // The ground-truth pose at the frame's time in the map's world (T_world_truth T_truth_camera);

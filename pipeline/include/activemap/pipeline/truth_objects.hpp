@@ -37,6 +37,7 @@ struct TruthObjects {
 Result<TruthObjects> read_truth_objects(const std::filesystem::path& file);
 
 // The same from YAML text (`file` names it in messages).
-Result<TruthObjects> parse_truth_objects(const std::string& yaml_text, const std::filesystem::path& file);
+Result<TruthObjects> parse_truth_objects(const std::string& yaml_text,
+                                         const std::filesystem::path& file);
 
 }  // namespace activemap::pipeline
