@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -124,9 +125,12 @@ Result<slam::eval::ObjectSolid> read_object(const std::filesystem::path& file,
       !s)
     return s;
   for (size_t i = 0; i < size.size(); ++i)
-    if (!(size[i] > 0.0))
-      return r.error(node["size"], "size[" + std::to_string(i) + "]: " + std::to_string(size[i]) +
+    if (!(size[i] > 0.0)) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", size[i]);
+      return r.error(node["size"], "size[" + std::to_string(i) + "]: " + value +
                                        " m: every extent must be positive");
+    }
   if (cylinder) {
     if (node["yaw_deg"] || node["yaw_rad"])
       return r.error(node["yaw_deg"] ? node["yaw_deg"] : node["yaw_rad"], "a cylinder has no yaw");
