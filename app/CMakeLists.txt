@@ -9,6 +9,7 @@ add_executable(activemap
   tum_input.cpp
   live_input.cpp
   devices_command.cpp
+  truth_input.cpp
   track_outputs.cpp
   number_list.cpp
   run_info.cpp

@@ -132,7 +132,7 @@ int run_cli(int argc, char** argv) {
       "Build the object map (cuboids and cylinders, 9-DoF poses) from RGB-D frames with detections: the\n"
       "simulated desk (--scene, metrics against the truth) or a recorded TUM folder (--tum, FastestDet or\n"
       "detection files), with tracked, ground-truth or arm (FK) poses. Writes map.json, map.glb, overlay.png,\n"
-      "run.json and on the simulator metrics.json and metrics.md");
+      "run.json and on the simulator (or with --truth) metrics.json and metrics.md");
   auto* map_scene = map_cmd->add_option("--scene", map.scene, "Scene YAML file (the simulated desk)")
                         ->check(CLI::ExistingFile);
   auto* map_tum = map_cmd->add_option("--tum", map.tum, "TUM RGB-D folder (rgb.txt, depth.txt, ...)")
@@ -170,6 +170,10 @@ int run_cli(int argc, char** argv) {
   map_cmd->add_option("--intrinsics", map.intrinsics, "TUM / live: fr1|fr2|fr3|fx,fy,cx,cy");
   map_cmd->add_option("--stride", map.stride, "TUM: use every n-th frame")->check(CLI::PositiveNumber)->needs(map_tum);
   map_cmd->add_option("--max-frames", map.max_frames, "TUM / live: at most this many frames (0 = all)");
+  map_cmd->add_option("--truth", map.truth,
+                      "Recorded input: true objects (YAML, docs/formats.md) in the ground-truth trajectory's frame;\n"
+                      "scores the map (metrics.json), tracked maps aligned to the ground truth first")
+      ->excludes(map_scene);
   map_cmd->add_flag("--no-noise", map.no_noise, "Simulator: turn the sensor and detector noise off");
   map_cmd->add_option("--seed", map.seed, "Seed of the noise, the tracker and the mapper (default: the scene's)");
   map_cmd->add_option("--out", map.out, "Output folder (created)")->required();
