@@ -27,6 +27,8 @@ add_executable(activemap
   place_video.cpp
   ar_model.cpp
   ar_command.cpp
+  ar_recorded.cpp
+  ar_table_point.cpp
 )
 target_link_libraries(activemap PRIVATE activemap_pipeline activemap_hw activemap_render activemap_physics activemap_slam
                                         CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json

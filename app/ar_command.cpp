@@ -15,6 +15,7 @@
 #include <numbers>
 #include <set>
 
+#include "activemap/hw/replay/detection_source.hpp"
 #include "activemap/hw/replay/tum_folder_reader.hpp"
 #include "activemap/hw/sim/sim_camera.hpp"
 #include "activemap/physics/world.hpp"
@@ -24,11 +25,14 @@
 #include "activemap/render/window_viewer.hpp"
 #include "activemap/slam/map/map_json.hpp"
 #include "ar_model.hpp"
+#include "ar_recorded.hpp"
 #include "commands.hpp"
 #include "map_outputs.hpp"
 #include "number_list.hpp"
+#include "pose_choice.hpp"
 #include "run_info.hpp"
 #include "scene_input.hpp"
+#include "tum_input.hpp"
 
 namespace activemap::app {
 
@@ -104,9 +108,56 @@ int bad_input(const std::string& msg) {
   return kExitBadInput;
 }
 
+// --tum DIR: the recorded frames, their tracked or ground-truth poses, the detector that
+// maps them (unless --map); the rest is run_ar_recorded's (any hw::FrameSource).
+int run_ar_tum(const ArCommandOptions& o) {
+  if (!o.run.empty() || !o.scene.empty()) return bad_input("--tum takes no --run or --scene");
+  if (!o.detector.empty() && !o.detections.empty()) return bad_input("give --detector or --detections, not both");
+  const auto poses = choose_poses("ar", o.poses, "tracked", false);
+  if (!poses) return kExitBadInput;
+  auto source = open_tum_source_for_command("ar", o.tum, o.intrinsics, o.stride, o.max_frames);
+  if (!source) return kExitBadInput;
+  ArRecordedInput in;
+  in.frames = &*source;
+  in.config = {{"source", source->name()}};
+  std::unique_ptr<pipeline::PoseSource> pose_source;
+  if (*poses == "groundtruth") {
+    auto t = pipeline::TrajectoryPoses::make(source->reader().groundtruth(), "groundtruth");
+    if (!t)
+      return bad_input("--poses groundtruth: " + o.tum.string() + " has no usable groundtruth.txt (" + t.why() +
+                       ")");
+    pose_source = std::make_unique<pipeline::TrajectoryPoses>(std::move(*t));
+  } else {
+    pipeline::TrackedPoseOptions tracked;
+    if (o.seed) tracked.tracker.seed = *o.seed;
+    pose_source = std::make_unique<pipeline::TrackedPoses>(tracked);
+  }
+  in.poses = pose_source.get();
+  std::unique_ptr<hw::DetectionSource> detections;
+  if (!o.map.empty()) {
+    try {
+      in.map = slam::read_object_map(o.map);
+    } catch (const std::exception& e) {
+      return bad_input(std::string("--map: ") + e.what());
+    }
+    in.config["map"] = o.map.string();
+  } else {
+    auto d = o.detections.empty() ? hw::replay::make_fastestdet(o.detector.empty() ? "onnx" : o.detector)
+                                  : hw::replay::make_detection_folder(o.detections);
+    if (!d) return bad_input(std::string(o.detections.empty() ? "--detector: " : "--detections: ") + d.why());
+    detections = std::move(*d);
+    in.detections = detections.get();
+    in.config["detections"] = detections->name();
+  }
+  return run_ar_recorded(in, o);
+}
+
 }  // namespace
 
 int run_ar(const ArCommandOptions& o) {
+  if (!o.tum.empty()) return run_ar_tum(o);
+  if (!o.place_on_table.empty() || !o.drop_on_table.empty())
+    return bad_input("--place-on-table and --drop-on-table need recorded frames (--tum)");
   const auto t0 = std::chrono::steady_clock::now();
   // --- inputs ---------------------------------------------------------------------------
   if (o.out.empty()) return bad_input("give --out FILE.mp4");
@@ -118,9 +169,9 @@ int run_ar(const ArCommandOptions& o) {
   render::ArOcclusion occlusion = render::ArOcclusion::map_solids;
   if (o.occlusion == "depth") occlusion = render::ArOcclusion::sensor_depth;
   else if (o.occlusion == "none") occlusion = render::ArOcclusion::none;
-  else if (o.occlusion != "map") return bad_input("--occlusion must be map, depth or none");
+  else if (!o.occlusion.empty() && o.occlusion != "map") return bad_input("--occlusion must be map, depth or none");
   if (o.run.empty() && (o.scene.empty() || o.map.empty()))
-    return bad_input("give --run DIR, or --scene FILE and --map map.json");
+    return bad_input("give --run DIR, or --scene FILE and --map map.json, or --tum DIR");
   if (!o.run.empty() && !std::filesystem::is_directory(o.run))
     return bad_input("--run " + o.run.string() + ": no such folder");
   std::filesystem::path scene_file = o.scene, map_file = o.map;

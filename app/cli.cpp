@@ -295,14 +295,31 @@ int run_cli(int argc, char** argv) {
       ->capture_default_str();
   ar_cmd->add_option("--path", arc.path, "Camera: orbit (a new arc around the models) or run (RUN/trajectory.tum)")
       ->capture_default_str();
-  ar_cmd->add_option("--occlusion", arc.occlusion, "What hides the models: map (the map's solids), depth (the "
-                                                   "sensor depth) or none")
-      ->capture_default_str();
+  ar_cmd->add_option("--occlusion", arc.occlusion, "What hides the models: map (the map's solids; default for the "
+                                                   "simulated desk), depth (the sensor or recorded depth; default "
+                                                   "with --tum) or none");
   ar_cmd->add_flag("--wireframe", arc.wireframe, "Draw the map's solids as lines");
   ar_cmd->add_flag("--window", arc.window, "Show the frames in a GLFW window as well");
   ar_cmd->add_flag("--no-noise", arc.no_noise, "Turn the camera's sensor noise off");
   ar_cmd->add_option("--seed", arc.seed, "Seed of the sensor noise");
   ar_cmd->add_option("--out", arc.out, "Video file (ar.mp4)")->required();
+  // ar over recorded frames (app/ar_recorded.hpp)
+  auto* ar_tum = ar_cmd->add_option("--tum", arc.tum, "Recorded TUM RGB-D folder: AR over its frames, one output "
+                                                      "frame per input frame (mapped from them unless --map)");
+  ar_cmd->add_option("--intrinsics", arc.intrinsics, "TUM: fr1|fr2|fr3|fx,fy,cx,cy")->needs(ar_tum);
+  ar_cmd->add_option("--stride", arc.stride, "TUM: use every n-th frame")->check(CLI::PositiveNumber)->needs(ar_tum);
+  ar_cmd->add_option("--max-frames", arc.max_frames, "TUM: at most this many frames (0 = all)")->needs(ar_tum);
+  ar_cmd->add_option("--detector", arc.detector, "TUM: FastestDet for the map: onnx (default) or a model path")
+      ->needs(ar_tum);
+  ar_cmd->add_option("--detections", arc.detections, "TUM: folder of detection files instead of the detector")
+      ->needs(ar_tum);
+  ar_cmd->add_option("--poses", arc.poses, "TUM: tracked (default) or groundtruth")->needs(ar_tum);
+  ar_cmd->add_option("--place-on-table", arc.place_on_table,
+                     "\"u v\": a model resting on the table at pixel (u, v) of the first frame (repeatable)")
+      ->needs(ar_tum);
+  ar_cmd->add_option("--drop-on-table", arc.drop_on_table,
+                     "\"u v H\": a model released H m above the table at pixel (u, v) of the first frame")
+      ->needs(ar_tum);
 
   try {
     cli.parse(argc, argv);

@@ -181,12 +181,23 @@ struct ArCommandOptions {
   int frames = 120;
   double fps = 30.0;
   std::string path = "orbit";    // camera: orbit (a new arc around the models) | run (the run's trajectory.tum)
-  std::string occlusion = "map"; // map | depth | none
+  std::string occlusion;         // map | depth | none; empty: map (simulated), depth (recorded)
   bool wireframe = false;
   bool window = false;
   bool no_noise = false;
   std::optional<uint64_t> seed;
   std::filesystem::path out;     // ar.mp4 (or .avi)
+  // Recorded frames instead of the simulator (app/ar_recorded.hpp): a TUM folder, posed
+  // by the tracker or its groundtruth.txt, mapped from the same frames unless --map.
+  std::filesystem::path tum;
+  std::string intrinsics;        // fr1 | fr2 | fr3 | "fx,fy,cx,cy"
+  int stride = 1;
+  int max_frames = 0;
+  std::string detector;          // FastestDet: onnx | MODEL (the default: onnx)
+  std::filesystem::path detections;  // or a folder of detection files
+  std::string poses;             // tracked (default) | groundtruth
+  std::vector<std::string> place_on_table;  // "u v": pixel of the first frame, resting on the table
+  std::vector<std::string> drop_on_table;   // "u v H": ... released H m above the table
 };
 int run_ar(const ArCommandOptions& o);
 

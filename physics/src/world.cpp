@@ -59,6 +59,7 @@ void check_config(const WorldConfig& c) {
     if (!ok) throw std::invalid_argument(std::string("physics::WorldConfig: ") + what);
   };
   require(std::isfinite(c.gravity_mps2), "gravity_mps2 must be finite");
+  require(c.up_world.allFinite() && c.up_world.norm() > 1e-9, "up_world must be finite and non-zero");
   require(std::isfinite(c.fixed_step_s) && c.fixed_step_s > 0.0, "fixed_step_s must be > 0");
   require(c.max_substeps >= 1, "max_substeps must be >= 1");
   require(std::isfinite(c.desk_friction) && c.desk_friction >= 0.0, "desk_friction must be >= 0");
@@ -208,7 +209,7 @@ struct World::Impl {
     for (const auto& [id, body] : bodies) {
       if (body.kind != BodyKind::dynamic) continue;
       const Eigen::Vector3d com = to_eigen(body.rigid->getWorldTransform().getOrigin());
-      const double height = desk != bodies.end() ? desk->second.table.height_at(com) : com.z();
+      const double height = desk != bodies.end() ? desk->second.table.height_at(com) : config.up_world.dot(com);
       if (height < -config.fall_depth_m) gone.push_back(id);
     }
     for (BodyId id : gone) {
@@ -222,7 +223,8 @@ World::World(const WorldConfig& config) {
   check_config(config);
   impl_ = std::make_unique<Impl>();
   impl_->config = config;
-  impl_->world.setGravity(btVector3(0, 0, -config.gravity_mps2));
+  impl_->config.up_world.normalize();
+  impl_->world.setGravity(to_bt(-config.gravity_mps2 * impl_->config.up_world));
   // Contact points are kept from gContactBreakingThreshold (2 cm) apart, not from a
   // fraction of each shape's size: Bullet's solver treats points at a positive distance
   // as speculative (the bodies may close the gap in one step, no more), so a box hitting
@@ -417,7 +419,8 @@ double World::potential_energy_J() const {
   double e = 0.0;
   for (const auto& [id, b] : impl_->bodies)
     if (b.kind == BodyKind::dynamic)
-      e += b.mass_kg * impl_->config.gravity_mps2 * b.rigid->getWorldTransform().getOrigin().z();
+      e += b.mass_kg * impl_->config.gravity_mps2 *
+           impl_->config.up_world.dot(to_eigen(b.rigid->getWorldTransform().getOrigin()));
   return e;
 }
 

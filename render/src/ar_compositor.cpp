@@ -2,6 +2,7 @@
 
 #include <GL/glcorearb.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -223,6 +224,17 @@ void ArCompositor::set_solids(const std::vector<ArSolid>& solids) {
   }
 }
 
+void ArCompositor::set_desk_plane(const Eigen::Vector3d& normal, double d) {
+  const double n = normal.norm();
+  if (!normal.allFinite() || !std::isfinite(d) || !(n > 1e-9))
+    throw RenderError("AR desk plane with a zero or non-finite normal");
+  const Eigen::Vector3d up = normal / n;
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), up).toRotationMatrix();
+  T.block<3, 1>(0, 3) = -(d / n) * up;
+  T_world_desk_ = T.cast<float>();
+}
+
 void ArCompositor::set_lights(std::vector<DirectionalLight> lights, float ambient) {
   if (lights.size() > 4) lights.resize(4);
   impl_->lights = std::move(lights);
@@ -309,21 +321,24 @@ ArFrame ArCompositor::compose(const RenderCamera& cam, const cv::Mat& camera_bgr
     glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     s.shadow->use();
     set_camera_uniforms(*s.shadow, view, proj);
+    const Eigen::Matrix4f T_desk_world = T_world_desk_.inverse();
     for (const ArInstance& in : instances) {
       const Eigen::AlignedBox3f& b = s.models[static_cast<size_t>(in.model)]->bounds;
-      Eigen::AlignedBox3f wb;  // world bounds of the model
+      Eigen::AlignedBox3f db;  // bounds of the model in the desk frame (z = height above the desk)
       for (int c = 0; c < 8; ++c)
-        wb.extend((in.T_world_model * b.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)).homogeneous()).head<3>());
-      const float height = wb.min().z() - static_cast<float>(desk_z_m_);
-      if (height < -0.5f * wb.sizes().z()) continue;  // below the desk
+        db.extend((T_desk_world * in.T_world_model *
+                   b.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)).homogeneous())
+                      .head<3>());
+      const float height = db.min().z();
+      if (height < -0.5f * db.sizes().z()) continue;  // below the desk
       const float fade = std::clamp(1.0f - std::max(height, 0.0f) / std::max(o.shadow_fade_m, 1e-3f), 0.0f, 1.0f);
       if (fade <= 0.0f) continue;
-      const Eigen::Vector2f half = 0.5f * wb.sizes().head<2>() * 1.6f;
-      Eigen::Matrix4f T = Eigen::Matrix4f::Identity();
+      const Eigen::Vector2f half = 0.5f * db.sizes().head<2>() * 1.6f;
+      Eigen::Matrix4f T = Eigen::Matrix4f::Identity();  // desk frame <- unit quad
       T(0, 0) = half.x();
       T(1, 1) = half.y();
-      T.block<3, 1>(0, 3) = Eigen::Vector3f(wb.center().x(), wb.center().y(), static_cast<float>(desk_z_m_) + 0.0005f);
-      set_model_matrix(*s.shadow, T);
+      T.block<3, 1>(0, 3) = Eigen::Vector3f(db.center().x(), db.center().y(), 0.0005f);
+      set_model_matrix(*s.shadow, T_world_desk_ * T);
       glUniform1f(s.shadow->uniform("u_strength"), o.shadow_strength * fade);
       s.quad->draw();
     }

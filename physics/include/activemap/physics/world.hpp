@@ -2,7 +2,9 @@
 // The AR physics world (issue 7): the desk as a static plane, every map object as a static
 // box or cylinder, and dynamic (or kinematic) virtual bodies from glTF models, simulated
 // with Bullet at a fixed time step. Units: metres, kilograms, seconds; poses are in the
-// world (= arm base) frame, z up, gravity along -z. docs/physics.md describes it.
+// world frame: the arm base frame (z up, gravity along -z, the default), or any other
+// world with its up direction given (WorldConfig::up_world, e.g. a recorded camera's world
+// with the table's normal as up). docs/physics.md describes it.
 //
 // Body ids:
 //   kDeskId (-1)                      the desk plane (after set_desk)
@@ -29,15 +31,16 @@ inline constexpr BodyId map_body_id(int map_object_id) { return kMapIdBase + map
 inline constexpr bool is_map_body(BodyId id) { return id >= kMapIdBase; }
 
 struct WorldConfig {
-  double gravity_mps2 = 9.81;     // along world -z
+  double gravity_mps2 = 9.81;     // along -up_world
+  Eigen::Vector3d up_world = Eigen::Vector3d::UnitZ();  // world frame, any length > 0 (normalised)
   double fixed_step_s = 1.0 / 240;
   int max_substeps = 16;          // per step(); time beyond that is dropped (slow-motion)
   double desk_friction = 0.6;
   double object_friction = 0.6;   // map objects and virtual bodies
   double restitution = 0.1;
   double collision_margin_m = 0.001;  // Bullet's margin; shapes keep their true size
-  double fall_depth_m = 1.0;  // a dynamic body this far below the desk (or z = 0 without
-                              // a desk) is removed and listed in fallen_bodies()
+  double fall_depth_m = 1.0;  // a dynamic body this far below the desk (or up_world . x = 0
+                              // without a desk) is removed and listed in fallen_bodies()
   double contact_report_distance_m = 5e-4;  // contacts closer than this are reported
 };
 
@@ -108,7 +111,7 @@ class World {
   double mass_kg(BodyId id) const;  // density x volume (also for kinematic bodies); 0 for static
   double volume_m3(BodyId id) const;
   double kinetic_energy_J() const;    // dynamic bodies: translation + rotation
-  double potential_energy_J() const;  // dynamic bodies: m g z of the centre of mass
+  double potential_energy_J() const;  // dynamic bodies: m g (up_world . x) of the centre of mass
 
   // Called after each internal step for every contact point (new and ongoing) closer
   // than contact_report_distance_m, or farther but pushed on by the solver in that step

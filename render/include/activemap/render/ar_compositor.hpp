@@ -59,7 +59,11 @@ class ArCompositor {
 
   int add_model(const GltfModel& model);  // uploads meshes and textures; returns its index
   void set_solids(const std::vector<ArSolid>& solids);  // throws RenderError on a bad solid
-  void set_desk_height(double z_m) { desk_z_m_ = z_m; }
+  // The desk plane the contact shadows lie on: z = z_m (a world with z up), or any plane
+  // normal . x + d = 0 with its normal pointing up (normal of any length > 0; a recorded
+  // camera's world, whose up is the table's normal). Throws RenderError on a zero normal.
+  void set_desk_height(double z_m) { set_desk_plane(Eigen::Vector3d::UnitZ(), -z_m); }
+  void set_desk_plane(const Eigen::Vector3d& normal, double d);
   void set_lights(std::vector<DirectionalLight> lights, float ambient);
 
   // camera_bgr: CV_8UC3 of the camera's size (the background); sensor_depth: CV_32FC1
@@ -72,7 +76,7 @@ class ArCompositor {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  double desk_z_m_ = 0.0;
+  Eigen::Matrix4f T_world_desk_ = Eigen::Matrix4f::Identity();  // z along the desk's normal, origin on it
 };
 
 }  // namespace activemap::render
