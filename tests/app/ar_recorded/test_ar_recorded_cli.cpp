@@ -119,6 +119,21 @@ TEST(ArRecorded, TanksOnTheTableRestOnTheFittedPlaneOneFramePerInputFrame) {
   EXPECT_EQ(sheet.cols, 4 * 320 + 5 * 4);
   EXPECT_EQ(j.at("config").at("occlusion"), "depth");
   EXPECT_EQ(j.at("config").at("poses"), "tracked");
+
+  // Again with the map just written (--map, as `map --tum` writes it) and the map's solids
+  // as occluders: the same world, so the placed tank starts and ends at the same point.
+  const auto out2 = tmp.path() / "again" / "m.mp4";
+  const auto r2 = run_activemap("ar --tum " + kTum + " --max-frames " + std::to_string(frames) +
+                                " --map " + (tmp.path() / "ar_map.json").string() + " --model " + kTank +
+                                " --size 0.1 --place-on-table \"" + kTablePixel +
+                                "\" --occlusion map --out " + out2.string());
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  const nlohmann::json res2 = read_json(tmp.path() / "again" / "run.json").at("results");
+  for (const char* axis : {"x", "y", "z"})
+    EXPECT_NEAR(res2.at(std::string("body1_place_final_") + axis + "_m").get<double>(),
+                res.at(std::string("body1_place_final_") + axis + "_m").get<double>(), 0.01);
+  EXPECT_EQ(frames_in_video(out2), frames);
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() / "again" / "m_map.json"));  // given, not built
 }
 
 TEST(ArRecorded, BadPixelsAndOptionsExitTwo) {

@@ -213,3 +213,46 @@ TEST(ArCompositor, BadInputIsAnError) {
   EXPECT_THROW(f.compositor.set_solids({bad}), ar::RenderError);
   EXPECT_THROW(f.compositor.add_model(ar::GltfModel{}), ar::RenderError);
 }
+
+TEST(ArCompositor, ShadowOnATiltedDeskPlaneIsTheSameSceneTurned) {
+  // The resting-cube scene of the test above, and the same scene turned and moved (camera,
+  // cube, desk plane and light): a world whose up is not z (a recording's world). The
+  // frames must match: the shadow lies on the desk plane given, not on z = const.
+  // 57 deg about a horizontal axis (the shadow's blob is aligned with the desk frame that
+  // set_desk_plane makes, the shortest turn from z to the normal: this very R).
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(1.0, Eigen::Vector3d(std::cos(0.4), std::sin(0.4), 0.0)).toRotationMatrix();
+  const Eigen::Vector3d shift(0.3, -0.2, 0.9);
+  cv::Mat grey(480, 640, CV_8UC3, cv::Scalar(200, 200, 200));
+  ar::ArOptions opt;
+  auto render = [&](const Eigen::Matrix3d& Rw, const Eigen::Vector3d& tw, bool plane) {
+    Fixture f;
+    slam::Isometry3 T_new_old = slam::Isometry3::Identity();
+    T_new_old.linear() = Rw;
+    T_new_old.translation() = tw;
+    slam::Isometry3 cam = slam::Isometry3::Identity();
+    cam.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+    cam.translation() = Eigen::Vector3d(0, 0, 0.6);
+    f.cam.T_world_camera = T_new_old * cam;
+    const Eigen::Vector3d up = Rw * Eigen::Vector3d::UnitZ();
+    if (plane)
+      f.compositor.set_desk_plane(2.0 * up, -2.0 * up.dot(tw));  // any length of normal
+    else
+      f.compositor.set_desk_height(0.0);
+    f.compositor.set_lights({{(Rw * Eigen::Vector3d(0.3, 0.2, -1.0)).cast<float>(), Eigen::Vector3f(1, 1, 1), 0.6f}},
+                            0.4f);
+    ar::ArInstance in = f.cube_at({0, 0, 0.03}, 0.03);
+    in.T_world_model = T_new_old.matrix().cast<float>() * in.T_world_model;
+    return f.compositor.compose(f.cam, grey, {in}, opt);
+  };
+  const ar::ArFrame flat = render(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), false);
+  const ar::ArFrame turned = render(R, shift, true);
+  EXPECT_LT(flat.bgr.at<cv::Vec3b>(240, 320 + 32)[0], 190);  // there is a shadow
+  cv::Mat diff, grey_diff;
+  cv::absdiff(flat.bgr, turned.bgr, diff);
+  cv::cvtColor(diff, grey_diff, cv::COLOR_BGR2GRAY);
+  EXPECT_LT(cv::countNonZero(grey_diff > 8), 40);  // a few edge pixels of float rounding at most
+  EXPECT_EQ(turned.bgr.at<cv::Vec3b>(240, 320 + 32), flat.bgr.at<cv::Vec3b>(240, 320 + 32));
+  Fixture g;
+  EXPECT_THROW(g.compositor.set_desk_plane(Eigen::Vector3d::Zero(), 0.0), ar::RenderError);
+}
