@@ -201,6 +201,26 @@ std::vector<render::ArSolid> solids_of(const slam::ObjectMap& map) {
   return out;
 }
 
+// The map object (valid solid) that holds a hull point of a model at T_world_body, or null:
+// a model that starts inside a solid is pushed out of it by the physics (a jump, not a fall).
+const slam::MapObject* overlapped_object(const slam::ObjectMap& map,
+                                         const std::vector<Eigen::Vector3d>& hull,
+                                         const Eigen::Isometry3d& T_world_body) {
+  for (const slam::MapObject& o : map.objects) {
+    if (!slam::valid_object(o) || o.shape == slam::ObjectShape::unknown) continue;
+    const Eigen::Isometry3d T_object_body = o.T_world_object().inverse() * T_world_body;
+    const Eigen::Vector3d& h = o.half_extents;
+    for (const Eigen::Vector3d& q : hull) {
+      const Eigen::Vector3d p = T_object_body * q;
+      const bool inside = o.shape == slam::ObjectShape::cylinder
+                              ? p.head<2>().norm() < h.x() && std::abs(p.z()) < h.z()
+                              : (p.cwiseAbs().array() < h.array()).all();
+      if (inside) return &o;
+    }
+  }
+  return nullptr;
+}
+
 // The poses of the frames: the pose source's final trajectory where it has the frame
 // (the tracker after its last bundle adjustment), else the estimate it gave.
 std::vector<std::optional<slam::Isometry3>> frame_poses(const std::vector<slam::RgbdFrame>& frames,
@@ -359,6 +379,9 @@ int run_ar_recorded(ArRecordedInput& in, const ArCommandOptions& o) {
     for (const Placement& p : placements) {
       Eigen::Isometry3d T = R_model;
       T.translation() = p.position;
+      if (const slam::MapObject* m = overlapped_object(map, model->hull_points_m, T))
+        std::printf("%s starts inside map object %d (%s): the physics pushes it out\n",
+                    p.option.c_str(), m->id, m->class_name.c_str());
       bodies.push_back(world.add_virtual_body(shape, o.density, T, p.kind == Release::fixed));
     }
   } catch (const std::invalid_argument& e) {

@@ -26,11 +26,11 @@ if [ "${WINDOW:-0}" = 1 ]; then window=(--window); fi
 # is built from these frames (tracked poses, FastestDet); gravity is minus the fitted table's
 # normal. Pixels of the first frame (rgb/1305031102.175304.png): (342, 300) is the table just
 # right of and behind the white cup, which hides the left part of the tank dropped there
-# from 8 cm; (468, 322) is the table behind the keyboard, where a second tank stands.
+# from 8 cm; (500, 318) is the table behind the keyboard, where a second tank stands.
 TUM=${TUM:-../shared/data/rgbd/tum_fr1_xyz_37f}
 if [ -d "$TUM" ]; then
   "$BIN" ar --tum "$TUM" --model "$MODEL" --size 0.1 --yaw 90 \
-    --drop-on-table "342 300 0.08" --place-on-table "468 322" "${window[@]}" --out "$OUT/tum/ar.mp4"
+    --drop-on-table "342 300 0.08" --place-on-table "500 318" "${window[@]}" --out "$OUT/tum/ar.mp4"
 else
   echo "ar-demo: $TUM not found; the recorded-frames demo is left out"
 fi

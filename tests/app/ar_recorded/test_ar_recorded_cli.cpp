@@ -24,10 +24,10 @@ namespace slam = activemap::slam;
 namespace {
 const std::string kTank = "assets/models/glb/tank/warfare_tank.glb";
 const std::string kTum = std::string(ACTIVEMAP_SHARED_DATA_DIR) + "/rgbd/tum_fr1_xyz_37f";
-// Pixels of the first frame (1305031102.175304.png): the bare table between the monitor's
-// foot and the keyboard; the table in front of the keyboard; no depth (a hole on the
+// Pixels of the first frame (1305031102.175304.png): the bare table right of the monitor's
+// foot, behind the keyboard; the table in front of the keyboard; no depth (a hole on the
 // monitor's foot); the monitor's screen (0.25 m and more above the table).
-const std::string kTablePixel = "465 322";
+const std::string kTablePixel = "500 318";
 const std::string kTablePixel2 = "300 450";
 const std::string kNoDepthPixel = "340 290";
 const std::string kScreenPixel = "450 200";
@@ -77,6 +77,8 @@ TEST(ArRecorded, TanksOnTheTableRestOnTheFittedPlaneOneFramePerInputFrame) {
   ASSERT_NEAR(t.normal.norm(), 1.0, 1e-9);
   const nlohmann::json j = read_json(tmp.path() / "run.json");
   const nlohmann::json& res = j.at("results");
+  // Neither starts inside a map object (which the physics would push it out of).
+  EXPECT_EQ(r.output.find("starts inside map object"), std::string::npos) << r.output;
   for (const std::string body : {"body1_place", "body2_drop"}) {
     SCOPED_TRACE(body);
     // The body frame is the bottom centre of the model: on the plane when it rests upright.
