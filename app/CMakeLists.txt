@@ -7,6 +7,7 @@ add_executable(activemap
   arm_command.cpp
   track_command.cpp
   tum_input.cpp
+  bag_input.cpp
   track_outputs.cpp
   number_list.cpp
   run_info.cpp

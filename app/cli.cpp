@@ -23,6 +23,17 @@ void add_config_option(CLI::App* cmd, Options& options, Status (*read)(const std
       },
       help);
 }
+// A command's --bag topics and --groundtruth, each needing --bag.
+void add_bag_options(CLI::App* cmd, CLI::Option* bag, BagOptions* o) {
+  cmd->add_option("--rgb-topic", o->topics.rgb, "Bag: colour image topic")->capture_default_str()->needs(bag);
+  cmd->add_option("--depth-topic", o->topics.depth, "Bag: depth image topic (registered to colour)")
+      ->capture_default_str()->needs(bag);
+  cmd->add_option("--info-topic", o->topics.info, "Bag: colour camera info topic")->capture_default_str()->needs(bag);
+  cmd->add_option("--groundtruth", o->groundtruth,
+                  "Bag: the colour camera's ground-truth trajectory (TUM format, \"t tx ty tz qx qy qz qw\"), for "
+                  "--poses groundtruth and the errors")
+      ->needs(bag);
+}
 }  // namespace
 
 int run_cli(int argc, char** argv) {
@@ -84,17 +95,22 @@ int run_cli(int argc, char** argv) {
   TrackOptions track;
   auto* track_cmd = cli.add_subcommand(
       "track",
-      "Track the camera on a TUM RGB-D folder or on the simulator along a scripted path: writes\n"
+      "Track the camera on a TUM RGB-D folder, a ROS 1 bag or on the simulator along a scripted path: writes\n"
       "trajectory.tum, keyframes.tum, cloud.ply, tracking.txt and, with ground truth, ate.json and\n"
       "trajectory.png");
   auto* tum = track_cmd->add_option("--tum", track.tum, "TUM RGB-D folder (rgb.txt + depth.txt or associations.txt)")
                   ->check(CLI::ExistingDirectory);
-  track_cmd->add_option("--intrinsics", track.intrinsics,
-                        "TUM intrinsics: fr1, fr2, fr3 or \"fx,fy,cx,cy\" (px); default: intrinsics.yaml in the "
-                        "folder, else guessed from the folder name")
-      ->needs(tum);
-  track_cmd->add_option("--stride", track.stride, "Use every n-th frame of the TUM folder")->check(CLI::PositiveNumber)
-      ->needs(tum);
+  auto* tintrinsics = track_cmd->add_option("--intrinsics", track.intrinsics,
+                                            "TUM or bag intrinsics: fr1, fr2, fr3 or \"fx,fy,cx,cy\" (px); default: "
+                                            "intrinsics.yaml in the folder, else guessed from the folder name; a "
+                                            "bag's camera info");
+  auto* tbag = track_cmd->add_option("--bag", track.bag.file,
+                                     "ROS 1 bag: sensor_msgs/Image colour and depth, sensor_msgs/CameraInfo "
+                                     "(docs/formats.md)")
+                   ->excludes(tum);
+  add_bag_options(track_cmd, tbag, &track.bag);
+  auto* tstride = track_cmd->add_option("--stride", track.stride, "Use every n-th frame of the TUM folder or bag")
+                      ->check(CLI::PositiveNumber);
   track_cmd->add_option("--max-frames", track.max_frames, "Stop after this many frames (0 = all)")
       ->check(CLI::NonNegativeNumber);
   auto* tscene = track_cmd->add_option("--scene", track.scene, "Scene YAML file (simulator)")->check(CLI::ExistingFile);
@@ -118,6 +134,7 @@ int run_cli(int argc, char** argv) {
   track_cmd->add_option("--seed", track.seed, "Seed of RANSAC and of the simulator's noise");
   track_cmd->add_option("--out", track.out, "Output folder (created)")->required();
   tum->excludes(tscene);
+  tbag->excludes(tscene);
   tscene->needs(tpath);
 
   // map
@@ -125,19 +142,24 @@ int run_cli(int argc, char** argv) {
   auto* map_cmd = cli.add_subcommand(
       "map",
       "Build the object map (cuboids and cylinders, 9-DoF poses) from RGB-D frames with detections: the\n"
-      "simulated desk (--scene, metrics against the truth) or a recorded TUM folder (--tum, FastestDet or\n"
-      "detection files), with tracked, ground-truth or arm (FK) poses. Writes map.json, map.glb, overlay.png,\n"
+      "simulated desk (--scene, metrics against the truth) or a recorded TUM folder (--tum) or ROS 1 bag (--bag;\n"
+      "FastestDet or detection files), with tracked, ground-truth or arm (FK) poses. Writes map.json, map.glb, overlay.png,\n"
       "run.json and on the simulator metrics.json and metrics.md");
   auto* map_scene = map_cmd->add_option("--scene", map.scene, "Scene YAML file (the simulated desk)")
                         ->check(CLI::ExistingFile);
   auto* map_tum = map_cmd->add_option("--tum", map.tum, "TUM RGB-D folder (rgb.txt, depth.txt, ...)")
                       ->check(CLI::ExistingDirectory)
                       ->excludes(map_scene);
+  auto* map_bag = map_cmd->add_option("--bag", map.bag.file, "ROS 1 bag (sensor_msgs/Image colour and depth, CameraInfo)")
+                      ->excludes(map_scene)
+                      ->excludes(map_tum);
+  add_bag_options(map_cmd, map_bag, &map.bag);
   map_cmd->add_option("--views", map.views,
                       "Simulator view set: init = the four top views over the desk quarters; orbit = a circle "
                       "around the desk centre")
       ->check(CLI::IsMember({"init", "orbit"}))
       ->excludes(map_tum)
+      ->excludes(map_bag)
       ->capture_default_str();
   map_cmd->add_option("--poses", map.poses,
                       "Camera poses: tracked (the tracker, with the arm's FK prior on the simulator, run on every "
@@ -150,16 +172,19 @@ int run_cli(int argc, char** argv) {
                       "source's keyframes: the tracker's, else every 5 cm / 10 deg of motion)")
       ->check(CLI::PositiveNumber);
   auto* map_det = map_cmd->add_option("--detector", map.detector,
-                                      "TUM: detect with FastestDet through OpenCV DNN: onnx = the shipped "
+                                      "TUM or bag: detect with FastestDet through OpenCV DNN: onnx = the shipped "
                                       "assets/detector/FastestDet.onnx, or a path to a model")
-                      ->needs(map_tum);
-  map_cmd->add_option("--detections", map.detections, "TUM: folder of detection files <rgb timestamp>.txt")
+                      ->excludes(map_scene);
+  map_cmd->add_option("--detections", map.detections, "TUM or bag: folder of detection files <rgb timestamp>.txt")
       ->check(CLI::ExistingDirectory)
-      ->needs(map_tum)
+      ->excludes(map_scene)
       ->excludes(map_det);
-  map_cmd->add_option("--intrinsics", map.intrinsics, "TUM: fr1|fr2|fr3|fx,fy,cx,cy")->needs(map_tum);
-  map_cmd->add_option("--stride", map.stride, "TUM: use every n-th frame")->check(CLI::PositiveNumber)->needs(map_tum);
-  map_cmd->add_option("--max-frames", map.max_frames, "TUM: at most this many frames (0 = all)")->needs(map_tum);
+  map_cmd->add_option("--intrinsics", map.intrinsics, "TUM or bag: fr1|fr2|fr3|fx,fy,cx,cy (a bag: else its camera info)")
+      ->excludes(map_scene);
+  map_cmd->add_option("--stride", map.stride, "TUM or bag: use every n-th frame")
+      ->check(CLI::PositiveNumber)->excludes(map_scene);
+  map_cmd->add_option("--max-frames", map.max_frames, "TUM or bag: at most this many frames (0 = all)")
+      ->excludes(map_scene);
   map_cmd->add_flag("--no-noise", map.no_noise, "Simulator: turn the sensor and detector noise off");
   map_cmd->add_option("--seed", map.seed, "Seed of the noise, the tracker and the mapper (default: the scene's)");
   map_cmd->add_option("--out", map.out, "Output folder (created)")->required();
@@ -332,8 +357,12 @@ int run_cli(int argc, char** argv) {
     return run_arm(arm);
   }
   if (*track_cmd) {
-    if (track.tum.empty() && track.scene.empty()) {
-      std::fprintf(stderr, "activemap track: give --tum DIR or --scene FILE --path init|orbit\n");
+    if (track.tum.empty() && track.bag.file.empty() && track.scene.empty()) {
+      std::fprintf(stderr, "activemap track: give --tum DIR, --bag FILE or --scene FILE --path init|orbit\n");
+      return kExitBadInput;
+    }
+    if ((tstride->count() > 0 || tintrinsics->count() > 0) && track.tum.empty() && track.bag.file.empty()) {
+      std::fprintf(stderr, "activemap track: --stride and --intrinsics are for recorded frames (--tum, --bag)\n");
       return kExitBadInput;
     }
     return run_track(track);

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
+#include "activemap/hw/replay/rosbag_frame_source.hpp"
 #include "activemap/pipeline/exploration_session.hpp"
 #include "activemap/pipeline/timing.hpp"
 #include "activemap/slam/status.hpp"
@@ -54,9 +55,18 @@ struct ArmOptions {
 };
 int run_arm(const ArmOptions& o);
 
-// activemap track (--tum DIR | --scene FILE --path init|orbit) --out DIR
+// A recorded ROS 1 bag (app/bag_input.hpp): --bag FILE, --rgb-topic, --depth-topic,
+// --info-topic, and --groundtruth FILE (a TUM trajectory: a bag holds no ground truth).
+struct BagOptions {
+  std::filesystem::path file;
+  hw::replay::RosbagTopics topics;
+  std::filesystem::path groundtruth;
+};
+
+// activemap track (--tum DIR | --bag FILE | --scene FILE --path init|orbit) --out DIR
 struct TrackOptions {
   std::filesystem::path tum;        // TUM RGB-D folder
+  BagOptions bag;                   // or a ROS 1 bag
   std::string intrinsics;           // fr1|fr2|fr3|"fx,fy,cx,cy"; empty: intrinsics.yaml or the folder name
   int stride = 1;                   // every stride-th frame
   int max_frames = 0;               // 0 = all
@@ -81,6 +91,7 @@ struct MapOptions {
   std::string poses;
   int map_every = 0;             // every n-th frame; 0: init views 20 (the four views), orbit 10, TUM the keyframes
   std::filesystem::path tum;     // or a recorded TUM RGB-D folder ...
+  BagOptions bag;                // ... or a ROS 1 bag ...
   std::string detector;          // ... with FastestDet ("onnx" = the shipped model, or a .onnx path)
   std::filesystem::path detections;  // ... or detection files (<rgb timestamp>.txt)
   std::string intrinsics;        // TUM: fr1|fr2|fr3|fx,fy,cx,cy (default: intrinsics.yaml or the folder name)

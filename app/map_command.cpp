@@ -4,6 +4,8 @@
 //                                     with its detector; metrics against the scene's truth
 //   --tum DIR --detector onnx | --detections DIR
 //                                     a recorded TUM RGB-D folder
+//   --bag FILE --detector onnx | --detections DIR
+//                                     a recorded ROS 1 bag (app/bag_input.hpp)
 //   --poses tracked|groundtruth|arm   the tracker (with the arm's FK prior where the frames
 //                                     have one), the ground truth (the simulator's, a TUM
 //                                     folder's groundtruth.txt) or the arm's FK alone
@@ -21,6 +23,7 @@
 #include "activemap/pipeline/mapping_session.hpp"
 #include "activemap/pipeline/options_io.hpp"
 #include "activemap/pipeline/sim/scene_evaluation.hpp"
+#include "bag_input.hpp"
 #include "commands.hpp"
 #include "map_results.hpp"
 #include "pose_choice.hpp"
@@ -77,15 +80,29 @@ int simulated_inputs(const MapOptions& o, const std::string& poses, MapInputs* i
   return kExitOk;
 }
 
-// A recorded TUM folder. Returns an exit code.
+// A recorded TUM folder or ROS bag. Returns an exit code.
 int recorded_inputs(const MapOptions& o, const std::string& poses, MapInputs* in) {
-  auto source = open_tum_source_for_command("map", o.tum, o.intrinsics, o.stride, o.max_frames);
-  if (!source) return kExitBadInput;
+  std::vector<slam::eval::StampedPose> groundtruth;
+  std::string groundtruth_file;
+  if (!o.bag.file.empty()) {
+    auto bag = open_bag_input_for_command("map", o.bag, o.intrinsics, o.stride, o.max_frames,
+                                          poses == "groundtruth");
+    if (!bag) return kExitBadInput;
+    groundtruth = std::move(bag->groundtruth);
+    groundtruth_file = o.bag.groundtruth.string();
+    in->frames = std::move(bag->frames);
+  } else {
+    auto source = open_tum_source_for_command("map", o.tum, o.intrinsics, o.stride, o.max_frames);
+    if (!source) return kExitBadInput;
+    groundtruth = source->reader().groundtruth();
+    groundtruth_file = (o.tum / "groundtruth.txt").string();
+    in->frames = std::make_unique<hw::replay::TumFrameSource>(std::move(*source));
+  }
   if (poses == "groundtruth") {
-    auto t = pipeline::TrajectoryPoses::make(source->reader().groundtruth(), "groundtruth");
+    auto t = pipeline::TrajectoryPoses::make(groundtruth, "groundtruth");
     if (!t) {
-      std::fprintf(stderr, "activemap map: --poses groundtruth: %s has no usable groundtruth.txt (%s)\n",
-                   o.tum.c_str(), t.why().c_str());
+      std::fprintf(stderr, "activemap map: --poses groundtruth: no usable %s (%s)\n", groundtruth_file.c_str(),
+                   t.why().c_str());
       return kExitBadInput;
     }
     in->poses = std::make_unique<pipeline::TrajectoryPoses>(std::move(*t));
@@ -99,9 +116,8 @@ int recorded_inputs(const MapOptions& o, const std::string& poses, MapInputs* in
   }
   in->detections = std::move(*detections);
   in->options.map_every = o.map_every;  // 0: the pose source's keyframes
-  spdlog::info("TUM folder {}: {} frames, {} poses, detections from {}", o.tum.string(), *source->size(), poses,
+  spdlog::info("{}: {} frames, {} poses, detections from {}", in->frames->name(), *in->frames->size(), poses,
                in->detections->name());
-  in->frames = std::make_unique<hw::replay::TumFrameSource>(std::move(*source));
   return kExitOk;
 }
 
@@ -109,12 +125,12 @@ int recorded_inputs(const MapOptions& o, const std::string& poses, MapInputs* in
 
 int run_map(const MapOptions& o) {
   const auto t0 = Clock::now();
-  if (o.scene.empty() == o.tum.empty()) {
-    std::fprintf(stderr, "activemap map: give either --scene or --tum\n");
+  if (int(!o.scene.empty()) + int(!o.tum.empty()) + int(!o.bag.file.empty()) != 1) {
+    std::fprintf(stderr, "activemap map: give one of --scene, --tum and --bag\n");
     return kExitBadInput;
   }
-  if (!o.tum.empty() && o.detector.empty() == o.detections.empty()) {
-    std::fprintf(stderr, "activemap map: with --tum give either --detector onnx|MODEL or --detections DIR\n");
+  if (o.scene.empty() && o.detector.empty() == o.detections.empty()) {
+    std::fprintf(stderr, "activemap map: with --tum or --bag give either --detector onnx|MODEL or --detections DIR\n");
     return kExitBadInput;
   }
   const bool simulated = !o.scene.empty();

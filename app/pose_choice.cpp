@@ -15,7 +15,7 @@ std::optional<std::string> choose_poses(const std::string& command, const std::s
   }
   if (p == "arm" && !source_has_arm) {
     std::fprintf(stderr,
-                 "activemap %s: --poses arm: a TUM folder has no arm, so its frames carry no FK poses; use "
+                 "activemap %s: --poses arm: a TUM folder or a bag has no arm, so its frames carry no FK poses; use "
                  "--poses tracked or groundtruth\n",
                  command.c_str());
     return std::nullopt;

@@ -1,4 +1,4 @@
-// activemap track: the camera's path (pipeline::TrackingSession) on a TUM RGB-D folder or on
+// activemap track: the camera's path (pipeline::TrackingSession) on a TUM RGB-D folder, a ROS bag or on
 // the simulator along a scripted path, with tracked, ground-truth or arm (FK) poses; writes
 // the trajectory, keyframes and point map (tracked), the per-frame log and, with truth,
 // the errors.
@@ -13,6 +13,7 @@
 #include "activemap/pipeline/sim/scene_evaluation.hpp"
 #include "activemap/pipeline/tracking_session.hpp"
 #include "activemap/slam/io/atomic_file.hpp"
+#include "bag_input.hpp"
 #include "commands.hpp"
 #include "pose_choice.hpp"
 #include "sim_input.hpp"
@@ -25,7 +26,7 @@ namespace activemap::app {
 
 int run_track(const TrackOptions& o) {
   const auto t0 = Clock::now();
-  const bool simulated = o.tum.empty();
+  const bool simulated = o.tum.empty() && o.bag.file.empty();
   const auto poses = choose_poses("track", o.poses, "tracked", simulated);
   if (!poses) return kExitBadInput;
   pipeline::TrackedPoseOptions topt;
@@ -40,7 +41,14 @@ int run_track(const TrackOptions& o) {
   std::vector<slam::eval::StampedPose> groundtruth;  // TUM: the folder's, in its own world frame
   std::string source;
   bool same_world_frame = false;
-  if (!simulated) {
+  if (!o.bag.file.empty()) {
+    auto bag = open_bag_input_for_command("track", o.bag, o.intrinsics, o.stride, o.max_frames,
+                                          *poses == "groundtruth");
+    if (!bag) return kExitBadInput;
+    source = "bag:" + o.bag.file.string() + (o.stride > 1 ? " stride " + std::to_string(o.stride) : "");
+    groundtruth = std::move(bag->groundtruth);
+    frames = std::move(bag->frames);
+  } else if (!simulated) {
     auto tum = open_tum_source_for_command("track", o.tum, o.intrinsics, o.stride, o.max_frames);
     if (!tum) return kExitBadInput;
     spdlog::info("TUM folder {}: {} frames (stride {}), intrinsics {}, {} ground-truth poses", o.tum.string(),
@@ -117,7 +125,8 @@ int run_track(const TrackOptions& o) {
         write_ate_json(o.out / "ate.json", e, summary, source, same_world_frame);
         char title[200];
         std::snprintf(title, sizeof title, "%s  ATE %.2f cm (aligned), %.2f cm (unaligned)",
-                      same_world_frame ? "sim" : "TUM", e.ate_rmse_m * 100, e.ate_unaligned_rmse_m * 100);
+                      same_world_frame ? "sim" : o.bag.file.empty() ? "TUM" : "bag", e.ate_rmse_m * 100,
+                      e.ate_unaligned_rmse_m * 100);
         write_trajectory_png(o.out / "trajectory.png", pair,
                              same_world_frame ? slam::Isometry3::Identity() : e.T_truth_estimate, title);
         written += ", ate.json, trajectory.png";

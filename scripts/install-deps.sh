@@ -18,8 +18,9 @@ PACKAGES=(
   liburdfdom-dev liborocos-kdl-dev libfcl-dev
   # physics (the AR world, the grasp world) and the AR window viewer
   libbullet-dev libglfw3-dev
-  # recorded and live RGB-D input: ROS 1 bags (rosbag_storage), OpenNI2 cameras
-  librosbag-storage-dev libopenni2-dev
+  # recorded and live RGB-D input: ROS 1 bags (rosbag_storage; sensor_msgs for the bag
+  # interoperability test), OpenNI2 cameras
+  librosbag-storage-dev libsensor-msgs-dev libopenni2-dev
   # a rebuild of unchanged sources from the cache (used when present)
   ccache
   # tests and benchmarks; xvfb + xauth for the window viewer under xvfb-run

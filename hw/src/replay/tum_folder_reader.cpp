@@ -11,6 +11,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "activemap/hw/replay/timestamp_association.hpp"
+
 namespace activemap::hw::replay {
 
 namespace fs = std::filesystem;
@@ -128,83 +130,6 @@ bool read_list(const fs::path& p, std::vector<Stamped>* out, std::vector<std::st
   });
 }
 
-// One-to-one association of two time-ordered lists, in order (no crossing pairs): the most
-// pairs within max_dt, then the least total |dt|. TUM's associate.py (greedy, closest pair
-// first) can drop frames in a cascade when the depth stream runs about half a frame off
-// the colour stream (fr1: depth 12-17 ms before colour): taking the closer "later" depth
-// for one colour frame steals the next one's. A dynamic programme over the colour frames
-// with state = last depth index used; states whose last index is below every candidate of
-// the current colour frame are equivalent for the rest and merged (few states remain).
-std::vector<std::pair<size_t, size_t>> associate_lists(const std::vector<Stamped>& a, const std::vector<Stamped>& b,
-                                                       double max_dt) {
-  std::vector<size_t> ia(a.size()), ib(b.size());
-  for (size_t i = 0; i < ia.size(); ++i) ia[i] = i;
-  for (size_t j = 0; j < ib.size(); ++j) ib[j] = j;
-  std::stable_sort(ia.begin(), ia.end(), [&](size_t x, size_t y) { return a[x].t < a[y].t; });
-  std::stable_sort(ib.begin(), ib.end(), [&](size_t x, size_t y) { return b[x].t < b[y].t; });
-  struct Node {
-    size_t i, j;
-    long parent;
-  };
-  struct State {
-    long last_j;   // sorted depth index used last, -1 none
-    int count;
-    double cost;
-    long node;     // -1 none
-  };
-  auto better = [](const State& x, const State& y) {
-    return x.count != y.count ? x.count > y.count : x.cost < y.cost;
-  };
-  std::vector<Node> nodes;
-  std::vector<State> states{{-1, 0, 0.0, -1}};
-  size_t lo = 0;
-  for (size_t si = 0; si < ia.size(); ++si) {
-    const double t = a[ia[si]].t;
-    while (lo < ib.size() && b[ib[lo]].t < t - max_dt) ++lo;
-    std::vector<size_t> cand;
-    for (size_t sj = lo; sj < ib.size() && b[ib[sj]].t <= t + max_dt; ++sj) cand.push_back(sj);
-    if (cand.empty()) continue;
-    // Merge the states below the first candidate.
-    std::vector<State> next;
-    std::optional<State> merged;
-    for (const auto& s : states) {
-      if (s.last_j < static_cast<long>(cand.front())) {
-        if (!merged || better(s, *merged)) merged = s;
-      } else {
-        next.push_back(s);
-      }
-    }
-    if (merged) {
-      merged->last_j = static_cast<long>(cand.front()) - 1;
-      next.push_back(*merged);
-    }
-    std::vector<State> grown = next;  // skipping this colour frame keeps every state
-    for (size_t sj : cand) {
-      std::optional<State> best;
-      for (const auto& s : next)
-        if (s.last_j < static_cast<long>(sj)) {
-          State n{static_cast<long>(sj), s.count + 1, s.cost + std::abs(b[ib[sj]].t - t), s.node};
-          if (!best || better(n, *best)) best = n;
-        }
-      if (!best) continue;
-      nodes.push_back({ia[si], ib[sj], best->node});
-      best->node = static_cast<long>(nodes.size()) - 1;
-      auto it = std::find_if(grown.begin(), grown.end(), [&](const State& s) { return s.last_j == best->last_j; });
-      if (it == grown.end()) grown.push_back(*best);
-      else if (better(*best, *it)) *it = *best;
-    }
-    states = std::move(grown);
-  }
-  const State* best = nullptr;
-  for (const auto& s : states)
-    if (!best || better(s, *best)) best = &s;
-  std::vector<std::pair<size_t, size_t>> out;
-  for (long n = best ? best->node : -1; n >= 0; n = nodes[static_cast<size_t>(n)].parent)
-    out.emplace_back(nodes[static_cast<size_t>(n)].i, nodes[static_cast<size_t>(n)].j);
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 std::optional<TumIntrinsics> guess_intrinsics(const fs::path& dir) {
   const std::string name = fs::absolute(dir).lexically_normal().string();
   for (const char* fr : {"fr1", "fr2", "fr3"}) {
@@ -281,7 +206,10 @@ std::optional<TumFolderReader> TumFolderReader::open(const fs::path& dir, const 
     read_list(dir / "rgb.txt", &rgb, &r.warnings_);
     if (!read_list(dir / "depth.txt", &depth, &r.warnings_))
       return fail(dir.string() + ": no depth.txt (nor associations.txt)");
-    for (const auto& [i, j] : associate_lists(rgb, depth, o.max_dt_s))
+    std::vector<double> t_rgb, t_depth;
+    for (const auto& e : rgb) t_rgb.push_back(e.t);
+    for (const auto& e : depth) t_depth.push_back(e.t);
+    for (const auto& [i, j] : associate_in_order(t_rgb, t_depth, o.max_dt_s))
       all.push_back({rgb[i].t, depth[j].t, dir / rgb[i].file, dir / depth[j].file});
   }
   // Time must increase: a frame out of order is skipped (logged).
