@@ -33,6 +33,7 @@ std::optional<BagInput> open_bag_input_for_command(const std::string& command, c
   ro.topics = bag.topics;
   ro.stride = stride;
   ro.max_frames = max_frames;
+  ro.rolling_shutter_s = bag.rolling_shutter_s;
   if (!intrinsics.empty()) {
     std::string error;
     const auto given = hw::replay::intrinsics_from_option(intrinsics, &error);

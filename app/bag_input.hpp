@@ -1,6 +1,6 @@
 #pragma once
-// Opens a command's --bag FILE (its --rgb-topic, --depth-topic, --info-topic, --intrinsics,
-// --stride, --max-frames) as a frame source, with --groundtruth FILE's TUM trajectory when given; on
+// Opens a command's --bag FILE (its --rgb-topic, --depth-topic, --info-topic,
+// --rolling-shutter, --intrinsics, --stride, --max-frames) as a frame source, with --groundtruth FILE's TUM trajectory when given; on
 // failure prints "activemap <command>: ..." on stderr and returns nullopt (the command exits
 // 2). A bag has no ground truth of its own: `wants_groundtruth` (--poses groundtruth)
 // without --groundtruth is bad input. The bag's warnings go to the log.

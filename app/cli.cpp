@@ -29,6 +29,11 @@ void add_bag_options(CLI::App* cmd, CLI::Option* bag, BagOptions* o) {
   cmd->add_option("--depth-topic", o->topics.depth, "Bag: depth image topic (registered to colour)")
       ->capture_default_str()->needs(bag);
   cmd->add_option("--info-topic", o->topics.info, "Bag: colour camera info topic")->capture_default_str()->needs(bag);
+  cmd->add_option("--rolling-shutter", o->rolling_shutter_s,
+                  "Bag: the colour camera's rolling-shutter readout, first to last row (s; a Kinect: 0.016)")
+      ->check(CLI::Range(0.0, 0.1))
+      ->capture_default_str()
+      ->needs(bag);
   cmd->add_option("--groundtruth", o->groundtruth,
                   "Bag: the colour camera's ground-truth trajectory (TUM format, \"t tx ty tz qx qy qz qw\"), for "
                   "--poses groundtruth and the errors")

@@ -56,10 +56,12 @@ struct ArmOptions {
 int run_arm(const ArmOptions& o);
 
 // A recorded ROS 1 bag (app/bag_input.hpp): --bag FILE, --rgb-topic, --depth-topic,
-// --info-topic, and --groundtruth FILE (a TUM trajectory: a bag holds no ground truth).
+// --info-topic, --rolling-shutter, and --groundtruth FILE (a TUM trajectory: a bag holds no
+// ground truth).
 struct BagOptions {
   std::filesystem::path file;
   hw::replay::RosbagTopics topics;
+  double rolling_shutter_s = 0.0;  // the colour camera's readout; 0 = global shutter
   std::filesystem::path groundtruth;
 };
 

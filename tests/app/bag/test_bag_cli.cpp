@@ -63,6 +63,11 @@ void write_tum_bag(const std::filesystem::path& dir, const std::filesystem::path
   at::write_bag(bag, frames, {}, {"rgb8", "32FC1"});
 }
 
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 nlohmann::json read_json(const std::filesystem::path& file) {
   std::ifstream in(file);
   return nlohmann::json::parse(in);
@@ -152,19 +157,27 @@ TEST(BagCli, TheTumExcerptAsABagTracksLikeTheFolder) {
   const auto bag = d.path() / "fr1_xyz.bag";
   write_tum_bag(tum, bag);
   if (HasFatalFailure()) return;
-  const auto a = d.path() / "bag", b = d.path() / "folder";
-  const auto rb = at::run_activemap("track --bag " + bag.string() + " --groundtruth " + (tum / "groundtruth.txt").string() +
-                                    " --out " + a.string());
+  const auto a = d.path() / "bag", b = d.path() / "folder", c = d.path() / "bag_rs";
+  const std::string gt = " --groundtruth " + (tum / "groundtruth.txt").string();
+  const auto rb = at::run_activemap("track --bag " + bag.string() + gt + " --out " + a.string());
   ASSERT_EQ(rb.status, 0) << rb.output;
+  const auto rc = at::run_activemap("track --bag " + bag.string() + gt + " --rolling-shutter 0.016 --out " + c.string());
+  ASSERT_EQ(rc.status, 0) << rc.output;
   const auto rf = at::run_activemap("track --tum " + tum.string() + " --out " + b.string());
   ASSERT_EQ(rf.status, 0) << rf.output;
   EXPECT_EQ(count_lines(a / "trajectory.tum"), count_lines(b / "trajectory.tum"));
   const double ate_bag = read_json(a / "ate.json")["ate_rmse_m"].get<double>();
   const double ate_folder = read_json(b / "ate.json")["ate_rmse_m"].get<double>();
-  // The same frames, intrinsics and distortion; the bag's frames are taken as global-shutter
-  // (the folder's as the Kinect's 16 ms rolling shutter), hence not bit-identical.
+  const double ate_bag_rs = read_json(c / "ate.json")["ate_rmse_m"].get<double>();
+  std::printf("fr1_xyz_37f: ATE %.2f mm as a bag (global shutter), %.2f mm as a bag with --rolling-shutter 0.016, "
+              "%.2f mm as the folder\n",
+              ate_bag * 1e3, ate_bag_rs * 1e3, ate_folder * 1e3);
+  // The same frames, intrinsics and distortion (the camera info written from the folder's fr1
+  // calibration); with the folder's 16 ms rolling shutter the same trajectory (timestamps
+  // only rounded to the nanosecond), taken as global-shutter a little worse.
+  EXPECT_NEAR(ate_bag_rs, ate_folder, 1e-4);
+  EXPECT_EQ(read_text(c / "trajectory.tum"), read_text(b / "trajectory.tum"));
   EXPECT_LT(ate_bag, 0.03);
-  EXPECT_LT(std::abs(ate_bag - ate_folder), 0.01) << ate_bag << " vs " << ate_folder;
 }
 
 TEST(BagCli, MapOnTheTumDeskExcerptAsABag) {

@@ -60,7 +60,7 @@ TEST(RosbagFrameSource, ReadsBackColourMetricDepthIntrinsicsAndTimestamps) {
       EXPECT_EQ(max_abs_diff(r.frame.bgr, written[i].bgr), 0.0);  // rgb8 is lossless
       ASSERT_EQ(r.frame.depth.type(), CV_32F);
       // 32FC1 is exact; 16UC1 holds whole millimetres.
-      EXPECT_LE(max_abs_diff(r.frame.depth, written[i].depth), std::string(depth_encoding) == "32FC1" ? 0.0 : 5e-4)
+      EXPECT_LE(max_abs_diff(r.frame.depth, written[i].depth), std::string(depth_encoding) == "32FC1" ? 0.0 : 5.01e-4)
           << depth_encoding;
       EXPECT_EQ(r.frame.depth.at<float>(1, 1), 0.0f);  // the hole stays no depth
       EXPECT_NEAR(r.frame.depth.at<float>(10, 20), 0.5 + 0.2 + 0.1 * i, 5e-4);
@@ -331,7 +331,7 @@ TEST(RosbagFrameSource, SimulatorFramesRoundTrip) {
     ASSERT_TRUE(r.ok()) << r.why;
     EXPECT_NEAR(r.frame.timestamp, f.timestamp, 1e-6);
     EXPECT_EQ(max_abs_diff(r.frame.bgr, f.bgr), 0.0);
-    EXPECT_LE(max_abs_diff(r.frame.depth, f.depth), 5e-4);  // whole millimetres
+    EXPECT_LE(max_abs_diff(r.frame.depth, f.depth), 5.01e-4);  // whole millimetres (+ float rounding)
     EXPECT_FALSE(r.frame.prior);                             // a bag carries no arm prior
   }
 }
