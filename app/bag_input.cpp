@@ -8,16 +8,19 @@
 
 namespace activemap::app {
 
-std::optional<BagInput> open_bag_input_for_command(const std::string& command, const BagOptions& bag,
-                                                   const std::string& intrinsics, int stride, int max_frames,
-                                                   bool wants_groundtruth) {
+std::optional<BagInput> open_bag_input_for_command(const std::string& command,
+                                                   const BagOptions& bag,
+                                                   const std::string& intrinsics, int stride,
+                                                   int max_frames, bool wants_groundtruth) {
   auto fail = [&](const std::string& why) -> std::optional<BagInput> {
     std::fprintf(stderr, "activemap %s: %s\n", command.c_str(), why.c_str());
     return std::nullopt;
   };
   if (wants_groundtruth && bag.groundtruth.empty())
-    return fail("--poses groundtruth: a bag holds no ground truth; give its trajectory with --groundtruth FILE (TUM "
-                "format), or use --poses tracked");
+    return fail(
+        "--poses groundtruth: a bag holds no ground truth; give its trajectory with --groundtruth "
+        "FILE (TUM "
+        "format), or use --poses tracked");
   BagInput in;
   if (!bag.groundtruth.empty()) {
     std::error_code ec;
@@ -26,8 +29,10 @@ std::optional<BagInput> open_bag_input_for_command(const std::string& command, c
     int bad_lines = 0;
     in.groundtruth = hw::replay::read_tum_trajectory(bag.groundtruth, &bad_lines);
     if (in.groundtruth.empty())
-      return fail("--groundtruth " + bag.groundtruth.string() + ": no pose (lines \"t tx ty tz qx qy qz qw\")");
-    if (bad_lines > 0) spdlog::warn("--groundtruth {}: skipped {} bad lines", bag.groundtruth.string(), bad_lines);
+      return fail("--groundtruth " + bag.groundtruth.string() +
+                  ": no pose (lines \"t tx ty tz qx qy qz qw\")");
+    if (bad_lines > 0)
+      spdlog::warn("--groundtruth {}: skipped {} bad lines", bag.groundtruth.string(), bad_lines);
   }
   hw::replay::RosbagReaderOptions ro;
   ro.topics = bag.topics;
@@ -45,11 +50,13 @@ std::optional<BagInput> open_bag_input_for_command(const std::string& command, c
   if (!source) return fail(source.why());
   for (const auto& w : source->warnings()) spdlog::warn("{}", w);
   const auto K = source->intrinsics();
-  spdlog::info("bag {}: {} frames (stride {}) from {} and {}, intrinsics ({}) {}x{} fx {:.1f} fy {:.1f} cx {:.1f} "
-               "cy {:.1f}, {} ground-truth poses",
-               bag.file.string(), source->pairs().size(), stride, bag.topics.rgb, bag.topics.depth,
-               intrinsics.empty() ? bag.topics.info : "--intrinsics " + intrinsics, K.width, K.height, K.fx, K.fy,
-               K.cx, K.cy, in.groundtruth.size());
+  spdlog::info(
+      "bag {}: {} frames (stride {}) from {} and {}, intrinsics ({}) {}x{} fx {:.1f} fy {:.1f} cx "
+      "{:.1f} "
+      "cy {:.1f}, {} ground-truth poses",
+      bag.file.string(), source->pairs().size(), stride, bag.topics.rgb, bag.topics.depth,
+      intrinsics.empty() ? bag.topics.info : "--intrinsics " + intrinsics, K.width, K.height, K.fx,
+      K.fy, K.cx, K.cy, in.groundtruth.size());
   in.frames = std::make_unique<hw::replay::RosbagFrameSource>(std::move(*source));
   return in;
 }

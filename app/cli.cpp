@@ -132,7 +132,8 @@ int run_cli(int argc, char** argv) {
   track_cmd->add_flag("--no-ba", track.no_ba, "Turn the local bundle adjustment off");
   track_cmd->add_option("--poses", track.poses,
                         "Camera poses: tracked (the tracker, with the arm's FK prior on the simulator), groundtruth "
-                        "(the TUM folder's groundtruth.txt or the simulator's truth, interpolated at the frame times) "
+                        "(the TUM folder's groundtruth.txt, a bag's --groundtruth or the simulator's truth, interpolated at the "
+                        "frame times) "
                         "or arm (the simulated arm's FK alone: the odometry baseline)")
       ->check(CLI::IsMember({"tracked", "groundtruth", "truth", "arm"}))
       ->capture_default_str();

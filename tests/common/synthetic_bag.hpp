@@ -36,8 +36,9 @@ inline std::vector<slam::RgbdFrame> synthetic_frames(const SyntheticBag& b) {
     f.bgr.create(b.height, b.width, CV_8UC3);
     for (int r = 0; r < b.height; ++r)
       for (int c = 0; c < b.width; ++c)
-        f.bgr.at<cv::Vec3b>(r, c) = cv::Vec3b(static_cast<uint8_t>(byte(rng)), static_cast<uint8_t>(byte(rng)),
-                                              static_cast<uint8_t>(byte(rng)));
+        f.bgr.at<cv::Vec3b>(r, c) =
+            cv::Vec3b(static_cast<uint8_t>(byte(rng)), static_cast<uint8_t>(byte(rng)),
+                      static_cast<uint8_t>(byte(rng)));
     f.depth.create(b.height, b.width, CV_32F);
     for (int r = 0; r < b.height; ++r)
       for (int c = 0; c < b.width; ++c) f.depth.at<float>(r, c) = 0.5f + 0.01f * c + 0.1f * i;
@@ -54,8 +55,8 @@ inline std::vector<slam::RgbdFrame> synthetic_frames(const SyntheticBag& b) {
 }
 
 inline void write_bag(const std::filesystem::path& file, const std::vector<slam::RgbdFrame>& frames,
-                      const hw::replay::RosbagTopics& topics, const hw::replay::RosbagFrameEncodings& enc,
-                      bool lz4 = false) {
+                      const hw::replay::RosbagTopics& topics,
+                      const hw::replay::RosbagFrameEncodings& enc, bool lz4 = false) {
   auto w = hw::replay::RosbagWriter::create(file, lz4);
   if (!w) throw std::runtime_error(w.why());
   for (const auto& f : frames) {
@@ -66,7 +67,8 @@ inline void write_bag(const std::filesystem::path& file, const std::vector<slam:
   if (!s) throw std::runtime_error(s.why());
 }
 
-inline std::vector<slam::RgbdFrame> write_synthetic_bag(const std::filesystem::path& file, const SyntheticBag& b = {}) {
+inline std::vector<slam::RgbdFrame> write_synthetic_bag(const std::filesystem::path& file,
+                                                        const SyntheticBag& b = {}) {
   auto frames = synthetic_frames(b);
   write_bag(file, frames, b.topics, b.encodings, b.lz4);
   return frames;

@@ -35,21 +35,25 @@ std::optional<EncodingInfo> encoding_info(const std::string& e) {
   return std::nullopt;
 }
 
-std::string size_text(uint32_t w, uint32_t h) { return std::to_string(w) + "x" + std::to_string(h); }
+std::string size_text(uint32_t w, uint32_t h) {
+  return std::to_string(w) + "x" + std::to_string(h);
+}
 
 // The image's rows packed into a Mat of `type` (a copy), bytes swapped to little endian when
 // the message is big-endian. Bad input when the buffer is short.
 Result<cv::Mat> packed(const RosImage& im, int type, const EncodingInfo& info) {
-  if (im.width == 0 || im.height == 0) return Status::bad_input("empty " + im.encoding + " image (0 px)");
+  if (im.width == 0 || im.height == 0)
+    return Status::bad_input("empty " + im.encoding + " image (0 px)");
   const size_t row_bytes = static_cast<size_t>(im.width) * info.channels * info.bytes_per_channel;
   if (im.step < row_bytes)
     return Status::bad_input(im.encoding + " image " + size_text(im.width, im.height) + ": step " +
-                             std::to_string(im.step) + " bytes is less than a row (" + std::to_string(row_bytes) +
-                             " bytes)");
+                             std::to_string(im.step) + " bytes is less than a row (" +
+                             std::to_string(row_bytes) + " bytes)");
   const size_t need = static_cast<size_t>(im.step) * (im.height - 1) + row_bytes;
   if (im.data.size() < need)
     return Status::bad_input(im.encoding + " image " + size_text(im.width, im.height) + ": " +
-                             std::to_string(im.data.size()) + " bytes of data, " + std::to_string(need) + " needed");
+                             std::to_string(im.data.size()) + " bytes of data, " +
+                             std::to_string(need) + " needed");
   cv::Mat out(static_cast<int>(im.height), static_cast<int>(im.width), type);
   for (int r = 0; r < out.rows; ++r) {
     std::memcpy(out.ptr(r), im.data.data() + static_cast<size_t>(r) * im.step, row_bytes);
@@ -71,16 +75,22 @@ bool is_depth_encoding(const std::string& e) { return e == "16UC1" || e == "32FC
 
 Result<cv::Mat> bgr_from_ros(const RosImage& im) {
   if (!is_colour_encoding(im.encoding))
-    return Status::bad_input("colour encoding '" + im.encoding + "' is not one of rgb8, bgr8, mono8, rgba8, bgra8");
+    return Status::bad_input("colour encoding '" + im.encoding +
+                             "' is not one of rgb8, bgr8, mono8, rgba8, bgra8");
   const auto info = *encoding_info(im.encoding);
   auto raw = packed(im, CV_8UC(info.channels), info);
   if (!raw) return raw.status();
   cv::Mat bgr;
-  if (im.encoding == "bgr8") bgr = *raw;
-  else if (im.encoding == "rgb8") cv::cvtColor(*raw, bgr, cv::COLOR_RGB2BGR);
-  else if (im.encoding == "mono8") cv::cvtColor(*raw, bgr, cv::COLOR_GRAY2BGR);
-  else if (im.encoding == "rgba8") cv::cvtColor(*raw, bgr, cv::COLOR_RGBA2BGR);
-  else cv::cvtColor(*raw, bgr, cv::COLOR_BGRA2BGR);
+  if (im.encoding == "bgr8")
+    bgr = *raw;
+  else if (im.encoding == "rgb8")
+    cv::cvtColor(*raw, bgr, cv::COLOR_RGB2BGR);
+  else if (im.encoding == "mono8")
+    cv::cvtColor(*raw, bgr, cv::COLOR_GRAY2BGR);
+  else if (im.encoding == "rgba8")
+    cv::cvtColor(*raw, bgr, cv::COLOR_RGBA2BGR);
+  else
+    cv::cvtColor(*raw, bgr, cv::COLOR_BGRA2BGR);
   return bgr;
 }
 
@@ -108,10 +118,15 @@ Result<cv::Mat> depth_m_from_ros(const RosImage& im) {
 RosImage ros_from_bgr(const cv::Mat& bgr, const std::string& encoding, double stamp_s) {
   if (bgr.type() != CV_8UC3) throw std::invalid_argument("ros_from_bgr: the image is not CV_8UC3");
   cv::Mat out;
-  if (encoding == "bgr8") out = bgr;
-  else if (encoding == "rgb8") cv::cvtColor(bgr, out, cv::COLOR_BGR2RGB);
-  else if (encoding == "mono8") cv::cvtColor(bgr, out, cv::COLOR_BGR2GRAY);
-  else throw std::invalid_argument("ros_from_bgr: encoding '" + encoding + "' is not rgb8, bgr8 or mono8");
+  if (encoding == "bgr8")
+    out = bgr;
+  else if (encoding == "rgb8")
+    cv::cvtColor(bgr, out, cv::COLOR_BGR2RGB);
+  else if (encoding == "mono8")
+    cv::cvtColor(bgr, out, cv::COLOR_BGR2GRAY);
+  else
+    throw std::invalid_argument("ros_from_bgr: encoding '" + encoding +
+                                "' is not rgb8, bgr8 or mono8");
   RosImage im;
   im.header.set_stamp(stamp_s);
   im.height = static_cast<uint32_t>(out.rows);
@@ -119,12 +134,14 @@ RosImage ros_from_bgr(const cv::Mat& bgr, const std::string& encoding, double st
   im.encoding = encoding;
   im.step = static_cast<uint32_t>(out.cols * out.elemSize());
   im.data.resize(static_cast<size_t>(im.step) * im.height);
-  for (int r = 0; r < out.rows; ++r) std::memcpy(im.data.data() + static_cast<size_t>(r) * im.step, out.ptr(r), im.step);
+  for (int r = 0; r < out.rows; ++r)
+    std::memcpy(im.data.data() + static_cast<size_t>(r) * im.step, out.ptr(r), im.step);
   return im;
 }
 
 RosImage ros_from_depth_m(const cv::Mat& depth_m, const std::string& encoding, double stamp_s) {
-  if (depth_m.type() != CV_32FC1) throw std::invalid_argument("ros_from_depth_m: the image is not CV_32F");
+  if (depth_m.type() != CV_32FC1)
+    throw std::invalid_argument("ros_from_depth_m: the image is not CV_32F");
   cv::Mat out;
   if (encoding == "32FC1") {
     out = depth_m;
@@ -137,7 +154,8 @@ RosImage ros_from_depth_m(const cv::Mat& depth_m, const std::string& encoding, d
         out.at<uint16_t>(r, c) = mm <= 65535.0 ? static_cast<uint16_t>(mm) : 0;
       }
   } else {
-    throw std::invalid_argument("ros_from_depth_m: encoding '" + encoding + "' is not 16UC1 or 32FC1");
+    throw std::invalid_argument("ros_from_depth_m: encoding '" + encoding +
+                                "' is not 16UC1 or 32FC1");
   }
   RosImage im;
   im.header.set_stamp(stamp_s);
@@ -146,17 +164,21 @@ RosImage ros_from_depth_m(const cv::Mat& depth_m, const std::string& encoding, d
   im.encoding = encoding;
   im.step = static_cast<uint32_t>(out.cols * out.elemSize());
   im.data.resize(static_cast<size_t>(im.step) * im.height);
-  for (int r = 0; r < out.rows; ++r) std::memcpy(im.data.data() + static_cast<size_t>(r) * im.step, out.ptr(r), im.step);
+  for (int r = 0; r < out.rows; ++r)
+    std::memcpy(im.data.data() + static_cast<size_t>(r) * im.step, out.ptr(r), im.step);
   return im;
 }
 
-Result<CameraFromInfo> camera_from_ros(const RosCameraInfo& info, int image_width, int image_height) {
+Result<CameraFromInfo> camera_from_ros(const RosCameraInfo& info, int image_width,
+                                       int image_height) {
   const auto& K = info.K;
   if (K[0] == 0.0)
-    return Status::bad_input("the camera info is uncalibrated (K[0] = 0): no intrinsics in the bag");
+    return Status::bad_input(
+        "the camera info is uncalibrated (K[0] = 0): no intrinsics in the bag");
   for (double k : K)
     if (!std::isfinite(k)) return Status::bad_input("the camera info's K is not finite");
-  if (!(K[0] > 0.0 && K[4] > 0.0)) return Status::bad_input("the camera info's focal lengths K[0], K[4] are not positive");
+  if (!(K[0] > 0.0 && K[4] > 0.0))
+    return Status::bad_input("the camera info's focal lengths K[0], K[4] are not positive");
   CameraFromInfo out;
   out.K.fx = K[0];
   out.K.fy = K[4];
@@ -171,20 +193,24 @@ Result<CameraFromInfo> camera_from_ros(const RosCameraInfo& info, int image_widt
   bool any = false;
   for (double d : info.D) any = any || d != 0.0;
   if (!any) return out;
-  if ((info.distortion_model == "plumb_bob" || info.distortion_model.empty()) && info.D.size() <= 5) {
+  if ((info.distortion_model == "plumb_bob" || info.distortion_model.empty()) &&
+      info.D.size() <= 5) {
     for (size_t i = 0; i < info.D.size(); ++i) {
-      if (!std::isfinite(info.D[i])) return Status::bad_input("the camera info's distortion D is not finite");
+      if (!std::isfinite(info.D[i]))
+        return Status::bad_input("the camera info's distortion D is not finite");
       out.distortion[i] = info.D[i];
     }
   } else {
-    out.warnings.push_back("camera info: distortion model '" + info.distortion_model + "' with " +
-                           std::to_string(info.D.size()) +
-                           " coefficients is not used (only plumb_bob is); the images are taken as undistorted");
+    out.warnings.push_back(
+        "camera info: distortion model '" + info.distortion_model + "' with " +
+        std::to_string(info.D.size()) +
+        " coefficients is not used (only plumb_bob is); the images are taken as undistorted");
   }
   return out;
 }
 
-RosCameraInfo ros_from_camera(const slam::PinholeCamera& K, const std::array<double, 5>& distortion, double stamp_s) {
+RosCameraInfo ros_from_camera(const slam::PinholeCamera& K, const std::array<double, 5>& distortion,
+                              double stamp_s) {
   RosCameraInfo info;
   info.header.set_stamp(stamp_s);
   info.width = static_cast<uint32_t>(K.width);

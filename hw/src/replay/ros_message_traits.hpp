@@ -39,59 +39,61 @@ inline const std::string kImage = std::string(
                                       "uint8[] data\n"
                                       "\n") +
                                   kHeader;
-inline const std::string kCameraInfo = std::string(
-                                           "Header header\n"
-                                           "uint32 height\n"
-                                           "uint32 width\n"
-                                           "string distortion_model\n"
-                                           "float64[] D\n"
-                                           "float64[9]  K\n"
-                                           "float64[9]  R\n"
-                                           "float64[12] P\n"
-                                           "uint32 binning_x\n"
-                                           "uint32 binning_y\n"
-                                           "RegionOfInterest roi\n"
-                                           "\n") +
-                                       kHeader +
-                                       "================================================================================\n"
-                                       "MSG: sensor_msgs/RegionOfInterest\n"
-                                       "uint32 x_offset\n"
-                                       "uint32 y_offset\n"
-                                       "uint32 height\n"
-                                       "uint32 width\n"
-                                       "bool do_rectify\n";
+inline const std::string kCameraInfo =
+    std::string(
+        "Header header\n"
+        "uint32 height\n"
+        "uint32 width\n"
+        "string distortion_model\n"
+        "float64[] D\n"
+        "float64[9]  K\n"
+        "float64[9]  R\n"
+        "float64[12] P\n"
+        "uint32 binning_x\n"
+        "uint32 binning_y\n"
+        "RegionOfInterest roi\n"
+        "\n") +
+    kHeader +
+    "================================================================================\n"
+    "MSG: sensor_msgs/RegionOfInterest\n"
+    "uint32 x_offset\n"
+    "uint32 y_offset\n"
+    "uint32 height\n"
+    "uint32 width\n"
+    "bool do_rectify\n";
 }  // namespace ros_definitions
 
 }  // namespace activemap::hw::replay
 
 namespace ros::message_traits {
 
-#define ACTIVEMAP_ROS_MESSAGE_TRAITS(TYPE, NAME, MD5, DEFINITION)            \
-  template <>                                                                \
-  struct IsMessage<TYPE> : TrueType {};                                      \
-  template <>                                                                \
-  struct IsMessage<const TYPE> : TrueType {};                                \
-  template <>                                                                \
-  struct HasHeader<TYPE> : TrueType {};                                      \
-  template <>                                                                \
-  struct HasHeader<const TYPE> : TrueType {};                                \
-  template <>                                                                \
-  struct MD5Sum<TYPE> {                                                      \
-    static const char* value() { return MD5; }                               \
-    static const char* value(const TYPE&) { return value(); }                \
-  };                                                                         \
-  template <>                                                                \
-  struct DataType<TYPE> {                                                    \
-    static const char* value() { return NAME; }                              \
-    static const char* value(const TYPE&) { return value(); }                \
-  };                                                                         \
-  template <>                                                                \
-  struct Definition<TYPE> {                                                  \
-    static const char* value() { return DEFINITION; }                        \
-    static const char* value(const TYPE&) { return value(); }                \
+#define ACTIVEMAP_ROS_MESSAGE_TRAITS(TYPE, NAME, MD5, DEFINITION) \
+  template <>                                                     \
+  struct IsMessage<TYPE> : TrueType {};                           \
+  template <>                                                     \
+  struct IsMessage<const TYPE> : TrueType {};                     \
+  template <>                                                     \
+  struct HasHeader<TYPE> : TrueType {};                           \
+  template <>                                                     \
+  struct HasHeader<const TYPE> : TrueType {};                     \
+  template <>                                                     \
+  struct MD5Sum<TYPE> {                                           \
+    static const char* value() { return MD5; }                    \
+    static const char* value(const TYPE&) { return value(); }     \
+  };                                                              \
+  template <>                                                     \
+  struct DataType<TYPE> {                                         \
+    static const char* value() { return NAME; }                   \
+    static const char* value(const TYPE&) { return value(); }     \
+  };                                                              \
+  template <>                                                     \
+  struct Definition<TYPE> {                                       \
+    static const char* value() { return DEFINITION; }             \
+    static const char* value(const TYPE&) { return value(); }     \
   };
 
-ACTIVEMAP_ROS_MESSAGE_TRAITS(activemap::hw::replay::RosImage, "sensor_msgs/Image", "060021388200f6f0f447d0fcd9c64743",
+ACTIVEMAP_ROS_MESSAGE_TRAITS(activemap::hw::replay::RosImage, "sensor_msgs/Image",
+                             "060021388200f6f0f447d0fcd9c64743",
                              activemap::hw::replay::ros_definitions::kImage.c_str())
 ACTIVEMAP_ROS_MESSAGE_TRAITS(activemap::hw::replay::RosImageHead, "sensor_msgs/Image",
                              "060021388200f6f0f447d0fcd9c64743",
@@ -111,7 +113,9 @@ namespace activemap_detail {
 template <typename Stream, typename T>
 inline void write_array(Stream& stream, const std::vector<T>& v) {
   stream.next(static_cast<uint32_t>(v.size()));
-  if (!v.empty()) std::memcpy(stream.advance(static_cast<uint32_t>(v.size() * sizeof(T))), v.data(), v.size() * sizeof(T));
+  if (!v.empty())
+    std::memcpy(stream.advance(static_cast<uint32_t>(v.size() * sizeof(T))), v.data(),
+                v.size() * sizeof(T));
 }
 template <typename Stream, typename T>
 inline void read_array(Stream& stream, std::vector<T>& v) {
@@ -119,7 +123,8 @@ inline void read_array(Stream& stream, std::vector<T>& v) {
   stream.next(n);
   if (static_cast<uint64_t>(n) * sizeof(T) > stream.getLength()) throwStreamOverrun();
   v.resize(n);
-  if (n > 0) std::memcpy(v.data(), stream.advance(static_cast<uint32_t>(n * sizeof(T))), n * sizeof(T));
+  if (n > 0)
+    std::memcpy(v.data(), stream.advance(static_cast<uint32_t>(n * sizeof(T))), n * sizeof(T));
 }
 template <typename T>
 inline uint32_t array_length(const std::vector<T>& v) {

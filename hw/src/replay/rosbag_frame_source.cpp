@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 // as long as the source.
 struct RosbagFrameSource::Bag {
   rosbag::Bag bag;
-  std::vector<rosbag::MessageInstance> rgb, depth;  // every message of the two image topics, in bag order
+  std::vector<rosbag::MessageInstance> rgb,
+      depth;  // every message of the two image topics, in bag order
 };
 
 RosbagFrameSource::RosbagFrameSource() = default;
@@ -53,7 +54,9 @@ ImageTopic scan_images(const rosbag::Bag& bag, const std::string& topic) {
   rosbag::View view(bag, rosbag::TopicQuery(topic));
   for (const rosbag::MessageInstance& m : view) {
     auto head = m.instantiate<RosImageHead>();
-    if (!head) throw rosbag::BagException(topic + ": a message is not a sensor_msgs/Image (MD5 " + m.getMD5Sum() + ")");
+    if (!head)
+      throw rosbag::BagException(topic + ": a message is not a sensor_msgs/Image (MD5 " +
+                                 m.getMD5Sum() + ")");
     double t = head->header.stamp_s();
     if (t == 0.0) {  // no header stamp: the time the recorder received it
       t = m.getTime().toSec();
@@ -74,15 +77,16 @@ std::string ms_text(double s) {
 
 }  // namespace
 
-Result<RosbagFrameSource> RosbagFrameSource::open(const fs::path& file, const RosbagReaderOptions& o) {
+Result<RosbagFrameSource> RosbagFrameSource::open(const fs::path& file,
+                                                  const RosbagReaderOptions& o) {
   const std::string where = file.string();
   auto bad = [&](const std::string& why) { return Status::bad_input(where + ": " + why); };
   std::error_code ec;
   if (!fs::exists(file, ec)) return bad("no such file");
   if (!fs::is_regular_file(file, ec)) return bad("not a file");
   if (!(o.max_dt_s > 0.0)) return bad("the pairing tolerance must be positive");
-  if (o.intrinsics && !(o.intrinsics->fx > 0.0 && o.intrinsics->fy > 0.0 && std::isfinite(o.intrinsics->cx) &&
-                        std::isfinite(o.intrinsics->cy)))
+  if (o.intrinsics && !(o.intrinsics->fx > 0.0 && o.intrinsics->fy > 0.0 &&
+                        std::isfinite(o.intrinsics->cx) && std::isfinite(o.intrinsics->cy)))
     return bad("the given intrinsics need positive fx, fy and finite cx, cy");
   RosbagFrameSource s;
   s.file_ = file;
@@ -112,15 +116,19 @@ Result<RosbagFrameSource> RosbagFrameSource::open(const fs::path& file, const Ro
     auto check_topic = [&](const std::string& topic, const char* what, const char* type) -> Status {
       auto it = by_topic.find(topic);
       if (it == by_topic.end())
-        return bad(std::string("no ") + what + " topic " + topic + "; the bag has " + topic_list_text(s.topics_));
+        return bad(std::string("no ") + what + " topic " + topic + "; the bag has " +
+                   topic_list_text(s.topics_));
       if (it->second.datatype != type)
-        return bad(std::string(what) + " topic " + topic + " holds " + it->second.datatype + ", not " + type);
-      if (it->second.messages == 0) return bad(std::string(what) + " topic " + topic + " has no messages");
+        return bad(std::string(what) + " topic " + topic + " holds " + it->second.datatype +
+                   ", not " + type);
+      if (it->second.messages == 0)
+        return bad(std::string(what) + " topic " + topic + " has no messages");
       return {};
     };
-    for (const Status& st : {check_topic(t.rgb, "colour", "sensor_msgs/Image"),
-                             check_topic(t.depth, "depth", "sensor_msgs/Image"),
-                             o.intrinsics ? Status() : check_topic(t.info, "camera info", "sensor_msgs/CameraInfo")})
+    for (const Status& st :
+         {check_topic(t.rgb, "colour", "sensor_msgs/Image"),
+          check_topic(t.depth, "depth", "sensor_msgs/Image"),
+          o.intrinsics ? Status() : check_topic(t.info, "camera info", "sensor_msgs/CameraInfo")})
       if (!st) return st;
     rgb = scan_images(s.bag_->bag, t.rgb);
     depth = scan_images(s.bag_->bag, t.depth);
@@ -140,8 +148,9 @@ Result<RosbagFrameSource> RosbagFrameSource::open(const fs::path& file, const Ro
                  std::to_string(i) + ") is not one of rgb8, bgr8, mono8, rgba8, bgra8");
   for (size_t i = 0; i < depth.heads.size(); ++i)
     if (!is_depth_encoding(depth.heads[i].encoding))
-      return bad("depth topic " + t.depth + ": encoding '" + depth.heads[i].encoding + "' (message " +
-                 std::to_string(i) + ") is not 16UC1 (millimetres) or 32FC1 (metres)");
+      return bad("depth topic " + t.depth + ": encoding '" + depth.heads[i].encoding +
+                 "' (message " + std::to_string(i) +
+                 ") is not 16UC1 (millimetres) or 32FC1 (metres)");
   if (rgb.stamps_from_bag_time > 0)
     s.warnings_.push_back(t.rgb + ": " + std::to_string(rgb.stamps_from_bag_time) +
                           " images without a header stamp are timed by the bag's receive time");
@@ -150,7 +159,8 @@ Result<RosbagFrameSource> RosbagFrameSource::open(const fs::path& file, const Ro
                           " images without a header stamp are timed by the bag's receive time");
 
   // Intrinsics: the options', else the first camera info (later ones that differ are reported).
-  const int width = static_cast<int>(rgb.heads.front().width), height = static_cast<int>(rgb.heads.front().height);
+  const int width = static_cast<int>(rgb.heads.front().width),
+            height = static_cast<int>(rgb.heads.front().height);
   if (o.intrinsics) {
     s.K_ = *o.intrinsics;
     s.K_.width = width;
@@ -161,7 +171,8 @@ Result<RosbagFrameSource> RosbagFrameSource::open(const fs::path& file, const Ro
   } else {
     try {
       auto info = info_message->instantiate<RosCameraInfo>();
-      if (!info) return bad("camera info topic " + t.info + ": a message is not a sensor_msgs/CameraInfo");
+      if (!info)
+        return bad("camera info topic " + t.info + ": a message is not a sensor_msgs/CameraInfo");
       auto cam = camera_from_ros(*info, width, height);
       if (!cam) return bad(t.info + ": " + cam.why());
       s.K_ = cam->K;
@@ -170,7 +181,8 @@ Result<RosbagFrameSource> RosbagFrameSource::open(const fs::path& file, const Ro
       if (info_messages.size() > 1) {
         auto last = info_messages.back().instantiate<RosCameraInfo>();
         if (last && (last->K != info->K || last->D != info->D))
-          s.warnings_.push_back(t.info + ": the intrinsics change during the bag; the first camera info's are used");
+          s.warnings_.push_back(
+              t.info + ": the intrinsics change during the bag; the first camera info's are used");
       }
     } catch (const std::exception& e) {
       return bad(std::string("a corrupt camera info message (") + e.what() + ")");
@@ -181,7 +193,8 @@ Result<RosbagFrameSource> RosbagFrameSource::open(const fs::path& file, const Ro
   const auto matched = associate_in_order(rgb.stamps, depth.stamps, o.max_dt_s);
   std::vector<RosbagPair> all, ordered;
   for (const auto& [i, j] : matched) all.push_back({rgb.stamps[i], depth.stamps[j], i, j});
-  std::stable_sort(all.begin(), all.end(), [](const RosbagPair& a, const RosbagPair& b) { return a.t_rgb < b.t_rgb; });
+  std::stable_sort(all.begin(), all.end(),
+                   [](const RosbagPair& a, const RosbagPair& b) { return a.t_rgb < b.t_rgb; });
   for (const auto& p : all) {
     if (!ordered.empty() && p.t_rgb <= ordered.back().t_rgb) {
       s.warnings_.push_back(t.rgb + ": skipped message " + std::to_string(p.rgb_message) +
@@ -193,20 +206,22 @@ Result<RosbagFrameSource> RosbagFrameSource::open(const fs::path& file, const Ro
   const size_t unpaired = rgb.stamps.size() - matched.size();
   if (unpaired > 0)
     s.warnings_.push_back(std::to_string(unpaired) + " of " + std::to_string(rgb.stamps.size()) +
-                          " colour images have no depth image within " + ms_text(o.max_dt_s) + " and are skipped");
+                          " colour images have no depth image within " + ms_text(o.max_dt_s) +
+                          " and are skipped");
   const int stride = std::max(1, o.stride);
   for (size_t i = 0; i < ordered.size(); i += static_cast<size_t>(stride)) {
     if (o.max_frames > 0 && static_cast<int>(s.pairs_.size()) >= o.max_frames) break;
     s.pairs_.push_back(ordered[i]);
   }
   if (s.pairs_.empty())
-    return bad("no colour image on " + t.rgb + " has a depth image on " + t.depth + " within " + ms_text(o.max_dt_s) +
-               " (" + std::to_string(rgb.stamps.size()) + " colour, " + std::to_string(depth.stamps.size()) +
-               " depth images)");
+    return bad("no colour image on " + t.rgb + " has a depth image on " + t.depth + " within " +
+               ms_text(o.max_dt_s) + " (" + std::to_string(rgb.stamps.size()) + " colour, " +
+               std::to_string(depth.stamps.size()) + " depth images)");
   const auto& h0 = depth.heads[s.pairs_.front().depth_message];
   if (static_cast<int>(h0.width) != width || static_cast<int>(h0.height) != height)
-    return bad("depth images on " + t.depth + " are " + std::to_string(h0.width) + "x" + std::to_string(h0.height) +
-               ", colour images on " + t.rgb + " " + std::to_string(width) + "x" + std::to_string(height) +
+    return bad("depth images on " + t.depth + " are " + std::to_string(h0.width) + "x" +
+               std::to_string(h0.height) + ", colour images on " + t.rgb + " " +
+               std::to_string(width) + "x" + std::to_string(height) +
                ": the depth must be registered to the colour camera");
   s.bag_->rgb = std::move(rgb.messages);
   s.bag_->depth = std::move(depth.messages);
@@ -248,8 +263,9 @@ FrameRead RosbagFrameSource::next() {
   auto depth_m = depth_m_from_ros(*depth);
   if (!depth_m) return fail(options_.topics.depth + ": " + depth_m.why());
   if (bgr->size() != depth_m->size())
-    return fail("depth " + std::to_string(depth_m->cols) + "x" + std::to_string(depth_m->rows) + " and colour " +
-                std::to_string(bgr->cols) + "x" + std::to_string(bgr->rows) + " sizes differ");
+    return fail("depth " + std::to_string(depth_m->cols) + "x" + std::to_string(depth_m->rows) +
+                " and colour " + std::to_string(bgr->cols) + "x" + std::to_string(bgr->rows) +
+                " sizes differ");
   if (bgr->cols != K_.width || bgr->rows != K_.height)
     return fail("the image is " + std::to_string(bgr->cols) + "x" + std::to_string(bgr->rows) +
                 ", the camera info " + std::to_string(K_.width) + "x" + std::to_string(K_.height));

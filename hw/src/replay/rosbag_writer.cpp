@@ -75,11 +75,15 @@ Status RosbagWriter::write_frame(const slam::RgbdFrame& f, const RosbagTopics& t
   if (!(f.timestamp > 0.0) || !(f.timestamp + f.depth_time_offset > 0.0))
     return Status::bad_input("write_frame: the frame's timestamps must be positive");
   if (enc.colour != "rgb8" && enc.colour != "bgr8" && enc.colour != "mono8")
-    return Status::bad_input("write_frame: colour encoding '" + enc.colour + "' is not rgb8, bgr8 or mono8");
+    return Status::bad_input("write_frame: colour encoding '" + enc.colour +
+                             "' is not rgb8, bgr8 or mono8");
   if (!is_depth_encoding(enc.depth))
-    return Status::bad_input("write_frame: depth encoding '" + enc.depth + "' is not 16UC1 or 32FC1");
+    return Status::bad_input("write_frame: depth encoding '" + enc.depth +
+                             "' is not 16UC1 or 32FC1");
   Status s = write(topics.rgb, ros_from_bgr(f.bgr, enc.colour, f.timestamp));
-  if (s) s = write(topics.depth, ros_from_depth_m(f.depth, enc.depth, f.timestamp + f.depth_time_offset));
+  if (s)
+    s = write(topics.depth,
+              ros_from_depth_m(f.depth, enc.depth, f.timestamp + f.depth_time_offset));
   if (s) s = write(topics.info, ros_from_camera(f.K, f.distortion, f.timestamp));
   return s;
 }
@@ -94,7 +98,9 @@ Status RosbagWriter::close() {
   bag_->open = false;
   std::error_code ec;
   fs::rename(bag_->part, file_, ec);
-  if (ec) return Status::failure(file_.string() + ": cannot rename " + bag_->part.string() + " (" + ec.message() + ")");
+  if (ec)
+    return Status::failure(file_.string() + ": cannot rename " + bag_->part.string() + " (" +
+                           ec.message() + ")");
   return {};
 }
 

@@ -13,7 +13,8 @@ namespace activemap::hw::replay {
 // for one colour frame steals the next one's. A dynamic programme over the colour frames
 // with state = last depth index used; states whose last index is below every candidate of
 // the current colour frame are equivalent for the rest and merged (few states remain).
-std::vector<std::pair<size_t, size_t>> associate_in_order(const std::vector<double>& a, const std::vector<double>& b,
+std::vector<std::pair<size_t, size_t>> associate_in_order(const std::vector<double>& a,
+                                                          const std::vector<double>& b,
                                                           double max_dt) {
   std::vector<size_t> ia(a.size()), ib(b.size());
   for (size_t i = 0; i < ia.size(); ++i) ia[i] = i;
@@ -25,10 +26,10 @@ std::vector<std::pair<size_t, size_t>> associate_in_order(const std::vector<doub
     long parent;
   };
   struct State {
-    long last_j;   // sorted depth index used last, -1 none
+    long last_j;  // sorted depth index used last, -1 none
     int count;
     double cost;
-    long node;     // -1 none
+    long node;  // -1 none
   };
   auto better = [](const State& x, const State& y) {
     return x.count != y.count ? x.count > y.count : x.cost < y.cost;
@@ -67,9 +68,12 @@ std::vector<std::pair<size_t, size_t>> associate_in_order(const std::vector<doub
       if (!best) continue;
       nodes.push_back({ia[si], ib[sj], best->node});
       best->node = static_cast<long>(nodes.size()) - 1;
-      auto it = std::find_if(grown.begin(), grown.end(), [&](const State& s) { return s.last_j == best->last_j; });
-      if (it == grown.end()) grown.push_back(*best);
-      else if (better(*best, *it)) *it = *best;
+      auto it = std::find_if(grown.begin(), grown.end(),
+                             [&](const State& s) { return s.last_j == best->last_j; });
+      if (it == grown.end())
+        grown.push_back(*best);
+      else if (better(*best, *it))
+        *it = *best;
     }
     states = std::move(grown);
   }

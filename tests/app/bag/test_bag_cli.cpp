@@ -31,9 +31,10 @@ int count_lines(const std::filesystem::path& file) {
 
 // The first `frames` frames of the default scene's orbit (4 deg apart, no arm prior) as a bag,
 // and their true poses as a TUM trajectory.
-void write_sim_bag(const std::filesystem::path& bag, const std::filesystem::path& truth, int frames) {
-  const auto scene =
-      hw::sim::load_scene_or_throw(std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / "assets/scenes/default.yaml");
+void write_sim_bag(const std::filesystem::path& bag, const std::filesystem::path& truth,
+                   int frames) {
+  const auto scene = hw::sim::load_scene_or_throw(std::filesystem::path(ACTIVEMAP_SOURCE_DIR) /
+                                                  "assets/scenes/default.yaml");
   hw::replay::SimSequenceOptions so;
   so.frames = 90;
   so.prior = false;
@@ -88,15 +89,16 @@ TEST(BagCli, TrackOnABagOfSimulatorFramesWritesItsTrajectoryAndWithGroundTruthIt
   EXPECT_FALSE(std::filesystem::exists(out / "ate.json"));  // a bag has no ground truth of its own
   EXPECT_EQ(read_json(out / "run.json")["config"]["source"], "bag:" + bag.string());
   const auto with_truth = d.path() / "track_gt";
-  const auto g = at::run_activemap("track --bag " + bag.string() + " --groundtruth " + truth.string() + " --out " +
-                                   with_truth.string());
+  const auto g = at::run_activemap("track --bag " + bag.string() + " --groundtruth " +
+                                   truth.string() + " --out " + with_truth.string());
   ASSERT_EQ(g.status, 0) << g.output;
   const auto ate = read_json(with_truth / "ate.json");
   EXPECT_LT(ate["ate_rmse_m"].get<double>(), 0.02) << ate.dump();
   // Ground-truth poses follow the file.
   const auto gt_poses = d.path() / "gt_poses";
-  const auto p = at::run_activemap("track --bag " + bag.string() + " --groundtruth " + truth.string() +
-                                   " --poses groundtruth --max-frames 5 --out " + gt_poses.string());
+  const auto p =
+      at::run_activemap("track --bag " + bag.string() + " --groundtruth " + truth.string() +
+                        " --poses groundtruth --max-frames 5 --out " + gt_poses.string());
   ASSERT_EQ(p.status, 0) << p.output;
   EXPECT_EQ(count_lines(gt_poses / "trajectory.tum"), 5);
 }
@@ -117,7 +119,8 @@ TEST(BagCli, BadBagsExitTwoNamingTheProblem) {
   std::filesystem::resize_file(cut, std::filesystem::file_size(good) / 2);
   expect_bad("track --bag " + cut.string(), "truncated");
   expect_bad("track --bag " + good.string() + " --depth-topic /camera/depth_registered/image_raw",
-             "no depth topic /camera/depth_registered/image_raw; the bag has /camera/depth/image (sensor_msgs/Image, 4 "
+             "no depth topic /camera/depth_registered/image_raw; the bag has /camera/depth/image "
+             "(sensor_msgs/Image, 4 "
              "messages)");
   at::SyntheticBag b;
   b.frames = 2;
@@ -131,14 +134,18 @@ TEST(BagCli, BadBagsExitTwoNamingTheProblem) {
       depth8.encoding = "8UC1";
       ASSERT_TRUE(w->write(t.rgb, hw::replay::ros_from_bgr(f.bgr, "rgb8", f.timestamp)).ok());
       ASSERT_TRUE(w->write(t.depth, depth8).ok());
-      ASSERT_TRUE(w->write(t.info, hw::replay::ros_from_camera(f.K, f.distortion, f.timestamp)).ok());
+      ASSERT_TRUE(
+          w->write(t.info, hw::replay::ros_from_camera(f.K, f.distortion, f.timestamp)).ok());
     }
     ASSERT_TRUE(w->close().ok());
   }
   expect_bad("track --bag " + (d.path() / "depth8.bag").string(), "encoding '8UC1'");
-  expect_bad("map --bag " + (d.path() / "depth8.bag").string() + " --detector onnx", "encoding '8UC1'");
-  expect_bad("track --bag " + good.string() + " --poses groundtruth", "a bag holds no ground truth");
-  expect_bad("map --bag " + good.string() + " --detector onnx --poses groundtruth", "a bag holds no ground truth");
+  expect_bad("map --bag " + (d.path() / "depth8.bag").string() + " --detector onnx",
+             "encoding '8UC1'");
+  expect_bad("track --bag " + good.string() + " --poses groundtruth",
+             "a bag holds no ground truth");
+  expect_bad("map --bag " + good.string() + " --detector onnx --poses groundtruth",
+             "a bag holds no ground truth");
   expect_bad("track --bag " + good.string() + " --groundtruth " + (d.path() / "none.tum").string(),
              "none.tum: no such file");
   expect_bad("track --bag " + good.string() + " --poses arm", "has no arm");
@@ -147,11 +154,15 @@ TEST(BagCli, BadBagsExitTwoNamingTheProblem) {
   // Options that need --bag, or exclude it.
   EXPECT_EQ(at::run_activemap("track --tum . --rgb-topic /x" + out).status, 2);
   EXPECT_EQ(at::run_activemap("track --bag " + good.string() + " --tum ." + out).status, 2);
-  EXPECT_EQ(at::run_activemap("track --scene assets/scenes/default.yaml --path orbit --stride 2" + out).status, 2);
+  EXPECT_EQ(
+      at::run_activemap("track --scene assets/scenes/default.yaml --path orbit --stride 2" + out)
+          .status,
+      2);
 }
 
 TEST(BagCli, TheTumExcerptAsABagTracksLikeTheFolder) {
-  const std::filesystem::path tum = std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_xyz_37f";
+  const std::filesystem::path tum =
+      std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_xyz_37f";
   if (!std::filesystem::exists(tum)) GTEST_SKIP() << "no shared data";
   at::TempDir d;
   const auto bag = d.path() / "fr1_xyz.bag";
@@ -161,7 +172,8 @@ TEST(BagCli, TheTumExcerptAsABagTracksLikeTheFolder) {
   const std::string gt = " --groundtruth " + (tum / "groundtruth.txt").string();
   const auto rb = at::run_activemap("track --bag " + bag.string() + gt + " --out " + a.string());
   ASSERT_EQ(rb.status, 0) << rb.output;
-  const auto rc = at::run_activemap("track --bag " + bag.string() + gt + " --rolling-shutter 0.016 --out " + c.string());
+  const auto rc = at::run_activemap("track --bag " + bag.string() + gt +
+                                    " --rolling-shutter 0.016 --out " + c.string());
   ASSERT_EQ(rc.status, 0) << rc.output;
   const auto rf = at::run_activemap("track --tum " + tum.string() + " --out " + b.string());
   ASSERT_EQ(rf.status, 0) << rf.output;
@@ -169,9 +181,11 @@ TEST(BagCli, TheTumExcerptAsABagTracksLikeTheFolder) {
   const double ate_bag = read_json(a / "ate.json")["ate_rmse_m"].get<double>();
   const double ate_folder = read_json(b / "ate.json")["ate_rmse_m"].get<double>();
   const double ate_bag_rs = read_json(c / "ate.json")["ate_rmse_m"].get<double>();
-  std::printf("fr1_xyz_37f: ATE %.2f mm as a bag (global shutter), %.2f mm as a bag with --rolling-shutter 0.016, "
-              "%.2f mm as the folder\n",
-              ate_bag * 1e3, ate_bag_rs * 1e3, ate_folder * 1e3);
+  std::printf(
+      "fr1_xyz_37f: ATE %.2f mm as a bag (global shutter), %.2f mm as a bag with --rolling-shutter "
+      "0.016, "
+      "%.2f mm as the folder\n",
+      ate_bag * 1e3, ate_bag_rs * 1e3, ate_folder * 1e3);
   // The same frames, intrinsics and distortion (the camera info written from the folder's fr1
   // calibration); with the folder's 16 ms rolling shutter the same trajectory (timestamps
   // only rounded to the nanosecond), taken as global-shutter a little worse.
@@ -181,7 +195,8 @@ TEST(BagCli, TheTumExcerptAsABagTracksLikeTheFolder) {
 }
 
 TEST(BagCli, MapOnTheTumDeskExcerptAsABag) {
-  const std::filesystem::path tum = std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_desk_9f";
+  const std::filesystem::path tum =
+      std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_desk_9f";
   if (!std::filesystem::exists(tum)) GTEST_SKIP() << "no shared data";
   at::TempDir d;
   const auto bag = d.path() / "fr1_desk.bag";
@@ -189,7 +204,8 @@ TEST(BagCli, MapOnTheTumDeskExcerptAsABag) {
   if (HasFatalFailure()) return;
   const auto out = d.path() / "map";
   const auto r = at::run_activemap("map --bag " + bag.string() + " --detector onnx --groundtruth " +
-                                   (tum / "groundtruth.txt").string() + " --poses groundtruth --out " + out.string());
+                                   (tum / "groundtruth.txt").string() +
+                                   " --poses groundtruth --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(out / "map.json"));
   EXPECT_TRUE(std::filesystem::exists(out / "overlay.png"));

@@ -1,8 +1,10 @@
 // The interoperability check's other side, built with Debian's own generated sensor_msgs
 // headers (libsensor-msgs-dev), which compile as C++17 only:
 //   sensor_msgs_bag_tool write FILE   two frames (4x3 rgb8 colour, 32FC1 depth, camera info),
-//                                     pixel values from their position (see test_sensor_msgs_interop.cpp)
-//   sensor_msgs_bag_tool read FILE    one line per message of the bag, its fields as sensor_msgs reads them
+//                                     pixel values from their position (see
+//                                     test_sensor_msgs_interop.cpp)
+//   sensor_msgs_bag_tool read FILE    one line per message of the bag, its fields as sensor_msgs
+//   reads them
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -61,12 +63,13 @@ int read_bag(const char* file) {
       unsigned sum = 0;
       for (uint8_t b : im->data) sum += b;
       std::printf("image %s t %.6f %ux%u %s step %u bytes %zu sum %u\n", m.getTopic().c_str(),
-                  im->header.stamp.toSec(), im->width, im->height, im->encoding.c_str(), im->step, im->data.size(),
-                  sum);
+                  im->header.stamp.toSec(), im->width, im->height, im->encoding.c_str(), im->step,
+                  im->data.size(), sum);
     } else if (auto info = m.instantiate<sensor_msgs::CameraInfo>()) {
-      std::printf("info %s t %.6f %ux%u %s D %zu fx %.3f fy %.3f cx %.3f cy %.3f\n", m.getTopic().c_str(),
-                  info->header.stamp.toSec(), info->width, info->height, info->distortion_model.c_str(),
-                  info->D.size(), info->K[0], info->K[4], info->K[2], info->K[5]);
+      std::printf("info %s t %.6f %ux%u %s D %zu fx %.3f fy %.3f cx %.3f cy %.3f\n",
+                  m.getTopic().c_str(), info->header.stamp.toSec(), info->width, info->height,
+                  info->distortion_model.c_str(), info->D.size(), info->K[0], info->K[4],
+                  info->K[2], info->K[5]);
     } else {
       std::printf("other %s %s\n", m.getTopic().c_str(), m.getDataType().c_str());
     }

@@ -15,7 +15,8 @@ namespace {
 cv::Mat pattern(int w, int h) {
   cv::Mat m(h, w, CV_8UC3);
   for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c) m.at<cv::Vec3b>(r, c) = cv::Vec3b(uint8_t(c * 7), uint8_t(r * 11), uint8_t(c + r));
+    for (int c = 0; c < w; ++c)
+      m.at<cv::Vec3b>(r, c) = cv::Vec3b(uint8_t(c * 7), uint8_t(r * 11), uint8_t(c + r));
   return m;
 }
 bool same(const cv::Mat& a, const cv::Mat& b) {
@@ -53,7 +54,8 @@ TEST(RosImageMessages, Rgba8AndPaddedRowsAreRead) {
   im.height = 2;
   im.encoding = "rgba8";
   im.step = 12;  // 8 bytes of pixels + 4 of padding per row
-  im.data = {10, 20, 30, 255, 40, 50, 60, 255, 9, 9, 9, 9, 70, 80, 90, 255, 1, 2, 3, 255, 9, 9, 9, 9};
+  im.data = {10, 20, 30, 255, 40, 50, 60, 255, 9, 9, 9, 9,
+             70, 80, 90, 255, 1,  2,  3,  255, 9, 9, 9, 9};
   auto bgr = bgr_from_ros(im);
   ASSERT_TRUE(bgr) << bgr.why();
   EXPECT_EQ(bgr->at<cv::Vec3b>(0, 0), cv::Vec3b(30, 20, 10));

@@ -60,7 +60,8 @@ TEST(RosbagFrameSource, ReadsBackColourMetricDepthIntrinsicsAndTimestamps) {
       EXPECT_EQ(max_abs_diff(r.frame.bgr, written[i].bgr), 0.0);  // rgb8 is lossless
       ASSERT_EQ(r.frame.depth.type(), CV_32F);
       // 32FC1 is exact; 16UC1 holds whole millimetres.
-      EXPECT_LE(max_abs_diff(r.frame.depth, written[i].depth), std::string(depth_encoding) == "32FC1" ? 0.0 : 5.01e-4)
+      EXPECT_LE(max_abs_diff(r.frame.depth, written[i].depth),
+                std::string(depth_encoding) == "32FC1" ? 0.0 : 5.01e-4)
           << depth_encoding;
       EXPECT_EQ(r.frame.depth.at<float>(1, 1), 0.0f);  // the hole stays no depth
       EXPECT_NEAR(r.frame.depth.at<float>(10, 20), 0.5 + 0.2 + 0.1 * i, 5e-4);
@@ -82,7 +83,8 @@ TEST(RosbagFrameSource, Lz4CompressedBagsAreRead) {
   const auto written = at::write_synthetic_bag(bag, b);
   b.lz4 = false;
   at::write_synthetic_bag(d.path() / "plain.bag", b);
-  EXPECT_LT(std::filesystem::file_size(bag), std::filesystem::file_size(d.path() / "plain.bag"));  // the depth ramp compresses
+  EXPECT_LT(std::filesystem::file_size(bag),
+            std::filesystem::file_size(d.path() / "plain.bag"));  // the depth ramp compresses
   auto src = RosbagFrameSource::open(bag, {});
   ASSERT_TRUE(src) << src.why();
   ASSERT_EQ(src->size(), std::optional<size_t>(3));
@@ -135,12 +137,14 @@ TEST(RosbagFrameSource, PairsByNearestTimestampWithinTheToleranceAndSkipsTheRest
   EXPECT_NEAR(src->pairs()[2].t_rgb, frames[3].timestamp, 1e-6);
   EXPECT_NEAR(src->pairs()[3].t_depth - src->pairs()[3].t_rgb, -0.012, 1e-6);
   bool warned = false;
-  for (const auto& w : src->warnings()) warned = warned || w.find("1 of 6 colour images") != std::string::npos;
+  for (const auto& w : src->warnings())
+    warned = warned || w.find("1 of 6 colour images") != std::string::npos;
   EXPECT_TRUE(warned);
   // A tighter tolerance pairs fewer; stride and max_frames thin the pairs.
   RosbagReaderOptions tight;
   tight.max_dt_s = 0.005;
-  EXPECT_EQ(RosbagFrameSource::open(bag, tight)->size(), std::optional<size_t>(1));  // colour 3, 3.3 ms
+  EXPECT_EQ(RosbagFrameSource::open(bag, tight)->size(),
+            std::optional<size_t>(1));  // colour 3, 3.3 ms
   tight.max_dt_s = 0.002;
   auto t = RosbagFrameSource::open(bag, tight);
   ASSERT_FALSE(t);
@@ -163,15 +167,18 @@ TEST(RosbagFrameSource, TopicsComeFromTheOptions) {
   TempDir d;
   SyntheticBag b;
   b.frames = 2;
-  b.topics = {"/cam/color/image_raw", "/cam/aligned_depth_to_color/image_raw", "/cam/color/camera_info"};
+  b.topics = {"/cam/color/image_raw", "/cam/aligned_depth_to_color/image_raw",
+              "/cam/color/camera_info"};
   b.encodings.depth = "16UC1";
   const auto bag = d.path() / "realsense.bag";
   at::write_synthetic_bag(bag, b);
   const Status defaults = open_error(bag);
   ASSERT_FALSE(defaults.ok());
   EXPECT_EQ(defaults.kind(), ErrorKind::kBadInput);
-  EXPECT_NE(defaults.why().find("no colour topic /camera/rgb/image_color"), std::string::npos) << defaults.why();
-  EXPECT_NE(defaults.why().find("/cam/color/image_raw (sensor_msgs/Image, 2 messages)"), std::string::npos)
+  EXPECT_NE(defaults.why().find("no colour topic /camera/rgb/image_color"), std::string::npos)
+      << defaults.why();
+  EXPECT_NE(defaults.why().find("/cam/color/image_raw (sensor_msgs/Image, 2 messages)"),
+            std::string::npos)
       << defaults.why();
   RosbagReaderOptions o;
   o.topics = b.topics;
@@ -223,8 +230,10 @@ TEST(RosbagFrameSource, BadBagsAreBadInputNamingTheProblem) {
   b.frames = 2;
   b.topics.info = "/camera/rgb/info";
   at::write_synthetic_bag(d.path() / "no_info.bag", b);
-  expect_error(open_error(d.path() / "no_info.bag"), "no camera info topic /camera/rgb/camera_info; the bag has");
-  expect_error(open_error(d.path() / "no_info.bag"), "/camera/rgb/info (sensor_msgs/CameraInfo, 2 messages)");
+  expect_error(open_error(d.path() / "no_info.bag"),
+               "no camera info topic /camera/rgb/camera_info; the bag has");
+  expect_error(open_error(d.path() / "no_info.bag"),
+               "/camera/rgb/info (sensor_msgs/CameraInfo, 2 messages)");
   // A topic of the wrong type.
   RosbagReaderOptions swapped;
   swapped.topics.info = swapped.topics.depth;
@@ -239,7 +248,9 @@ TEST(RosbagFrameSource, BadBagsAreBadInputNamingTheProblem) {
     const RosbagTopics t;
     ASSERT_TRUE(w->write(t.rgb, ros_from_bgr(frames[0].bgr, "rgb8", frames[0].timestamp)).ok());
     ASSERT_TRUE(w->write(t.depth, depth8).ok());
-    ASSERT_TRUE(w->write(t.info, ros_from_camera(frames[0].K, frames[0].distortion, frames[0].timestamp)).ok());
+    ASSERT_TRUE(
+        w->write(t.info, ros_from_camera(frames[0].K, frames[0].distortion, frames[0].timestamp))
+            .ok());
     ASSERT_TRUE(w->close().ok());
   }
   expect_error(open_error(d.path() / "depth8.bag"), "encoding '8UC1'");
@@ -252,7 +263,8 @@ TEST(RosbagFrameSource, BadBagsAreBadInputNamingTheProblem) {
     RosCameraInfo info = ros_from_camera(frames[0].K, frames[0].distortion, frames[0].timestamp);
     info.K = {};
     ASSERT_TRUE(w->write(t.rgb, ros_from_bgr(frames[0].bgr, "rgb8", frames[0].timestamp)).ok());
-    ASSERT_TRUE(w->write(t.depth, ros_from_depth_m(frames[0].depth, "32FC1", frames[0].timestamp)).ok());
+    ASSERT_TRUE(
+        w->write(t.depth, ros_from_depth_m(frames[0].depth, "32FC1", frames[0].timestamp)).ok());
     ASSERT_TRUE(w->write(t.info, info).ok());
     ASSERT_TRUE(w->close().ok());
   }
@@ -271,10 +283,12 @@ TEST(RosbagFrameSource, AFrameThatCannotBeDecodedIsABadFrameAndTheOthersAreRead)
     for (size_t i = 0; i < frames.size(); ++i) {
       RosImage depth = ros_from_depth_m(frames[i].depth, "32FC1", frames[i].timestamp + 0.005);
       if (i == 1) depth.data.resize(depth.data.size() / 2);  // half the pixels missing
-      ASSERT_TRUE(w->write(b.topics.rgb, ros_from_bgr(frames[i].bgr, "rgb8", frames[i].timestamp)).ok());
+      ASSERT_TRUE(
+          w->write(b.topics.rgb, ros_from_bgr(frames[i].bgr, "rgb8", frames[i].timestamp)).ok());
       ASSERT_TRUE(w->write(b.topics.depth, depth).ok());
     }
-    ASSERT_TRUE(w->write(b.topics.info, ros_from_camera(frames[0].K, {}, frames[0].timestamp)).ok());
+    ASSERT_TRUE(
+        w->write(b.topics.info, ros_from_camera(frames[0].K, {}, frames[0].timestamp)).ok());
     ASSERT_TRUE(w->close().ok());
   }
   auto src = RosbagFrameSource::open(bag, {});
@@ -307,7 +321,8 @@ TEST(RosbagWriter, AnUnclosedBagLeavesNoFileAndAZeroStampIsRefused) {
 }
 
 TEST(RosbagFrameSource, SimulatorFramesRoundTrip) {
-  const auto scene = hw::sim::load_scene_or_throw(std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / "assets/scenes/default.yaml");
+  const auto scene = hw::sim::load_scene_or_throw(std::filesystem::path(ACTIVEMAP_SOURCE_DIR) /
+                                                  "assets/scenes/default.yaml");
   SimSequenceOptions so;
   so.frames = 3;
   SimSequence seq(scene, so);
@@ -331,7 +346,8 @@ TEST(RosbagFrameSource, SimulatorFramesRoundTrip) {
     ASSERT_TRUE(r.ok()) << r.why;
     EXPECT_NEAR(r.frame.timestamp, f.timestamp, 1e-6);
     EXPECT_EQ(max_abs_diff(r.frame.bgr, f.bgr), 0.0);
-    EXPECT_LE(max_abs_diff(r.frame.depth, f.depth), 5.01e-4);  // whole millimetres (+ float rounding)
-    EXPECT_FALSE(r.frame.prior);                             // a bag carries no arm prior
+    EXPECT_LE(max_abs_diff(r.frame.depth, f.depth),
+              5.01e-4);           // whole millimetres (+ float rounding)
+    EXPECT_FALSE(r.frame.prior);  // a bag carries no arm prior
   }
 }

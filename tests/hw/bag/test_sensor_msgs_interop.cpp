@@ -46,7 +46,8 @@ TEST(SensorMsgsInterop, BagsOfTheRealMessagesAreRead) {
     EXPECT_NEAR(r.frame.timestamp, 50.0 + 0.1 * i, 1e-6);
     EXPECT_NEAR(r.frame.depth_time_offset, 0.004, 1e-6);
     // rgb8 byte k = 10 i + k: pixel (row 1, col 2) starts at byte 18; BGR order here.
-    EXPECT_EQ(r.frame.bgr.at<cv::Vec3b>(1, 2), cv::Vec3b(uint8_t(10 * i + 20), uint8_t(10 * i + 19), uint8_t(10 * i + 18)));
+    EXPECT_EQ(r.frame.bgr.at<cv::Vec3b>(1, 2),
+              cv::Vec3b(uint8_t(10 * i + 20), uint8_t(10 * i + 19), uint8_t(10 * i + 18)));
     EXPECT_FLOAT_EQ(r.frame.depth.at<float>(2, 3), 1.0f + 0.25f * 11 + i);
   }
 }
@@ -66,12 +67,15 @@ TEST(SensorMsgsInterop, BagsOfRosbagWriterAreReadByTheRealMessages) {
     for (int c = 0; c < 64; ++c)
       for (int k = 0; k < 3; ++k) rgb_sum += frames[0].bgr.at<cv::Vec3b>(r, c)[k];
   char line[200];
-  std::snprintf(line, sizeof line, "image /camera/rgb/image_color t 100.000000 64x48 rgb8 step 192 bytes 9216 sum %u",
+  std::snprintf(line, sizeof line,
+                "image /camera/rgb/image_color t 100.000000 64x48 rgb8 step 192 bytes 9216 sum %u",
                 rgb_sum);
   EXPECT_NE(out.find(line), std::string::npos) << line << "\n" << out;
-  EXPECT_NE(out.find("image /camera/depth/image t 100.007000 64x48 16UC1 step 128 bytes 6144"), std::string::npos)
+  EXPECT_NE(out.find("image /camera/depth/image t 100.007000 64x48 16UC1 step 128 bytes 6144"),
+            std::string::npos)
       << out;
-  EXPECT_NE(out.find("info /camera/rgb/camera_info t 100.000000 64x48 plumb_bob D 5 fx 60.000 fy 61.000 cx 31.500 "
+  EXPECT_NE(out.find("info /camera/rgb/camera_info t 100.000000 64x48 plumb_bob D 5 fx 60.000 fy "
+                     "61.000 cx 31.500 "
                      "cy 23.000"),
             std::string::npos)
       << out;

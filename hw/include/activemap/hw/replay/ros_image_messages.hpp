@@ -34,8 +34,8 @@ struct RosImage {
   uint32_t height = 0, width = 0;  // px
   std::string encoding;            // "rgb8", "16UC1", ... (sensor_msgs/image_encodings.h)
   uint8_t is_bigendian = 0;
-  uint32_t step = 0;               // bytes per row
-  std::vector<uint8_t> data;       // step * height bytes
+  uint32_t step = 0;          // bytes per row
+  std::vector<uint8_t> data;  // step * height bytes
 };
 
 // sensor_msgs/CameraInfo (the region of interest and binning kept as read, not used).
@@ -44,7 +44,7 @@ struct RosCameraInfo {
   uint32_t height = 0, width = 0;  // px, the calibrated size
   std::string distortion_model;    // "plumb_bob", "rational_polynomial", ...
   std::vector<double> D;
-  std::array<double, 9> K{};       // row-major [fx 0 cx; 0 fy cy; 0 0 1]
+  std::array<double, 9> K{};  // row-major [fx 0 cx; 0 fy cy; 0 0 1]
   std::array<double, 9> R{};
   std::array<double, 12> P{};
   uint32_t binning_x = 0, binning_y = 0;
@@ -71,13 +71,15 @@ RosImage ros_from_depth_m(const cv::Mat& depth_m, const std::string& encoding, d
 struct CameraFromInfo {
   slam::PinholeCamera K;
   std::array<double, 5> distortion{0, 0, 0, 0, 0};  // OpenCV k1 k2 p1 p2 k3
-  std::vector<std::string> warnings;                 // a distortion model that is not used
+  std::vector<std::string> warnings;                // a distortion model that is not used
 };
 // The intrinsics of a camera info; its width and height, when zero, are `image_width` and
 // `image_height`. Bad input for an uncalibrated camera (K[0] = 0), non-finite or
 // non-positive focal lengths, or a calibrated size that is not the images' size.
-Result<CameraFromInfo> camera_from_ros(const RosCameraInfo& info, int image_width, int image_height);
+Result<CameraFromInfo> camera_from_ros(const RosCameraInfo& info, int image_width,
+                                       int image_height);
 // A camera info of intrinsics K (plumb_bob with `distortion`, R = I, P = [K | 0]).
-RosCameraInfo ros_from_camera(const slam::PinholeCamera& K, const std::array<double, 5>& distortion, double stamp_s);
+RosCameraInfo ros_from_camera(const slam::PinholeCamera& K, const std::array<double, 5>& distortion,
+                              double stamp_s);
 
 }  // namespace activemap::hw::replay

@@ -20,8 +20,10 @@
 namespace activemap::hw::replay {
 
 struct RosbagTopics {
-  std::string rgb = "/camera/rgb/image_color";   // sensor_msgs/Image: rgb8 | bgr8 | mono8 | rgba8 | bgra8
-  std::string depth = "/camera/depth/image";     // sensor_msgs/Image: 16UC1 (mm) | 32FC1 (m), registered to colour
+  std::string rgb =
+      "/camera/rgb/image_color";  // sensor_msgs/Image: rgb8 | bgr8 | mono8 | rgba8 | bgra8
+  std::string depth =
+      "/camera/depth/image";  // sensor_msgs/Image: 16UC1 (mm) | 32FC1 (m), registered to colour
   std::string info = "/camera/rgb/camera_info";  // sensor_msgs/CameraInfo of the colour camera
 };
 
@@ -57,7 +59,8 @@ struct RosbagTopicInfo {
 
 class RosbagFrameSource final : public FrameSource {
  public:
-  static Result<RosbagFrameSource> open(const std::filesystem::path& file, const RosbagReaderOptions& options);
+  static Result<RosbagFrameSource> open(const std::filesystem::path& file,
+                                        const RosbagReaderOptions& options);
   RosbagFrameSource(RosbagFrameSource&&) noexcept;
   RosbagFrameSource& operator=(RosbagFrameSource&&) noexcept;
   ~RosbagFrameSource() override;

@@ -10,7 +10,8 @@ namespace activemap::hw::replay {
 
 // (index into a, index into b) of every pair, sorted by the index into a. The lists need
 // not be sorted.
-std::vector<std::pair<size_t, size_t>> associate_in_order(const std::vector<double>& a, const std::vector<double>& b,
+std::vector<std::pair<size_t, size_t>> associate_in_order(const std::vector<double>& a,
+                                                          const std::vector<double>& b,
                                                           double max_dt);
 
 }  // namespace activemap::hw::replay
