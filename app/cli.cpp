@@ -100,7 +100,7 @@ int run_cli(int argc, char** argv) {
   TrackOptions track;
   auto* track_cmd = cli.add_subcommand(
       "track",
-      "Track the camera on a TUM RGB-D folder, a ROS 1 bag or on the simulator along a scripted path: writes\n"
+      "Track the camera on a TUM RGB-D folder, a ROS 1 bag or the simulator along a scripted path: writes\n"
       "trajectory.tum, keyframes.tum, cloud.ply, tracking.txt and, with ground truth, ate.json and\n"
       "trajectory.png");
   auto* tum = track_cmd->add_option("--tum", track.tum, "TUM RGB-D folder (rgb.txt + depth.txt or associations.txt)")
@@ -132,9 +132,8 @@ int run_cli(int argc, char** argv) {
   track_cmd->add_flag("--no-ba", track.no_ba, "Turn the local bundle adjustment off");
   track_cmd->add_option("--poses", track.poses,
                         "Camera poses: tracked (the tracker, with the arm's FK prior on the simulator), groundtruth "
-                        "(the TUM folder's groundtruth.txt, a bag's --groundtruth or the simulator's truth, interpolated at the "
-                        "frame times) "
-                        "or arm (the simulated arm's FK alone: the odometry baseline)")
+                        "(the TUM folder's groundtruth.txt, a bag's --groundtruth or the simulator's truth, "
+                        "interpolated at the frame times) or arm (the simulated arm's FK alone: the odometry baseline)")
       ->check(CLI::IsMember({"tracked", "groundtruth", "truth", "arm"}))
       ->capture_default_str();
   track_cmd->add_option("--seed", track.seed, "Seed of RANSAC and of the simulator's noise");
@@ -148,15 +147,15 @@ int run_cli(int argc, char** argv) {
   auto* map_cmd = cli.add_subcommand(
       "map",
       "Build the object map (cuboids and cylinders, 9-DoF poses) from RGB-D frames with detections: the\n"
-      "simulated desk (--scene, metrics against the truth) or a recorded TUM folder (--tum) or ROS 1 bag (--bag;\n"
-      "FastestDet or detection files), with tracked, ground-truth or arm (FK) poses. Writes map.json, map.glb, overlay.png,\n"
-      "run.json and on the simulator metrics.json and metrics.md");
+      "simulated desk (--scene, metrics against the truth) or a recorded TUM folder (--tum) or ROS 1 bag\n"
+      "(--bag; FastestDet or detection files), with tracked, ground-truth or arm (FK) poses. Writes map.json,\n"
+      "map.glb, overlay.png, run.json and on the simulator metrics.json and metrics.md");
   auto* map_scene = map_cmd->add_option("--scene", map.scene, "Scene YAML file (the simulated desk)")
                         ->check(CLI::ExistingFile);
   auto* map_tum = map_cmd->add_option("--tum", map.tum, "TUM RGB-D folder (rgb.txt, depth.txt, ...)")
                       ->check(CLI::ExistingDirectory)
                       ->excludes(map_scene);
-  auto* map_bag = map_cmd->add_option("--bag", map.bag.file, "ROS 1 bag (sensor_msgs/Image colour and depth, CameraInfo)")
+  auto* map_bag = map_cmd->add_option("--bag", map.bag.file, "ROS 1 bag (sensor_msgs/Image colour, depth, CameraInfo)")
                       ->excludes(map_scene)
                       ->excludes(map_tum);
   add_bag_options(map_cmd, map_bag, &map.bag);
@@ -185,7 +184,9 @@ int run_cli(int argc, char** argv) {
       ->check(CLI::ExistingDirectory)
       ->excludes(map_scene)
       ->excludes(map_det);
-  map_cmd->add_option("--intrinsics", map.intrinsics, "TUM or bag: fr1|fr2|fr3|fx,fy,cx,cy (a bag: else its camera info)")
+  map_cmd->add_option("--intrinsics", map.intrinsics,
+                      "TUM or bag: fr1|fr2|fr3|fx,fy,cx,cy (default: intrinsics.yaml or the folder name; a bag's "
+                      "camera info)")
       ->excludes(map_scene);
   map_cmd->add_option("--stride", map.stride, "TUM or bag: use every n-th frame")
       ->check(CLI::PositiveNumber)->excludes(map_scene);
