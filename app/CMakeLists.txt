@@ -10,6 +10,7 @@ add_executable(activemap
   live_input.cpp
   devices_command.cpp
   truth_input.cpp
+  bag_input.cpp
   track_outputs.cpp
   number_list.cpp
   run_info.cpp

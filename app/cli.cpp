@@ -23,6 +23,22 @@ void add_config_option(CLI::App* cmd, Options& options, Status (*read)(const std
       },
       help);
 }
+// A command's --bag topics and --groundtruth, each needing --bag.
+void add_bag_options(CLI::App* cmd, CLI::Option* bag, BagOptions* o) {
+  cmd->add_option("--rgb-topic", o->topics.rgb, "Bag: colour image topic")->capture_default_str()->needs(bag);
+  cmd->add_option("--depth-topic", o->topics.depth, "Bag: depth image topic (registered to colour)")
+      ->capture_default_str()->needs(bag);
+  cmd->add_option("--info-topic", o->topics.info, "Bag: colour camera info topic")->capture_default_str()->needs(bag);
+  cmd->add_option("--rolling-shutter", o->rolling_shutter_s,
+                  "Bag: the colour camera's rolling-shutter readout, first to last row (s; a Kinect: 0.016)")
+      ->check(CLI::Range(0.0, 0.1))
+      ->capture_default_str()
+      ->needs(bag);
+  cmd->add_option("--groundtruth", o->groundtruth,
+                  "Bag: the colour camera's ground-truth trajectory (TUM format, \"t tx ty tz qx qy qz qw\"), for "
+                  "--poses groundtruth and the errors")
+      ->needs(bag);
+}
 }  // namespace
 
 int run_cli(int argc, char** argv) {
@@ -84,7 +100,7 @@ int run_cli(int argc, char** argv) {
   TrackOptions track;
   auto* track_cmd = cli.add_subcommand(
       "track",
-      "Track the camera on a TUM RGB-D folder, on the simulator along a scripted path or on a live\n"
+      "Track the camera on a TUM RGB-D folder, a ROS 1 bag, the simulator along a scripted path or a live\n"
       "OpenNI2 camera (--live, until Ctrl-C): writes\n"
       "trajectory.tum, keyframes.tum, cloud.ply, tracking.txt and, with ground truth, ate.json and\n"
       "trajectory.png");
@@ -94,11 +110,17 @@ int run_cli(int argc, char** argv) {
                                       "A live OpenNI2 camera: the first (no value), the n-th of `activemap devices` "
                                       "(from 0) or a URI; Ctrl-C ends the run and its outputs are written")
                    ->expected(0, 1);
-  track_cmd->add_option("--intrinsics", track.intrinsics,
-                        "TUM / live intrinsics: fr1, fr2, fr3 or \"fx,fy,cx,cy\" (px); default: TUM intrinsics.yaml "
-                        "in the folder, else guessed from the folder name; live the device's field of view");
-  track_cmd->add_option("--stride", track.stride, "Use every n-th frame of the TUM folder")->check(CLI::PositiveNumber)
-      ->needs(tum);
+  auto* tintrinsics = track_cmd->add_option("--intrinsics", track.intrinsics,
+                                            "TUM, bag or live intrinsics: fr1, fr2, fr3 or \"fx,fy,cx,cy\" (px); default: "
+                                            "intrinsics.yaml in the folder, else guessed from the folder name; a "
+                                            "bag's camera info; live the device's field of view");
+  auto* tbag = track_cmd->add_option("--bag", track.bag.file,
+                                     "ROS 1 bag: sensor_msgs/Image colour and depth, sensor_msgs/CameraInfo "
+                                     "(docs/formats.md)")
+                   ->excludes(tum);
+  add_bag_options(track_cmd, tbag, &track.bag);
+  auto* tstride = track_cmd->add_option("--stride", track.stride, "Use every n-th frame of the TUM folder or bag")
+                      ->check(CLI::PositiveNumber);
   track_cmd->add_option("--max-frames", track.max_frames, "Stop after this many frames (0 = all)")
       ->check(CLI::NonNegativeNumber);
   auto* tscene = track_cmd->add_option("--scene", track.scene, "Scene YAML file (simulator)")->check(CLI::ExistingFile);
@@ -115,14 +137,15 @@ int run_cli(int argc, char** argv) {
   track_cmd->add_flag("--no-ba", track.no_ba, "Turn the local bundle adjustment off");
   track_cmd->add_option("--poses", track.poses,
                         "Camera poses: tracked (the tracker, with the arm's FK prior on the simulator), groundtruth "
-                        "(the TUM folder's groundtruth.txt or the simulator's truth, interpolated at the frame times) "
-                        "or arm (the simulated arm's FK alone: the odometry baseline)")
+                        "(the TUM folder's groundtruth.txt, a bag's --groundtruth or the simulator's truth, "
+                        "interpolated at the frame times) or arm (the simulated arm's FK alone: the odometry baseline)")
       ->check(CLI::IsMember({"tracked", "groundtruth", "truth", "arm"}))
       ->capture_default_str();
   track_cmd->add_option("--seed", track.seed, "Seed of RANSAC and of the simulator's noise");
   track_cmd->add_option("--out", track.out, "Output folder (created)")->required();
   tum->excludes(tscene);
-  tlive->excludes(tum)->excludes(tscene);
+  tlive->excludes(tum)->excludes(tscene)->excludes(tbag);
+  tbag->excludes(tscene);
   tscene->needs(tpath);
 
   // map
@@ -130,25 +153,32 @@ int run_cli(int argc, char** argv) {
   auto* map_cmd = cli.add_subcommand(
       "map",
       "Build the object map (cuboids and cylinders, 9-DoF poses) from RGB-D frames with detections: the\n"
-      "simulated desk (--scene, metrics against the truth) or a recorded TUM folder (--tum, FastestDet or\n"
-      "detection files), with tracked, ground-truth or arm (FK) poses. Writes map.json, map.glb, overlay.png,\n"
-      "run.json and on the simulator (or with --truth) metrics.json and metrics.md");
+      "simulated desk (--scene, metrics against the truth), a recorded TUM folder (--tum) or ROS 1 bag\n"
+      "(--bag; FastestDet or detection files) or a live OpenNI2 camera (--live), with tracked, ground-truth\n"
+      "or arm (FK) poses. Writes map.json, map.glb, overlay.png, run.json and on the simulator (or with\n"
+      "--truth) metrics.json and metrics.md");
   auto* map_scene = map_cmd->add_option("--scene", map.scene, "Scene YAML file (the simulated desk)")
                         ->check(CLI::ExistingFile);
   auto* map_tum = map_cmd->add_option("--tum", map.tum, "TUM RGB-D folder (rgb.txt, depth.txt, ...)")
                       ->check(CLI::ExistingDirectory)
                       ->excludes(map_scene);
+  auto* map_bag = map_cmd->add_option("--bag", map.bag.file, "ROS 1 bag (sensor_msgs/Image colour, depth, CameraInfo)")
+                      ->excludes(map_scene)
+                      ->excludes(map_tum);
+  add_bag_options(map_cmd, map_bag, &map.bag);
   auto* map_live = map_cmd->add_option("--live", map.live_device,
                                        "A live OpenNI2 camera (with --detector): the first (no value), the n-th of "
                                        "`activemap devices` or a URI; Ctrl-C ends the run and the map is written")
                        ->expected(0, 1)
                        ->excludes(map_scene)
-                       ->excludes(map_tum);
+                       ->excludes(map_tum)
+                       ->excludes(map_bag);
   map_cmd->add_option("--views", map.views,
                       "Simulator view set: init = the four top views over the desk quarters; orbit = a circle "
                       "around the desk centre")
       ->check(CLI::IsMember({"init", "orbit"}))
       ->excludes(map_tum)
+      ->excludes(map_bag)
       ->capture_default_str();
   map_cmd->add_option("--poses", map.poses,
                       "Camera poses: tracked (the tracker, with the arm's FK prior on the simulator, run on every "
@@ -161,18 +191,24 @@ int run_cli(int argc, char** argv) {
                       "source's keyframes: the tracker's, else every 5 cm / 10 deg of motion)")
       ->check(CLI::PositiveNumber);
   auto* map_det = map_cmd->add_option("--detector", map.detector,
-                                      "TUM / live: detect with FastestDet through OpenCV DNN: onnx = the shipped "
-                                      "assets/detector/FastestDet.onnx, or a path to a model");
-  map_cmd->add_option("--detections", map.detections, "TUM: folder of detection files <rgb timestamp>.txt")
+                                      "TUM, bag or live: detect with FastestDet through OpenCV DNN: onnx = the shipped "
+                                      "assets/detector/FastestDet.onnx, or a path to a model")
+                      ->excludes(map_scene);
+  map_cmd->add_option("--detections", map.detections, "TUM or bag: folder of detection files <rgb timestamp>.txt")
       ->check(CLI::ExistingDirectory)
-      ->needs(map_tum)
+      ->excludes(map_scene)
       ->excludes(map_det);
-  map_cmd->add_option("--intrinsics", map.intrinsics, "TUM / live: fr1|fr2|fr3|fx,fy,cx,cy");
-  map_cmd->add_option("--stride", map.stride, "TUM: use every n-th frame")->check(CLI::PositiveNumber)->needs(map_tum);
-  map_cmd->add_option("--max-frames", map.max_frames, "TUM / live: at most this many frames (0 = all)");
+  map_cmd->add_option("--intrinsics", map.intrinsics,
+                      "TUM, bag or live: fr1|fr2|fr3|fx,fy,cx,cy (default: intrinsics.yaml or the folder name; a bag's "
+                      "camera info; live the device's field of view)")
+      ->excludes(map_scene);
+  map_cmd->add_option("--stride", map.stride, "TUM or bag: use every n-th frame")
+      ->check(CLI::PositiveNumber)->excludes(map_scene);
   map_cmd->add_option("--truth", map.truth,
                       "Recorded input: true objects (YAML, docs/formats.md) in the ground-truth trajectory's frame;\n"
                       "scores the map (metrics.json), tracked maps aligned to the ground truth first")
+      ->excludes(map_scene);
+  map_cmd->add_option("--max-frames", map.max_frames, "TUM, bag or live: at most this many frames (0 = all)")
       ->excludes(map_scene);
   map_cmd->add_flag("--no-noise", map.no_noise, "Simulator: turn the sensor and detector noise off");
   map_cmd->add_option("--seed", map.seed, "Seed of the noise, the tracker and the mapper (default: the scene's)");
@@ -368,20 +404,26 @@ int run_cli(int argc, char** argv) {
   }
   if (*track_cmd) {
     track.live = tlive->count() > 0;
-    if (track.tum.empty() && track.scene.empty() && !track.live) {
-      std::fprintf(stderr, "activemap track: give --tum DIR, --scene FILE --path init|orbit or --live [DEVICE]\n");
+    if (track.tum.empty() && track.bag.file.empty() && track.scene.empty() && !track.live) {
+      std::fprintf(stderr,
+                   "activemap track: give --tum DIR, --bag FILE, --scene FILE --path init|orbit or --live [DEVICE]\n");
       return kExitBadInput;
     }
-    if (!track.intrinsics.empty() && track.tum.empty() && !track.live) {
-      std::fprintf(stderr, "activemap track: --intrinsics needs --tum or --live\n");
+    if (tstride->count() > 0 && track.tum.empty() && track.bag.file.empty()) {
+      std::fprintf(stderr, "activemap track: --stride is for recorded frames (--tum, --bag)\n");
+      return kExitBadInput;
+    }
+    if (tintrinsics->count() > 0 && track.tum.empty() && track.bag.file.empty() && !track.live) {
+      std::fprintf(stderr, "activemap track: --intrinsics needs --tum, --bag or --live\n");
       return kExitBadInput;
     }
     return run_track(track);
   }
   if (*map_cmd) {
     map.live = map_live->count() > 0;
-    if (map.tum.empty() && !map.live && (!map.detector.empty() || !map.intrinsics.empty() || map.max_frames != 0)) {
-      std::fprintf(stderr, "activemap map: --detector, --intrinsics and --max-frames need --tum or --live\n");
+    if (map.tum.empty() && map.bag.file.empty() && !map.live &&
+        (!map.detector.empty() || !map.intrinsics.empty() || map.max_frames != 0)) {
+      std::fprintf(stderr, "activemap map: --detector, --intrinsics and --max-frames need --tum, --bag or --live\n");
       return kExitBadInput;
     }
     return run_map(map);

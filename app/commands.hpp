@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
+#include "activemap/hw/replay/rosbag_frame_source.hpp"
 #include "activemap/pipeline/exploration_session.hpp"
 #include "activemap/pipeline/timing.hpp"
 #include "activemap/slam/status.hpp"
@@ -54,10 +55,21 @@ struct ArmOptions {
 };
 int run_arm(const ArmOptions& o);
 
-// activemap track (--tum DIR | --scene FILE --path init|orbit | --live [DEVICE]) --out DIR
+// A recorded ROS 1 bag (app/bag_input.hpp): --bag FILE, --rgb-topic, --depth-topic,
+// --info-topic, --rolling-shutter, and --groundtruth FILE (a TUM trajectory: a bag holds no
+// ground truth).
+struct BagOptions {
+  std::filesystem::path file;
+  hw::replay::RosbagTopics topics;
+  double rolling_shutter_s = 0.0;  // the colour camera's readout; 0 = global shutter
+  std::filesystem::path groundtruth;
+};
+
+// activemap track (--tum DIR | --bag FILE | --scene FILE --path init|orbit | --live [DEVICE]) --out DIR
 struct TrackOptions {
   std::filesystem::path tum;        // TUM RGB-D folder
-  bool live = false;                // an OpenNI2 camera (app/live_input.hpp) ...
+  BagOptions bag;                   // or a ROS 1 bag
+  bool live = false;                // or an OpenNI2 camera (app/live_input.hpp) ...
   std::string live_device;          // ... "" the first, an index or a URI
   std::string intrinsics;           // fr1|fr2|fr3|"fx,fy,cx,cy"; empty: intrinsics.yaml or the folder name
   int stride = 1;                   // every stride-th frame
@@ -85,6 +97,7 @@ struct MapOptions {
   std::filesystem::path tum;     // or a recorded TUM RGB-D folder ...
   bool live = false;             // or an OpenNI2 camera (--live [DEVICE]; with --detector) ...
   std::string live_device;       // ... "" the first, an index or a URI
+  BagOptions bag;                // ... or a ROS 1 bag ...
   std::string detector;          // ... with FastestDet ("onnx" = the shipped model, or a .onnx path)
   std::filesystem::path detections;  // ... or detection files (<rgb timestamp>.txt)
   std::string intrinsics;        // TUM: fr1|fr2|fr3|fx,fy,cx,cy (default: intrinsics.yaml or the folder name)

@@ -1,5 +1,5 @@
-// activemap track: the camera's path (pipeline::TrackingSession) on a TUM RGB-D folder, on
-// the simulator along a scripted path or on a live OpenNI2 camera (until Ctrl-C), with
+// activemap track: the camera's path (pipeline::TrackingSession) on a TUM RGB-D folder, a ROS
+// bag, the simulator along a scripted path or a live OpenNI2 camera (until Ctrl-C), with
 // tracked, ground-truth or arm (FK) poses; writes the trajectory, keyframes and point map
 // (tracked), the per-frame log and, with truth, the errors.
 #include <spdlog/spdlog.h>
@@ -13,6 +13,7 @@
 #include "activemap/pipeline/sim/scene_evaluation.hpp"
 #include "activemap/pipeline/tracking_session.hpp"
 #include "activemap/slam/io/atomic_file.hpp"
+#include "bag_input.hpp"
 #include "commands.hpp"
 #include "live_input.hpp"
 #include "pose_choice.hpp"
@@ -26,7 +27,7 @@ namespace activemap::app {
 
 int run_track(const TrackOptions& o) {
   const auto t0 = Clock::now();
-  const bool simulated = o.tum.empty() && !o.live;
+  const bool simulated = o.tum.empty() && o.bag.file.empty() && !o.live;
   if (o.live && !live_poses_ok("track", o.poses)) return kExitBadInput;
   const auto poses = choose_poses("track", o.poses, "tracked", simulated);
   if (!poses) return kExitBadInput;
@@ -47,6 +48,13 @@ int run_track(const TrackOptions& o) {
     frames = open_live_source_for_command("track", o.live_device, o.intrinsics, o.max_frames, &rc);
     if (!frames) return rc;
     source = frames->name();
+  } else if (!o.bag.file.empty()) {
+    auto bag = open_bag_input_for_command("track", o.bag, o.intrinsics, o.stride, o.max_frames,
+                                          *poses == "groundtruth");
+    if (!bag) return kExitBadInput;
+    source = "bag:" + o.bag.file.string() + (o.stride > 1 ? " stride " + std::to_string(o.stride) : "");
+    groundtruth = std::move(bag->groundtruth);
+    frames = std::move(bag->frames);
   } else if (!simulated) {
     auto tum = open_tum_source_for_command("track", o.tum, o.intrinsics, o.stride, o.max_frames);
     if (!tum) return kExitBadInput;
@@ -124,7 +132,8 @@ int run_track(const TrackOptions& o) {
         write_ate_json(o.out / "ate.json", e, summary, source, same_world_frame);
         char title[200];
         std::snprintf(title, sizeof title, "%s  ATE %.2f cm (aligned), %.2f cm (unaligned)",
-                      same_world_frame ? "sim" : "TUM", e.ate_rmse_m * 100, e.ate_unaligned_rmse_m * 100);
+                      same_world_frame ? "sim" : o.bag.file.empty() ? "TUM" : "bag", e.ate_rmse_m * 100,
+                      e.ate_unaligned_rmse_m * 100);
         write_trajectory_png(o.out / "trajectory.png", pair,
                              same_world_frame ? slam::Isometry3::Identity() : e.T_truth_estimate, title);
         written += ", ate.json, trajectory.png";
