@@ -135,8 +135,8 @@ int run_cli(int argc, char** argv) {
                       ->excludes(map_scene);
   map_cmd->add_option("--views", map.views,
                       "Simulator view set: init = the four top views over the desk quarters; orbit = a circle "
-                      "around the desk centre")
-      ->check(CLI::IsMember({"init", "orbit"}))
+                      "around the desk centre; ring = a circle around the objects from afar, no arm (docs/simulator.md)")
+      ->check(CLI::IsMember({"init", "orbit", "ring"}))
       ->excludes(map_tum)
       ->capture_default_str();
   map_cmd->add_option("--poses", map.poses,

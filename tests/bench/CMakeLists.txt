@@ -5,7 +5,7 @@ file(GLOB ACTIVEMAP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 foreach(src ${ACTIVEMAP_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE activemap_hw activemap_render activemap_slam
+  target_link_libraries(${name} PRIVATE activemap_pipeline activemap_hw activemap_render activemap_slam
                                         benchmark::benchmark spdlog::spdlog)
   target_compile_definitions(${name} PRIVATE ACTIVEMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   activemap_target_defaults(${name})

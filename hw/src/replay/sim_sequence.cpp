@@ -13,7 +13,7 @@ SimSequence::SimSequence(const sim::Scene& scene, SimSequenceOptions options)
   sim::CameraPathOptions po;
   po.frames = options_.frames;
   auto path = sim::camera_path(scene_, options_.path, po);
-  if (!path) throw std::runtime_error("unknown camera path '" + options_.path + "' (known: init, orbit)");
+  if (!path) throw std::runtime_error("unknown camera path '" + options_.path + "' (known: init, orbit, ring)");
   path_ = std::move(*path);
   sim::SimCameraOptions co;
   co.sensor_noise = options_.noise;

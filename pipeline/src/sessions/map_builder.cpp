@@ -86,9 +86,10 @@ bool MapBuilder::add(const slam::RgbdFrame& frame, const slam::Isometry3& T_wc,
   initial_pose_ms_.push_back(rep.initial_pose_ms);
   optimise_ms_.push_back(rep.optimise_ms);
   frame_ms_.push_back(frame_s * 1e3);
-  spdlog::info("frame {} (t {:.3f}): {} detections, {} associated, {} new, {} skipped, {} merged; {} objects",
+  spdlog::info("frame {} (t {:.3f}): {} detections, {} associated, {} new, {} skipped, {} merged; {} objects, "
+               "the largest seen {} points; {:.1f} ms",
                frame.index, frame.timestamp, rep.detections, rep.associated, rep.created, rep.skipped, rep.merged,
-               mapper_.object_count());
+               mapper_.object_count(), rep.object_points, frame_s * 1e3);
   for (const auto& n : rep.notes) spdlog::debug("  {}", n);
   last_frame_ = frame;
   last_pose_ = T_wc;

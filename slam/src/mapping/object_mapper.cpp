@@ -9,9 +9,9 @@
 #include <unordered_map>
 
 #include "activemap/slam/eval/iou_solid.hpp"
-#include "activemap/slam/geometry/voxel_key.hpp"
 #include "activemap/slam/mapping/detection_points.hpp"
 #include "activemap/slam/mapping/object_lines.hpp"
+#include "activemap/slam/mapping/object_voxels.hpp"
 #include "activemap/slam/mapping/occluded_sides.hpp"
 #include "activemap/slam/objects/centroid_t_test.hpp"
 #include "activemap/slam/objects/circle_fit.hpp"
@@ -44,7 +44,7 @@ struct Track {
   int id = 0;
   std::string class_name;
   ObjectShape shape = ObjectShape::unknown;
-  std::unordered_map<VoxelKey, Eigen::Vector3d, VoxelKeyHash> voxels;  // one point per voxel
+  ObjectVoxels voxels;  // one point per voxel, the grid bounded by the points budget
   std::vector<Eigen::Vector3d> centroid_history;
   std::vector<objects::ObjectObservation> observations;
   std::vector<objects::LineView> line_views;
@@ -54,20 +54,9 @@ struct Track {
   OrientedBox box;
   bool box_valid = false;
 
-  std::vector<Eigen::Vector3d> points() const {
-    std::vector<Eigen::Vector3d> p;
-    p.reserve(voxels.size());
-    for (const auto& [k, v] : voxels) p.push_back(v);
-    std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) {  // deterministic order
-      return a.x() < b.x() || (a.x() == b.x() && (a.y() < b.y() || (a.y() == b.y() && a.z() < b.z())));
-    });
-    return p;
-  }
-  Eigen::Vector3d centroid() const {
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (const auto& [k, v] : voxels) c += v;
-    return voxels.empty() ? c : Eigen::Vector3d(c / static_cast<double>(voxels.size()));
-  }
+  // Sorted by (x, y, z): a deterministic order.
+  const std::vector<Eigen::Vector3d>& points() const { return voxels.points(); }
+  Eigen::Vector3d centroid() const { return voxels.centroid(); }
 };
 
 Eigen::Vector3d mean_of(const std::vector<Eigen::Vector3d>& pts) {
@@ -97,12 +86,7 @@ struct ObjectMapper::Impl {
   int next_id = 1;
   uint64_t keyframe_count = 0;
 
-  void add_points(Track& t, const std::vector<Eigen::Vector3d>& pts) const {
-    const double inv = 1.0 / options.voxel_m;
-    for (const auto& p : pts) {
-      t.voxels.try_emplace(VoxelKey::of(p, inv), p);
-    }
-  }
+  void add_points(Track& t, const std::vector<Eigen::Vector3d>& pts) const { t.voxels.add(pts); }
 
   // Objects stand on the table: the box's bottom face on the plane, its top kept (a box
   // lifted off it is extended, one that sinks through it — the optimisation can trade
@@ -248,7 +232,7 @@ struct ObjectMapper::Impl {
           a.class_name = b.class_name;
           a.shape = b.shape;
         }
-        for (const auto& [k, v] : b.voxels) a.voxels.try_emplace(k, v);
+        a.voxels.add(b.voxels);
         a.centroid_history.insert(a.centroid_history.end(), b.centroid_history.begin(), b.centroid_history.end());
         a.observations.insert(a.observations.end(), b.observations.begin(), b.observations.end());
         a.line_views.insert(a.line_views.end(), b.line_views.begin(), b.line_views.end());
@@ -323,6 +307,7 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
       Track t;
       t.id = s.next_id++;
       t.class_name = det.class_name;
+      t.voxels = ObjectVoxels(s.options.voxel_m, s.options.max_object_points, s.options.seed);
       s.add_points(t, dp.points_world);
       s.tracks.push_back(std::move(t));
       used.push_back(0);
@@ -362,7 +347,10 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
   }
   rep.association_ms = ms_since(t_association);
   StageTimes times;
-  for (size_t i : seen) s.refit(s.tracks[i], &times);
+  for (size_t i : seen) {
+    s.refit(s.tracks[i], &times);
+    rep.object_points = std::max(rep.object_points, static_cast<int>(s.tracks[i].voxels.size()));
+  }
   rep.isolation_ms = times.isolation_ms;
   rep.initial_pose_ms = times.initial_pose_ms;
   rep.optimise_ms = times.optimise_ms;

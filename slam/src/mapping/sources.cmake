@@ -4,4 +4,5 @@ target_sources(activemap_slam PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/detection_points.cpp
   ${CMAKE_CURRENT_LIST_DIR}/object_lines.cpp
   ${CMAKE_CURRENT_LIST_DIR}/object_mapper.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/object_voxels.cpp
   ${CMAKE_CURRENT_LIST_DIR}/occluded_sides.cpp)

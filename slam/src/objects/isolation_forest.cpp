@@ -22,12 +22,13 @@ std::uint64_t isolation_seed(std::uint64_t run_seed, std::uint64_t object_id) {
 }
 
 namespace {
+// A node in 16 bytes, the two children of an internal node side by side (right = left + 1):
+// `value` is the split (internal) or c(size) (external, axis -1). The trees are built in
+// the same depth-first order, with the same random draws, as the plain layout.
 struct Node {
-  int axis = -1;       // -1: external node
-  double split = 0.0;  // left: x[axis] < split
-  int left = -1, right = -1;
-  int size = 0;         // points that reached an external node
-  double leaf_c = 0.0;  // c(size), precomputed for external nodes
+  double value = 0.0;
+  int axis = -1;
+  int left = -1;
 };
 
 class Tree {
@@ -35,28 +36,26 @@ class Tree {
   Tree(const std::vector<Eigen::Vector3d>& pts, std::vector<int> sample, int height_limit,
        std::mt19937_64& rng) {
     nodes_.reserve(2 * sample.size());
-    build(pts, sample, 0, static_cast<int>(sample.size()), 0, height_limit, rng);
+    nodes_.emplace_back();
+    build(pts, sample, 0, static_cast<int>(sample.size()), 0, height_limit, rng, 0);
   }
 
   // Path length h(x): edges to the external node plus c(size) for its unbuilt subtree.
   double path_length(const Eigen::Vector3d& x) const {
-    int k = 0;
-    double e = 0.0;
+    int k = 0, edges = 0;
     while (nodes_[k].axis >= 0) {
-      k = x[nodes_[k].axis] < nodes_[k].split ? nodes_[k].left : nodes_[k].right;
-      e += 1.0;
+      const Node& n = nodes_[k];
+      k = n.left + (x[n.axis] < n.value ? 0 : 1);
+      ++edges;
     }
-    return e + nodes_[k].leaf_c;
+    return static_cast<double>(edges) + nodes_[k].value;
   }
 
  private:
-  int build(const std::vector<Eigen::Vector3d>& pts, std::vector<int>& idx, int begin, int end,
-            int depth, int height_limit, std::mt19937_64& rng) {
-    const int id = static_cast<int>(nodes_.size());
-    nodes_.push_back(Node{});
-    nodes_[id].size = end - begin;
-    nodes_[id].leaf_c = isolation_c(end - begin);
-    if (depth >= height_limit || end - begin <= 1) return id;
+  void build(const std::vector<Eigen::Vector3d>& pts, std::vector<int>& idx, int begin, int end, int depth,
+             int height_limit, std::mt19937_64& rng, int id) {
+    nodes_[id] = Node{isolation_c(end - begin), -1, -1};
+    if (depth >= height_limit || end - begin <= 1) return;
     // A random axis among those with a spread (all tied: the node stays external).
     Eigen::Vector3d lo = pts[idx[begin]], hi = lo;
     for (int i = begin + 1; i < end; ++i) {
@@ -66,20 +65,17 @@ class Tree {
     int axes[3], n_axes = 0;
     for (int a = 0; a < 3; ++a)
       if (hi[a] > lo[a]) axes[n_axes++] = a;
-    if (n_axes == 0) return id;
-    nodes_[id].leaf_c = 0.0;  // internal
+    if (n_axes == 0) return;
     const int axis = axes[std::uniform_int_distribution<int>(0, n_axes - 1)(rng)];
     const double split = std::uniform_real_distribution<double>(lo[axis], hi[axis])(rng);
     const auto mid = std::partition(idx.begin() + begin, idx.begin() + end,
                                     [&](int i) { return pts[i][axis] < split; });
     const int m = static_cast<int>(mid - idx.begin());
-    nodes_[id].axis = axis;
-    nodes_[id].split = split;
-    const int l = build(pts, idx, begin, m, depth + 1, height_limit, rng);
-    nodes_[id].left = l;
-    const int r = build(pts, idx, m, end, depth + 1, height_limit, rng);
-    nodes_[id].right = r;
-    return id;
+    const int left = static_cast<int>(nodes_.size());
+    nodes_.resize(nodes_.size() + 2);
+    nodes_[id] = Node{split, axis, left};
+    build(pts, idx, begin, m, depth + 1, height_limit, rng, left);
+    build(pts, idx, m, end, depth + 1, height_limit, rng, left + 1);
   }
 
   std::vector<Node> nodes_;
@@ -121,10 +117,13 @@ IsolationForestResult isolation_forest(const std::vector<Eigen::Vector3d>& point
                        rng);
   }
   const double c_psi = isolation_c(psi);
-  for (int i : finite) {
-    double sum = 0.0;
-    for (const Tree& tree : trees) sum += tree.path_length(points[i]);
-    const double eh = sum / static_cast<double>(trees.size());
+  // Tree by tree (one tree stays in the cache), each point's sum in tree order as before.
+  std::vector<double> sums(finite.size(), 0.0);
+  for (const Tree& tree : trees)
+    for (size_t j = 0; j < finite.size(); ++j) sums[j] += tree.path_length(points[finite[j]]);
+  for (size_t j = 0; j < finite.size(); ++j) {
+    const int i = finite[j];
+    const double eh = sums[j] / static_cast<double>(trees.size());
     const double s = std::exp2(-eh / c_psi);
     r.scores[i] = s;
     if (s > options.threshold) {

@@ -39,6 +39,12 @@ struct ObjectMapperOptions {
   double border_px = 10.0;          // no new object from a box this close to the border
   int min_points = 30;              // points a detection needs to count
   double voxel_m = 0.004;           // object points are kept on a voxel grid of this size
+  // Beyond SPEC (issue 15, mapping/object_voxels.hpp): while an object holds more points
+  // than this, the share of its voxels it keeps halves (a seeded hash of the voxel, so the
+  // points stay a uniform sample of the unbudgeted ones): a cabinet seen from 2 m keeps
+  // 4000-8000 points, not 80 000; the desk objects' init and orbit maps (at most 4000)
+  // never reach it. 0: no budget.
+  int max_object_points = 8000;
   double min_score = 0.0;           // detections below are ignored
   bool isolation_forest = true;
   bool slice_refinement = true;
@@ -71,6 +77,7 @@ struct MapperFrameReport {
   // isolation forest; the initial pose (tight box, line alignment, slice refinement or
   // the circle fit); the Ceres optimisation; the duplicate merge.
   double association_ms = 0.0, isolation_ms = 0.0, initial_pose_ms = 0.0, optimise_ms = 0.0, merge_ms = 0.0;
+  int object_points = 0;           // the most points of an object re-estimated in this keyframe
   std::vector<std::string> notes;  // why detections were skipped
 };
 
