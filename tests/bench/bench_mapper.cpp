@@ -5,6 +5,7 @@
 //                                        around a 0.80 x 0.45 x 0.55 m cabinet from 2.0 m),
 //                                        every 2nd frame mapped: 12 keyframes
 //   BM_MapperPerKeyframe/cabinet_no_cap  the same without the points budget (max_object_points 0)
+//   BM_MapperPerKeyframe/cabinet_budget_N  with a budget of N points (the default: 8000)
 //   BM_MapperPerKeyframe/sceneN          a paper desk scene, the four init views (as `activemap
 //                                        map --views init`)
 // One iteration maps the whole sequence with a fresh mapper. Counters: ms_per_kf_median (the
@@ -155,8 +156,9 @@ void BM_MapperPerKeyframe(benchmark::State& state, std::string scene_file, std::
   state.counters["keyframes"] = static_cast<double>(seq.keyframes.size());
   state.counters["object_points"] = most_points;
   state.counters["iou3d"] = iou;
-  state.SetLabel(scene_file + ", " + path + " path, every " + std::to_string(map_every) + ". frame" +
-                 (max_object_points == 0 ? ", no points budget" : ""));
+  state.SetLabel(scene_file + ", " + path + " path, every " + std::to_string(map_every) + ". frame, " +
+                 (max_object_points == 0 ? "no points budget"
+                                         : "budget " + std::to_string(mo.max_object_points) + " points"));
 }
 }  // namespace
 
@@ -167,10 +169,10 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("BM_MapperPerKeyframe/cabinet_no_cap", BM_MapperPerKeyframe,
                                "assets/scenes/cabinet.yaml", "ring", 24, 2, 0)
       ->Unit(benchmark::kMillisecond)->Iterations(1);
-  for (int b : {16000, 8000, 4000, 2000})
-    benchmark::RegisterBenchmark(("TMP/cabinet/" + std::to_string(b)).c_str(), BM_MapperPerKeyframe,
-                                 "assets/scenes/cabinet.yaml", "ring", 24, 2, b)
-        ->Unit(benchmark::kMillisecond)->Iterations(10);
+  for (int budget : {4000, 16000})
+    benchmark::RegisterBenchmark(("BM_MapperPerKeyframe/cabinet_budget_" + std::to_string(budget)).c_str(),
+                                 BM_MapperPerKeyframe, "assets/scenes/cabinet.yaml", "ring", 24, 2, budget)
+        ->Unit(benchmark::kMillisecond)->Iterations(3);
   for (int n : {1, 4, 5, 7})
     benchmark::RegisterBenchmark(("BM_MapperPerKeyframe/scene" + std::to_string(n)).c_str(), BM_MapperPerKeyframe,
                                  "assets/scenes/paper/scene" + std::to_string(n) + ".yaml", "init", 61, 20, -1)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <random>
 
@@ -23,18 +24,22 @@ std::uint64_t isolation_seed(std::uint64_t run_seed, std::uint64_t object_id) {
 
 namespace {
 // A node in 16 bytes, the two children of an internal node side by side (right = left + 1):
-// `value` is the split (internal) or c(size) (external, axis -1). The trees are built in
-// the same depth-first order, with the same random draws, as the plain layout.
+// `value` is the split (internal) or c(size) (external). An external node is its own child
+// (left = itself, internal = 0), so a point walks exactly height_limit steps without a
+// data-dependent branch and stops at its external node, having counted its edges. The trees
+// are built in the same depth-first order, with the same random draws, as before.
 struct Node {
   double value = 0.0;
-  int axis = -1;
-  int left = -1;
+  int32_t left = 0;
+  int16_t axis = 0;
+  int16_t internal = 0;
 };
 
 class Tree {
  public:
   Tree(const std::vector<Eigen::Vector3d>& pts, std::vector<int> sample, int height_limit,
-       std::mt19937_64& rng) {
+       std::mt19937_64& rng)
+      : height_limit_(height_limit) {
     nodes_.reserve(2 * sample.size());
     nodes_.emplace_back();
     build(pts, sample, 0, static_cast<int>(sample.size()), 0, height_limit, rng, 0);
@@ -43,10 +48,10 @@ class Tree {
   // Path length h(x): edges to the external node plus c(size) for its unbuilt subtree.
   double path_length(const Eigen::Vector3d& x) const {
     int k = 0, edges = 0;
-    while (nodes_[k].axis >= 0) {
+    for (int d = 0; d < height_limit_; ++d) {
       const Node& n = nodes_[k];
-      k = n.left + (x[n.axis] < n.value ? 0 : 1);
-      ++edges;
+      k = n.left + ((x[n.axis] < n.value ? 0 : 1) & n.internal);
+      edges += n.internal;
     }
     return static_cast<double>(edges) + nodes_[k].value;
   }
@@ -54,7 +59,7 @@ class Tree {
  private:
   void build(const std::vector<Eigen::Vector3d>& pts, std::vector<int>& idx, int begin, int end, int depth,
              int height_limit, std::mt19937_64& rng, int id) {
-    nodes_[id] = Node{isolation_c(end - begin), -1, -1};
+    nodes_[id] = Node{isolation_c(end - begin), id, 0, 0};
     if (depth >= height_limit || end - begin <= 1) return;
     // A random axis among those with a spread (all tied: the node stays external).
     Eigen::Vector3d lo = pts[idx[begin]], hi = lo;
@@ -73,11 +78,12 @@ class Tree {
     const int m = static_cast<int>(mid - idx.begin());
     const int left = static_cast<int>(nodes_.size());
     nodes_.resize(nodes_.size() + 2);
-    nodes_[id] = Node{split, axis, left};
+    nodes_[id] = Node{split, left, static_cast<int16_t>(axis), 1};
     build(pts, idx, begin, m, depth + 1, height_limit, rng, left);
     build(pts, idx, m, end, depth + 1, height_limit, rng, left + 1);
   }
 
+  int height_limit_;
   std::vector<Node> nodes_;
 };
 }  // namespace

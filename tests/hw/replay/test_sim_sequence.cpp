@@ -2,6 +2,9 @@
 // consistent covariance, and tracking of a short orbit in the arm base frame.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "activemap/hw/arm/scene_arm.hpp"
 #include "activemap/hw/replay/sim_sequence.hpp"
 #include "activemap/hw/sim/camera_path.hpp"
@@ -30,6 +33,28 @@ TEST(CameraPath, OrbitLooksAtTheDeskCentreAndInitVisitsTheFourViews) {
   ASSERT_TRUE(init);
   EXPECT_EQ(init->size(), 31u);
   EXPECT_FALSE(hw::sim::camera_path(scene, "spiral"));
+}
+
+// The ring (issue 15): around the cabinet's true box, 35 deg up, every camera looking at its
+// centre from the distance where its bounding sphere fills 60 % of the image height.
+TEST(CameraPath, RingCirclesTheObjectsAtTheDistanceTheyFillTheImage) {
+  const auto scene =
+      hw::sim::load_scene_or_throw(std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / "assets/scenes/cabinet.yaml");
+  ASSERT_EQ(scene.objects.size(), 1u);
+  const auto ring = hw::sim::camera_path(scene, "ring");
+  ASSERT_TRUE(ring);
+  EXPECT_EQ(ring->size(), 24u);
+  const Eigen::Vector3d centre(2.0, 0.0, 0.275);  // the cabinet's, standing on the floor
+  const double radius = 0.5 * Eigen::Vector3d(0.80, 0.45, 0.55).norm();
+  const double distance = radius / std::tan(0.6 * std::atan(240.0 / 525.0));
+  for (const auto& T : *ring) {
+    const Eigen::Vector3d to = centre - T.translation();
+    EXPECT_NEAR(to.norm(), distance, 1e-6);
+    EXPECT_GT(to.normalized().dot(T.rotation().col(2)), 0.9999);
+    EXPECT_NEAR(std::asin(-to.normalized().z()), 35.0 * std::numbers::pi / 180.0, 1e-6);
+  }
+  EXPECT_NEAR(distance, 2.03, 0.01);
+  EXPECT_EQ(hw::sim::camera_path(scene, "ring", {.frames = 8})->size(), 8u);
 }
 
 TEST(SimSequence, PriorIsNearTheTruthAndItsCovarianceIsConsistent) {

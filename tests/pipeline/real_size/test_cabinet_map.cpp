@@ -44,7 +44,7 @@ TEST(CabinetMap, TheRingPathMapsTheCabinetCloseToItsTrueBox) {
   const auto metrics = evaluation.score(r.map);
   ASSERT_TRUE(metrics);
   EXPECT_EQ(metrics->matched, 1);
-  EXPECT_GE(metrics->mean_iou3d, IOU_MIN) << "the cabinet's 3D IoU";
+  EXPECT_GE(metrics->mean_iou3d, 0.9) << "the cabinet's 3D IoU";
   EXPECT_EQ(r.map.objects.size(), 1u) << "one object, no fragments";
 }
 
