@@ -56,6 +56,27 @@ class Tree {
     return static_cast<double>(edges) + nodes_[k].value;
   }
 
+  // sums[j] += h(points[idx[j]]) for every j: eight walks at a time, whose independent chains
+  // of loads overlap (one walk is a chain of height_limit dependent loads).
+  void add_path_lengths(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& idx,
+                        std::vector<double>* sums) const {
+    constexpr size_t kLanes = 8;
+    size_t j = 0;
+    for (; j + kLanes <= idx.size(); j += kLanes) {
+      int k[kLanes] = {}, edges[kLanes] = {};
+      const Eigen::Vector3d* p[kLanes];
+      for (size_t b = 0; b < kLanes; ++b) p[b] = &points[static_cast<size_t>(idx[j + b])];
+      for (int d = 0; d < height_limit_; ++d)
+        for (size_t b = 0; b < kLanes; ++b) {
+          const Node& n = nodes_[k[b]];
+          k[b] = n.left + (((*p[b])[n.axis] < n.value ? 0 : 1) & n.internal);
+          edges[b] += n.internal;
+        }
+      for (size_t b = 0; b < kLanes; ++b) (*sums)[j + b] += static_cast<double>(edges[b]) + nodes_[k[b]].value;
+    }
+    for (; j < idx.size(); ++j) (*sums)[j] += path_length(points[static_cast<size_t>(idx[j])]);
+  }
+
  private:
   void build(const std::vector<Eigen::Vector3d>& pts, std::vector<int>& idx, int begin, int end, int depth,
              int height_limit, std::mt19937_64& rng, int id) {
@@ -125,8 +146,7 @@ IsolationForestResult isolation_forest(const std::vector<Eigen::Vector3d>& point
   const double c_psi = isolation_c(psi);
   // Tree by tree (one tree stays in the cache), each point's sum in tree order as before.
   std::vector<double> sums(finite.size(), 0.0);
-  for (const Tree& tree : trees)
-    for (size_t j = 0; j < finite.size(); ++j) sums[j] += tree.path_length(points[finite[j]]);
+  for (const Tree& tree : trees) tree.add_path_lengths(points, finite, &sums);
   for (size_t j = 0; j < finite.size(); ++j) {
     const int i = finite[j];
     const double eh = sums[j] / static_cast<double>(trees.size());
