@@ -33,6 +33,7 @@ void visit_fields(MappingOptions& o, Visitor& v) {
   v("map_every", o.map_every);
   v("max_frames", o.max_frames);
   v("mapper_seed", o.map.mapper.seed);
+  v("max_object_points", o.map.mapper.max_object_points);
   v("up_world", o.map.up_world);
   v("max_tilt_known_up_deg", o.map.max_tilt_known_up_deg);
   v("max_tilt_camera_up_deg", o.map.max_tilt_camera_up_deg);
