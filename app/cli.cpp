@@ -99,9 +99,9 @@ int run_cli(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   auto* tscene = track_cmd->add_option("--scene", track.scene, "Scene YAML file (simulator)")->check(CLI::ExistingFile);
   auto* tpath = track_cmd->add_option("--path", track.path,
-                                      "Scripted camera path: init (the four top views in turn) or orbit (a circle "
-                                      "looking at the desk centre)")
-                    ->check(CLI::IsMember({"init", "orbit"}))
+                                      "Scripted camera path: init (the four top views in turn), orbit (a circle "
+                                      "looking at the desk centre) or ring (a circle around the objects, no arm)")
+                    ->check(CLI::IsMember({"init", "orbit", "ring"}))
                     ->needs(tscene);
   track_cmd->add_option("--frames", track.frames, "Simulator frames (default: the path's own)")
       ->check(CLI::PositiveNumber)->needs(tscene);
