@@ -15,6 +15,7 @@
 // (the most points an object held), iou3d (mean over the true objects of the best 3D IoU of
 // a mapped object of their class).
 #include <benchmark/benchmark.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -24,8 +25,6 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
-
-#include <time.h>
 
 #include "activemap/hw/replay/sim_sequence.hpp"
 #include "activemap/hw/sim/ground_truth.hpp"
@@ -52,7 +51,8 @@ struct Sequence {
 };
 
 // The keyframes of a scene along a path, every `map_every` frames (noise on, the scene's seeds).
-const Sequence& sequence(const std::string& scene_file, const std::string& path, int frames, int map_every) {
+const Sequence& sequence(const std::string& scene_file, const std::string& path, int frames,
+                         int map_every) {
   static std::map<std::string, Sequence> cache;
   const std::string key = scene_file + "|" + path;
   if (auto it = cache.find(key); it != cache.end()) return it->second;
@@ -78,14 +78,16 @@ const Sequence& sequence(const std::string& scene_file, const std::string& path,
     s.keyframes.push_back(std::move(k));
   }
   for (const auto& k : s.keyframes)
-    if (auto plane = pipeline::table_from_frame(k.frame, k.T_world_camera, Eigen::Vector3d::UnitZ(), 30.0)) {
+    if (auto plane =
+            pipeline::table_from_frame(k.frame, k.T_world_camera, Eigen::Vector3d::UnitZ(), 30.0)) {
       s.table = *plane;
       break;
     }
   return cache.emplace(key, std::move(s)).first->second;
 }
 
-double mean_best_iou(const hw::sim::Scene& scene, const std::vector<slam::eval::ObjectSolid>& mapped) {
+double mean_best_iou(const hw::sim::Scene& scene,
+                     const std::vector<slam::eval::ObjectSolid>& mapped) {
   const auto truth = hw::sim::truth_solids(scene);
   if (truth.empty()) return 0.0;
   double sum = 0.0;
@@ -111,8 +113,8 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-void BM_MapperPerKeyframe(benchmark::State& state, std::string scene_file, std::string path, int frames,
-                          int map_every, int max_object_points) {
+void BM_MapperPerKeyframe(benchmark::State& state, std::string scene_file, std::string path,
+                          int frames, int map_every, int max_object_points) {
   cv::setNumThreads(1);
   const Sequence& seq = sequence(scene_file, path, frames, map_every);
   auto shapes = pipeline::default_shape_table();
@@ -133,7 +135,8 @@ void BM_MapperPerKeyframe(benchmark::State& state, std::string scene_file, std::
       const double c0 = thread_cpu_ms();
       const slam::MapperFrameReport rep = mapper.add_keyframe(k.frame, k.T_world_camera, k.lines);
       cpu_ms.push_back(thread_cpu_ms() - c0);
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       association.push_back(rep.association_ms);
       isolation.push_back(rep.isolation_ms);
       initial.push_back(rep.initial_pose_ms);
@@ -156,27 +159,34 @@ void BM_MapperPerKeyframe(benchmark::State& state, std::string scene_file, std::
   state.counters["keyframes"] = static_cast<double>(seq.keyframes.size());
   state.counters["object_points"] = most_points;
   state.counters["iou3d"] = iou;
-  state.SetLabel(scene_file + ", " + path + " path, every " + std::to_string(map_every) + ". frame, " +
-                 (max_object_points == 0 ? "no points budget"
-                                         : "budget " + std::to_string(mo.max_object_points) + " points"));
+  state.SetLabel(
+      scene_file + ", " + path + " path, every " + std::to_string(map_every) + ". frame, " +
+      (max_object_points == 0 ? "no points budget"
+                              : "budget " + std::to_string(mo.max_object_points) + " points"));
 }
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::RegisterBenchmark("BM_MapperPerKeyframe/cabinet", BM_MapperPerKeyframe, "assets/scenes/cabinet.yaml",
-                               "ring", 24, 2, -1)
-      ->Unit(benchmark::kMillisecond)->Iterations(3);
+  benchmark::RegisterBenchmark("BM_MapperPerKeyframe/cabinet", BM_MapperPerKeyframe,
+                               "assets/scenes/cabinet.yaml", "ring", 24, 2, -1)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(3);
   benchmark::RegisterBenchmark("BM_MapperPerKeyframe/cabinet_no_cap", BM_MapperPerKeyframe,
                                "assets/scenes/cabinet.yaml", "ring", 24, 2, 0)
-      ->Unit(benchmark::kMillisecond)->Iterations(1);
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
   for (int budget : {4000, 16000})
-    benchmark::RegisterBenchmark(("BM_MapperPerKeyframe/cabinet_budget_" + std::to_string(budget)).c_str(),
-                                 BM_MapperPerKeyframe, "assets/scenes/cabinet.yaml", "ring", 24, 2, budget)
-        ->Unit(benchmark::kMillisecond)->Iterations(3);
+    benchmark::RegisterBenchmark(
+        ("BM_MapperPerKeyframe/cabinet_budget_" + std::to_string(budget)).c_str(),
+        BM_MapperPerKeyframe, "assets/scenes/cabinet.yaml", "ring", 24, 2, budget)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(3);
   for (int n : {1, 4, 5, 7})
-    benchmark::RegisterBenchmark(("BM_MapperPerKeyframe/scene" + std::to_string(n)).c_str(), BM_MapperPerKeyframe,
-                                 "assets/scenes/paper/scene" + std::to_string(n) + ".yaml", "init", 61, 20, -1)
-        ->Unit(benchmark::kMillisecond)->Iterations(3);
+    benchmark::RegisterBenchmark(
+        ("BM_MapperPerKeyframe/scene" + std::to_string(n)).c_str(), BM_MapperPerKeyframe,
+        "assets/scenes/paper/scene" + std::to_string(n) + ".yaml", "init", 61, 20, -1)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(3);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -27,7 +27,9 @@ constexpr int kMaxLevel = 40;  // a 2^-40 share: no finite cloud keeps more than
 }  // namespace
 
 ObjectVoxels::ObjectVoxels(double cell_m, int max_points, uint64_t seed)
-    : cell_m_(cell_m > 0.0 && std::isfinite(cell_m) ? cell_m : 0.004), max_points_(max_points), seed_(seed) {}
+    : cell_m_(cell_m > 0.0 && std::isfinite(cell_m) ? cell_m : 0.004),
+      max_points_(max_points),
+      seed_(seed) {}
 
 bool ObjectVoxels::kept(const VoxelKey& k) const {
   return level_ == 0 || (voxel_hash(k, seed_) >> (64 - level_)) == 0;

@@ -14,8 +14,8 @@ namespace activemap::pipeline {
 namespace {
 
 TEST(CabinetMap, TheRingPathMapsTheCabinetCloseToItsTrueBox) {
-  const hw::sim::Scene scene =
-      hw::sim::load_scene_or_throw(std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / "assets/scenes/cabinet.yaml");
+  const hw::sim::Scene scene = hw::sim::load_scene_or_throw(
+      std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / "assets/scenes/cabinet.yaml");
   hw::replay::SimSequenceOptions so;
   so.path = "ring";
   so.prior = false;  // no arm reaches a camera 2 m away
@@ -31,9 +31,10 @@ TEST(CabinetMap, TheRingPathMapsTheCabinetCloseToItsTrueBox) {
   for (size_t i = 0; i < seq.frames(); ++i) truth.push_back({seq.timestamp(i), seq.path()[i]});
   auto poses = TrajectoryPoses::make(truth);
   ASSERT_TRUE(poses) << poses.why();
-  sim::SceneEvaluation evaluation(scene, [&](const slam::RgbdFrame& f) -> std::optional<slam::Isometry3> {
-    return seq.path().at(f.index);
-  });
+  sim::SceneEvaluation evaluation(scene,
+                                  [&](const slam::RgbdFrame& f) -> std::optional<slam::Isometry3> {
+                                    return seq.path().at(f.index);
+                                  });
   MappingOptions mo;
   mo.map_every = 2;
   mo.map.up_world = Eigen::Vector3d::UnitZ();

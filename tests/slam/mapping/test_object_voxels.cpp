@@ -14,7 +14,8 @@ using namespace activemap::slam;
 
 namespace {
 // Points on the five faces (no bottom) of an axis-aligned box, with Gaussian noise.
-std::vector<Eigen::Vector3d> box_surface(const Eigen::Vector3d& half, int n, double sigma_m, uint64_t seed) {
+std::vector<Eigen::Vector3d> box_surface(const Eigen::Vector3d& half, int n, double sigma_m,
+                                         uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::uniform_int_distribution<int> face(0, 4);
@@ -34,7 +35,8 @@ std::vector<Eigen::Vector3d> box_surface(const Eigen::Vector3d& half, int n, dou
 
 std::vector<Eigen::Vector3d> sorted(std::vector<Eigen::Vector3d> p) {
   std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) {
-    return a.x() < b.x() || (a.x() == b.x() && (a.y() < b.y() || (a.y() == b.y() && a.z() < b.z())));
+    return a.x() < b.x() ||
+           (a.x() == b.x() && (a.y() < b.y() || (a.y() == b.y() && a.z() < b.z())));
   });
   return p;
 }
@@ -106,7 +108,8 @@ TEST(ObjectVoxels, TheShareOfStrayPointsStays) {
   std::normal_distribution<double> g(0.0, 0.006);
   std::vector<Eigen::Vector3d> pts;
   for (int i = 0; i < 80000; ++i) pts.emplace_back(u(rng), u(rng), g(rng));  // a noisy plane
-  for (int i = 0; i < 2000; ++i) pts.emplace_back(far(rng), far(rng), 0.05 + 0.1 * std::abs(far(rng)));  // strays
+  for (int i = 0; i < 2000; ++i)
+    pts.emplace_back(far(rng), far(rng), 0.05 + 0.1 * std::abs(far(rng)));  // strays
   auto stray_share = [](const ObjectVoxels& v) {
     int n = 0;
     for (const auto& p : v.points()) n += p.z() > 0.04;

@@ -121,8 +121,9 @@ Mapped map_cabinet(const Cabinet& c, int max_object_points) {
   Mapped m;
   for (int k = 0; k < 8; ++k) {
     const double a = 2.0 * std::numbers::pi * k / 8.0, el = 35.0 * kDeg;
-    const Eigen::Vector3d eye = c.centre + 2.0 * Eigen::Vector3d(std::cos(el) * std::cos(a), std::cos(el) * std::sin(a),
-                                                                 std::sin(el));
+    const Eigen::Vector3d eye =
+        c.centre +
+        2.0 * Eigen::Vector3d(std::cos(el) * std::cos(a), std::cos(el) * std::sin(a), std::sin(el));
     Isometry3 T;
     std::vector<LineSegment2> lines;
     const RgbdFrame f = render(c, eye, &T, static_cast<uint64_t>(k), &lines);
@@ -151,9 +152,10 @@ TEST(RealSizeObjects, ACappedCabinetHasTheUncappedBoxAndStaysUnderTheBudget) {
   EXPECT_LE(capped.most_points, budget);
   const auto& a = capped.solids[0];
   const auto& b = uncapped.solids[0];
-  EXPECT_GT(eval::iou_3d(a, b), 0.95) << "capped and uncapped boxes: " << a.centre.transpose() << " / "
-                                       << a.half_extents.transpose() << " vs " << b.centre.transpose() << " / "
-                                       << b.half_extents.transpose() << "; yaw " << a.yaw() << " vs " << b.yaw();
+  EXPECT_GT(eval::iou_3d(a, b), 0.95)
+      << "capped and uncapped boxes: " << a.centre.transpose() << " / "
+      << a.half_extents.transpose() << " vs " << b.centre.transpose() << " / "
+      << b.half_extents.transpose() << "; yaw " << a.yaw() << " vs " << b.yaw();
   EXPECT_LT((a.centre - b.centre).norm(), 0.01);
   EXPECT_LT((a.half_extents - b.half_extents).cwiseAbs().maxCoeff(), 0.01);
   EXPECT_GT(eval::iou_3d(a, truth(c)), 0.85) << "the capped box against the truth";
