@@ -125,9 +125,9 @@ int run_cli(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   auto* tscene = track_cmd->add_option("--scene", track.scene, "Scene YAML file (simulator)")->check(CLI::ExistingFile);
   auto* tpath = track_cmd->add_option("--path", track.path,
-                                      "Scripted camera path: init (the four top views in turn) or orbit (a circle "
-                                      "looking at the desk centre)")
-                    ->check(CLI::IsMember({"init", "orbit"}))
+                                      "Scripted camera path: init (the four top views in turn), orbit (a circle "
+                                      "looking at the desk centre) or ring (a circle around the objects, no arm)")
+                    ->check(CLI::IsMember({"init", "orbit", "ring"}))
                     ->needs(tscene);
   track_cmd->add_option("--frames", track.frames, "Simulator frames (default: the path's own)")
       ->check(CLI::PositiveNumber)->needs(tscene);
@@ -175,8 +175,8 @@ int run_cli(int argc, char** argv) {
                        ->excludes(map_bag);
   map_cmd->add_option("--views", map.views,
                       "Simulator view set: init = the four top views over the desk quarters; orbit = a circle "
-                      "around the desk centre")
-      ->check(CLI::IsMember({"init", "orbit"}))
+                      "around the desk centre; ring = a circle around the objects from afar, no arm (docs/simulator.md)")
+      ->check(CLI::IsMember({"init", "orbit", "ring"}))
       ->excludes(map_tum)
       ->excludes(map_bag)
       ->capture_default_str();
