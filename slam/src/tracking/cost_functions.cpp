@@ -21,14 +21,19 @@ Isometry3 params_to_pose(const PoseParams& p) {
   return T;
 }
 
-void PosePriorCost::set_prior(const Isometry3& T_prior) {
-  const Eigen::Quaterniond q(T_prior.rotation());
-  q_prior_inv[0] = q.w();
-  q_prior_inv[1] = -q.x();
-  q_prior_inv[2] = -q.y();
-  q_prior_inv[3] = -q.z();
-  for (int k = 0; k < 3; ++k) t_prior[k] = T_prior.translation()[k];
+namespace {
+// The inverse rotation of T as a quaternion (w x y z) and T's translation.
+void inverse_rotation_and_translation(const Isometry3& T, double q_inv[4], double t[3]) {
+  const Eigen::Quaterniond q(T.rotation());
+  q_inv[0] = q.w();
+  q_inv[1] = -q.x();
+  q_inv[2] = -q.y();
+  q_inv[3] = -q.z();
+  for (int k = 0; k < 3; ++k) t[k] = T.translation()[k];
 }
+}  // namespace
+
+void PosePriorCost::set_prior(const Isometry3& T_prior) { inverse_rotation_and_translation(T_prior, q_prior_inv, t_prior); }
 
 PosePriorCost::PosePriorCost(const Isometry3& T_prior, const Eigen::Matrix<double, 6, 6>& covariance) {
   set_prior(T_prior);
@@ -53,12 +58,7 @@ Eigen::Matrix<double, 6, 6> information_sqrt(const Eigen::Matrix<double, 6, 6>& 
 }
 
 RelativePoseCost::RelativePoseCost(const Isometry3& T_a_b_measured, const Eigen::Matrix<double, 6, 6>& information) {
-  const Eigen::Quaterniond q(T_a_b_measured.rotation());
-  q_measured_inv[0] = q.w();
-  q_measured_inv[1] = -q.x();
-  q_measured_inv[2] = -q.y();
-  q_measured_inv[3] = -q.z();
-  for (int k = 0; k < 3; ++k) t_measured[k] = T_a_b_measured.translation()[k];
+  inverse_rotation_and_translation(T_a_b_measured, q_measured_inv, t_measured);
   L = information_sqrt(information);
 }
 

@@ -341,14 +341,15 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
       if (MapPoint* p = map_.point(m.point_id)) ++p->found;
   }
 
-  // 3b. Without an odometry prior, or with few feature inliers: the depth alignment against
+  // 3b. Few feature inliers (fewer still with an odometry prior): the depth alignment against
   //     the last keyframe joins the refinement (alone when no feature survives).
   bool depth_tracked = false;
   DepthIcpResult icp;
   std::optional<size_t> depth_reference;
   const Keyframe& last_kf = map_.keyframes().back();
   const bool has_odometry = options_.use_prior && frame.prior.has_value();
-  const bool fuse_depth = inliers < options_.depth.fuse_below_inliers || (options_.depth.fuse_without_prior && !has_odometry);
+  const bool fuse_depth =
+      inliers < (has_odometry ? options_.depth.fuse_below_inliers : options_.depth.fuse_below_inliers_without_prior);
   if (use_depth && fuse_depth && last_kf.depth) {
     const Isometry3 start = inliers >= options_.min_inliers ? T : T_pred;
     icp = align_depth(*last_kf.depth, last_kf.T_world_camera, *pyramid(), start, options_.depth.icp);

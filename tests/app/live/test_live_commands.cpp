@@ -88,8 +88,7 @@ TEST(LiveCommands, OptionsALiveCameraCannotServeAreBadInput) {
            Case{"map --live" + out, "with --live give --detector"},
            Case{"track --live --tum ../shared/data/rgbd/tum_fr1_xyz_37f" + out, "excludes"},
            Case{"track --live --intrinsics 1,2" + out, "--intrinsics"},
-           Case{"map --scene assets/scenes/default.yaml --detector onnx" + out,
-                "need --tum or --live"},
+           Case{"map --scene assets/scenes/default.yaml --detector onnx" + out, "excludes"},
        }) {
     const auto r = run_activemap(c.args);
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;

@@ -14,8 +14,12 @@ namespace {
 constexpr int kFrames = 14;
 const PinholeCamera kK{320, 240, 262.5, 262.5, 159.5, 119.5};
 
-RgbdFrame frame_at(const activemap::testing::SyntheticRoom& room, int i, bool prior) {
-  const Isometry3 T = activemap::testing::room_path(0.05 * i);
+using CameraPath = Isometry3 (*)(double);
+
+// Frame i of a path (0.05 path units per frame), with a 1 mm / 1 mrad prior at the truth
+// when asked (always on the first frame: the world anchor).
+RgbdFrame frame_on(CameraPath path, const activemap::testing::SyntheticRoom& room, int i, bool prior) {
+  const Isometry3 T = path(0.05 * i);
   RgbdFrame f = room.render(T, i / 30.0, static_cast<uint64_t>(i), kK);
   if (prior || i == 0) {
     f.prior = OdometryPrior{};
@@ -26,11 +30,15 @@ RgbdFrame frame_at(const activemap::testing::SyntheticRoom& room, int i, bool pr
   return f;
 }
 
-double max_error(const Tracker& t) {
+RgbdFrame frame_at(const activemap::testing::SyntheticRoom& room, int i, bool prior) {
+  return frame_on(activemap::testing::room_path, room, i, prior);
+}
+
+double max_error(const Tracker& t, CameraPath path = activemap::testing::room_path) {
   const auto poses = t.final_poses();
   double worst = 0.0;
   for (size_t i = 0; i < poses.size(); ++i) {
-    const Isometry3 T = activemap::testing::room_path(0.05 * static_cast<double>(t.records()[i].index));
+    const Isometry3 T = path(0.05 * static_cast<double>(t.records()[i].index));
     worst = std::max(worst, (poses[i].translation() - T.translation()).norm());
   }
   return worst;
@@ -116,25 +124,7 @@ TEST(Tracker, BadFramesAreSkippedNotFatal) {
 
 namespace {
 RgbdFrame corner_frame(const activemap::testing::SyntheticRoom& room, int i, bool prior) {
-  const Isometry3 T = activemap::testing::corner_path(0.05 * i);
-  RgbdFrame f = room.render(T, i / 30.0, static_cast<uint64_t>(i), kK);
-  if (prior || i == 0) {
-    f.prior = OdometryPrior{};
-    f.prior->T_world_camera = T;
-    f.prior->covariance.setZero();
-    f.prior->covariance.diagonal() << 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6;
-  }
-  return f;
-}
-
-double max_corner_error(const Tracker& t) {
-  const auto poses = t.final_poses();
-  double worst = 0.0;
-  for (size_t i = 0; i < poses.size(); ++i) {
-    const Isometry3 T = activemap::testing::corner_path(0.05 * static_cast<double>(t.records()[i].index));
-    worst = std::max(worst, (poses[i].translation() - T.translation()).norm());
-  }
-  return worst;
+  return frame_on(activemap::testing::corner_path, room, i, prior);
 }
 }  // namespace
 
@@ -156,7 +146,7 @@ TEST(Tracker, DepthHoldsTheTrackThroughBlankColour) {
   }
   const TrackResult back = tracker.track(corner_frame(room, 10, false));
   EXPECT_EQ(back.state, TrackingState::kTracking) << back.note;
-  EXPECT_LT(max_corner_error(tracker), 0.003);
+  EXPECT_LT(max_error(tracker, activemap::testing::corner_path), 0.003);
 }
 
 TEST(Tracker, RelocalisesOnDepthAfterABlindFrame) {

@@ -45,12 +45,13 @@ struct DepthTrackingOptions {
   bool enabled = true;
   DepthPyramidOptions pyramid;
   DepthIcpOptions icp;
-  // The depth alignment against the last keyframe joins the refinement on every frame
-  // without an odometry prior (fuse_without_prior), and on frames with one when the feature
-  // inliers are fewer than fuse_below_inliers (there the arm's prior and the features decide,
-  // as without depth).
-  bool fuse_without_prior = true;
-  int fuse_below_inliers = 60;
+  // The depth alignment against the last keyframe joins the refinement when the feature
+  // inliers are fewer than these (a textured view has hundreds: TUM fr1 at least 454; the
+  // features then decide alone, as without depth; the textureless desk has 30-210, corners on
+  // object silhouettes whose bias the depth corrects). With an odometry prior (the arm) the
+  // prior holds the pose too: only when the features are about to be lost.
+  int fuse_below_inliers_without_prior = 300;
+  int fuse_below_inliers = 60;  // with an odometry prior
   size_t keep_keyframes = 30;        // the latest keyframes keep their depth pyramids (memory bound)
   size_t relocalise_keyframes = 8;   // the latest keyframes tried on geometry when lost
 };
