@@ -8,8 +8,8 @@ PACKAGES=(
   cmake ninja-build g++ make pkg-config git python3
   # core maths, config, CLI, logging, JSON
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
-  # headless rendering: EGL surfaceless on Mesa llvmpipe
-  libegl-dev libopengl-dev libgl-dev libgl1-mesa-dri libegl-mesa0 libgbm1
+  # headless rendering: EGL surfaceless on Mesa llvmpipe; GLM for the GL-side matrices
+  libegl-dev libopengl-dev libgl-dev libgl1-mesa-dri libegl-mesa0 libgbm1 libglm-dev
   # images, meshes, glTF (read in tests, later for the AR models)
   libopencv-dev libopencv-contrib-dev libtinyobjloader-dev libtinygltf-dev
   # the SLAM core: optimisation, the table plane

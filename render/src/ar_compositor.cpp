@@ -9,11 +9,11 @@
 #include <string>
 
 #include "activemap/render/egl_context.hpp"
-#include "activemap/render/projection.hpp"
 #include "activemap/render/render_error.hpp"
 #include "ar_shaders.hpp"
 #include "gl_mesh.hpp"
 #include "gl_program.hpp"
+#include "gl_scene_uniforms.hpp"
 #include "gl_texture.hpp"
 #include "shaders.hpp"
 
@@ -116,17 +116,6 @@ struct UploadedSolid {
   std::unique_ptr<GlMesh> mesh, wire;
   Eigen::Matrix4f T_world_solid;
 };
-
-void set_camera_uniforms(const GlProgram& p, const Eigen::Matrix4f& view, const Eigen::Matrix4f& proj) {
-  glUniformMatrix4fv(p.uniform("u_view"), 1, GL_FALSE, view.data());
-  glUniformMatrix4fv(p.uniform("u_projection"), 1, GL_FALSE, proj.data());
-}
-
-void set_model_matrix(const GlProgram& p, const Eigen::Matrix4f& T) {
-  const Eigen::Matrix3f normal_matrix = T.topLeftCorner<3, 3>().inverse().transpose();
-  glUniformMatrix4fv(p.uniform("u_model"), 1, GL_FALSE, T.data());
-  glUniformMatrix3fv(p.uniform("u_normal_matrix"), 1, GL_FALSE, normal_matrix.data());
-}
 
 }  // namespace
 
@@ -284,9 +273,6 @@ ArFrame ArCompositor::compose(const RenderCamera& cam, const cv::Mat& camera_bgr
   glUniform1i(s.background->uniform("u_image"), 0);
   s.draw_fullscreen();
 
-  const Eigen::Matrix4f view = gl_view(cam.T_world_camera);
-  const Eigen::Matrix4f proj = gl_projection(cam.K, cam.near_m, cam.far_m);
-
   // 2. The real objects into the depth buffer only.
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -294,9 +280,9 @@ ArFrame ArCompositor::compose(const RenderCamera& cam, const cv::Mat& camera_bgr
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   if (o.occlusion == ArOcclusion::map_solids) {
     s.flat->use();
-    set_camera_uniforms(*s.flat, view, proj);
+    set_camera_uniforms(*s.flat, cam);
     for (const auto& solid : s.solids) {
-      set_model_matrix(*s.flat, solid->T_world_solid);
+      set_model_uniforms(*s.flat, solid->T_world_solid);
       solid->mesh->draw();
     }
   } else if (o.occlusion == ArOcclusion::sensor_depth) {
@@ -320,7 +306,7 @@ ArFrame ArCompositor::compose(const RenderCamera& cam, const cv::Mat& camera_bgr
     glBlendFunc(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
     glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     s.shadow->use();
-    set_camera_uniforms(*s.shadow, view, proj);
+    set_camera_uniforms(*s.shadow, cam);
     const Eigen::Matrix4f T_desk_world = T_world_desk_.inverse();
     for (const ArInstance& in : instances) {
       const Eigen::AlignedBox3f& b = s.models[static_cast<size_t>(in.model)]->bounds;
@@ -338,7 +324,7 @@ ArFrame ArCompositor::compose(const RenderCamera& cam, const cv::Mat& camera_bgr
       T(0, 0) = half.x();
       T(1, 1) = half.y();
       T.block<3, 1>(0, 3) = Eigen::Vector3f(db.center().x(), db.center().y(), 0.0005f);
-      set_model_matrix(*s.shadow, T_world_desk_ * T);
+      set_model_uniforms(*s.shadow, T_world_desk_ * T);
       glUniform1f(s.shadow->uniform("u_strength"), o.shadow_strength * fade);
       s.quad->draw();
     }
@@ -350,22 +336,13 @@ ArFrame ArCompositor::compose(const RenderCamera& cam, const cv::Mat& camera_bgr
   // 4. The virtual models, lit.
   const GlProgram& p = *s.model;
   p.use();
-  set_camera_uniforms(p, view, proj);
-  const Eigen::Vector3f eye = cam.T_world_camera.translation().cast<float>();
-  glUniform3fv(p.uniform("u_eye_w"), 1, eye.data());
-  glUniform1i(p.uniform("u_light_count"), static_cast<GLint>(s.lights.size()));
-  for (size_t i = 0; i < s.lights.size(); ++i) {
-    const std::string idx = "[" + std::to_string(i) + "]";
-    const Eigen::Vector3f c = s.lights[i].colour * s.lights[i].intensity;
-    glUniform3fv(p.uniform(("u_light_direction" + idx).c_str()), 1, s.lights[i].direction.data());
-    glUniform3fv(p.uniform(("u_light_colour" + idx).c_str()), 1, c.data());
-  }
-  glUniform1f(p.uniform("u_ambient"), s.ambient);
+  set_camera_uniforms(p, cam);
+  set_light_uniforms(p, s.lights, s.ambient);
   glUniform1f(p.uniform("u_specular"), 0.2f);
   glUniform1i(p.uniform("u_texture"), 0);
   for (const ArInstance& in : instances) {
     const UploadedModel& m = *s.models[static_cast<size_t>(in.model)];
-    set_model_matrix(p, in.T_world_model);
+    set_model_uniforms(p, in.T_world_model);
     for (const auto& prim : m.primitives) {
       glUniform4fv(p.uniform("u_base_colour"), 1, prim->base_colour.data());
       glUniform1i(p.uniform("u_has_texture"), prim->texture >= 0 ? 1 : 0);
@@ -380,10 +357,10 @@ ArFrame ArCompositor::compose(const RenderCamera& cam, const cv::Mat& camera_bgr
     glDepthFunc(GL_LEQUAL);
     glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     s.flat->use();
-    set_camera_uniforms(*s.flat, view, proj);
+    set_camera_uniforms(*s.flat, cam);
     glUniform3fv(s.flat->uniform("u_colour"), 1, o.wireframe_colour.data());
     for (const auto& solid : s.solids) {
-      set_model_matrix(*s.flat, solid->T_world_solid);
+      set_model_uniforms(*s.flat, solid->T_world_solid);
       (solid->wire ? solid->wire : solid->mesh)->draw();
     }
     glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -7,10 +7,10 @@
 #include <string>
 
 #include "activemap/render/egl_context.hpp"
-#include "activemap/render/projection.hpp"
 #include "activemap/render/render_error.hpp"
 #include "gl_mesh.hpp"
 #include "gl_program.hpp"
+#include "gl_scene_uniforms.hpp"
 #include "gl_texture.hpp"
 #include "shaders.hpp"
 
@@ -142,27 +142,12 @@ RenderFrame OffscreenRenderer::render(const RenderCamera& cam) {
 
   const GlProgram& p = *s.program;
   p.use();
-  const Eigen::Matrix4f view = gl_view(cam.T_world_camera);
-  const Eigen::Matrix4f proj = gl_projection(cam.K, cam.near_m, cam.far_m);
-  glUniformMatrix4fv(p.uniform("u_view"), 1, GL_FALSE, view.data());
-  glUniformMatrix4fv(p.uniform("u_projection"), 1, GL_FALSE, proj.data());
-  const Eigen::Vector3f eye = cam.T_world_camera.translation().cast<float>();
-  glUniform3fv(p.uniform("u_eye_w"), 1, eye.data());
-  glUniform1i(p.uniform("u_light_count"), static_cast<GLint>(s.lights.size()));
-  for (size_t i = 0; i < s.lights.size(); ++i) {
-    const std::string idx = "[" + std::to_string(i) + "]";
-    const Eigen::Vector3f c = s.lights[i].colour * s.lights[i].intensity;
-    glUniform3fv(p.uniform(("u_light_direction" + idx).c_str()), 1, s.lights[i].direction.data());
-    glUniform3fv(p.uniform(("u_light_colour" + idx).c_str()), 1, c.data());
-  }
-  glUniform1f(p.uniform("u_ambient"), s.ambient);
+  set_camera_uniforms(p, cam);
+  set_light_uniforms(p, s.lights, s.ambient);
   glUniform1i(p.uniform("u_texture"), 0);
 
   for (const RenderItem& it : s.items) {
-    const Eigen::Matrix3f normal_matrix =
-        it.T_world_model.topLeftCorner<3, 3>().inverse().transpose();
-    glUniformMatrix4fv(p.uniform("u_model"), 1, GL_FALSE, it.T_world_model.data());
-    glUniformMatrix3fv(p.uniform("u_normal_matrix"), 1, GL_FALSE, normal_matrix.data());
+    set_model_uniforms(p, it.T_world_model);
     glUniform3fv(p.uniform("u_colour"), 1, it.colour.data());
     glUniform1ui(p.uniform("u_instance_id"), it.instance_id);
     glUniform1f(p.uniform("u_specular"), it.specular);
