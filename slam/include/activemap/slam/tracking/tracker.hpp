@@ -49,9 +49,9 @@ struct DepthTrackingOptions {
   // inliers are fewer than these (a textured view has hundreds: TUM fr1 at least 454; the
   // features then decide alone, as without depth; the textureless desk has 30-210, corners on
   // object silhouettes whose bias the depth corrects). With an odometry prior (the arm) the
-  // prior holds the pose too: only when the features are about to be lost.
+  // prior holds the pose too: only where the features alone would lose the frame.
   int fuse_below_inliers_without_prior = 300;
-  int fuse_below_inliers = 60;  // with an odometry prior
+  int fuse_below_inliers = 20;  // with an odometry prior: when the features alone would lose the frame
   size_t keep_keyframes = 30;        // the latest keyframes keep their depth pyramids (memory bound)
   size_t relocalise_keyframes = 8;   // the latest keyframes tried on geometry when lost
 };
