@@ -2,7 +2,9 @@
 // scene along a new arc around the models (or the run's trajectory.tum); the AR
 // compositor draws the models hidden by the map's solids; physics::World lets dropped
 // models hit the real objects and fall to the desk. Writes the video (H.264 .mp4, or MJPG
-// .avi), <stem>_sheet.png (8 frames) and run.json; --window shows the frames in GLFW.
+// .avi), <stem>_sheet.png (8 frames) and run.json; --window shows the frames in GLFW. With
+// --tum DIR, --bag FILE or --live [DEVICE] the models go over recorded (or live) frames
+// instead (app/ar_recorded.hpp).
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -25,6 +27,8 @@
 #include "activemap/render/window_viewer.hpp"
 #include "activemap/slam/map/map_json.hpp"
 #include "ar_model.hpp"
+#include "bag_input.hpp"
+#include "live_input.hpp"
 #include "ar_recorded.hpp"
 #include "commands.hpp"
 #include "map_outputs.hpp"
@@ -110,22 +114,42 @@ int bad_input(const std::string& msg) {
 
 // --tum DIR: the recorded frames, their tracked or ground-truth poses, the detector that
 // maps them (unless --map); the rest is run_ar_recorded's (any hw::FrameSource).
-int run_ar_tum(const ArCommandOptions& o) {
-  if (!o.run.empty() || !o.scene.empty()) return bad_input("--tum takes no --run or --scene");
+// AR over recorded frames: a TUM folder, a ROS 1 bag or a live OpenNI2 camera, posed by the
+// tracker or the recording's ground truth.
+int run_ar_recorded_source(const ArCommandOptions& o) {
+  if (!o.run.empty() || !o.scene.empty()) return bad_input("recorded frames take no --run or --scene");
   if (!o.detector.empty() && !o.detections.empty()) return bad_input("give --detector or --detections, not both");
+  if (o.live && !o.detections.empty()) return bad_input("--detections need recorded frames, not --live");
+  if (o.live && !live_poses_ok("ar", o.poses)) return kExitBadInput;
   const auto poses = choose_poses("ar", o.poses, "tracked", false);
   if (!poses) return kExitBadInput;
-  auto source = open_tum_source_for_command("ar", o.tum, o.intrinsics, o.stride, o.max_frames);
-  if (!source) return kExitBadInput;
+  std::unique_ptr<hw::FrameSource> source;
+  std::vector<slam::eval::StampedPose> groundtruth;
+  std::string groundtruth_file;
+  if (o.live) {
+    int rc = kExitOk;
+    source = open_live_source_for_command("ar", o.live_device, o.intrinsics, o.max_frames, &rc);
+    if (!source) return rc;
+  } else if (!o.bag.file.empty()) {
+    auto bag = open_bag_input_for_command("ar", o.bag, o.intrinsics, o.stride, o.max_frames, *poses == "groundtruth");
+    if (!bag) return kExitBadInput;
+    groundtruth = std::move(bag->groundtruth);
+    groundtruth_file = o.bag.groundtruth.string();
+    source = std::move(bag->frames);
+  } else {
+    auto tum = open_tum_source_for_command("ar", o.tum, o.intrinsics, o.stride, o.max_frames);
+    if (!tum) return kExitBadInput;
+    groundtruth = tum->reader().groundtruth();
+    groundtruth_file = (o.tum / "groundtruth.txt").string();
+    source = std::make_unique<hw::replay::TumFrameSource>(std::move(*tum));
+  }
   ArRecordedInput in;
-  in.frames = &*source;
+  in.frames = source.get();
   in.config = {{"source", source->name()}};
   std::unique_ptr<pipeline::PoseSource> pose_source;
   if (*poses == "groundtruth") {
-    auto t = pipeline::TrajectoryPoses::make(source->reader().groundtruth(), "groundtruth");
-    if (!t)
-      return bad_input("--poses groundtruth: " + o.tum.string() + " has no usable groundtruth.txt (" + t.why() +
-                       ")");
+    auto t = pipeline::TrajectoryPoses::make(groundtruth, "groundtruth");
+    if (!t) return bad_input("--poses groundtruth: no usable " + groundtruth_file + " (" + t.why() + ")");
     pose_source = std::make_unique<pipeline::TrajectoryPoses>(std::move(*t));
   } else {
     pipeline::TrackedPoseOptions tracked;
@@ -155,9 +179,13 @@ int run_ar_tum(const ArCommandOptions& o) {
 }  // namespace
 
 int run_ar(const ArCommandOptions& o) {
-  if (!o.tum.empty()) return run_ar_tum(o);
+  if (!o.tum.empty() || !o.bag.file.empty() || o.live) return run_ar_recorded_source(o);
   if (!o.place_on_table.empty() || !o.drop_on_table.empty())
-    return bad_input("--place-on-table and --drop-on-table need recorded frames (--tum)");
+    return bad_input("--place-on-table and --drop-on-table need recorded frames (--tum, --bag or --live)");
+  if (!o.intrinsics.empty() || o.stride != 1 || o.max_frames != 0 || !o.detector.empty() || !o.detections.empty() ||
+      !o.poses.empty())
+    return bad_input("--intrinsics, --stride, --max-frames, --detector, --detections and --poses are for recorded "
+                     "frames (--tum, --bag or --live)");
   const auto t0 = std::chrono::steady_clock::now();
   // --- inputs ---------------------------------------------------------------------------
   if (o.out.empty()) return bad_input("give --out FILE.mp4");

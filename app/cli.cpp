@@ -360,20 +360,28 @@ int run_cli(int argc, char** argv) {
   // ar over recorded frames (app/ar_recorded.hpp)
   auto* ar_tum = ar_cmd->add_option("--tum", arc.tum, "Recorded TUM RGB-D folder: AR over its frames, one output "
                                                       "frame per input frame (mapped from them unless --map)");
-  ar_cmd->add_option("--intrinsics", arc.intrinsics, "TUM: fr1|fr2|fr3|fx,fy,cx,cy")->needs(ar_tum);
-  ar_cmd->add_option("--stride", arc.stride, "TUM: use every n-th frame")->check(CLI::PositiveNumber)->needs(ar_tum);
-  ar_cmd->add_option("--max-frames", arc.max_frames, "TUM: at most this many frames (0 = all)")->needs(ar_tum);
-  ar_cmd->add_option("--detector", arc.detector, "TUM: FastestDet for the map: onnx (default) or a model path")
-      ->needs(ar_tum);
-  ar_cmd->add_option("--detections", arc.detections, "TUM: folder of detection files instead of the detector")
-      ->needs(ar_tum);
-  ar_cmd->add_option("--poses", arc.poses, "TUM: tracked (default) or groundtruth")->needs(ar_tum);
+  auto* ar_bag = ar_cmd->add_option("--bag", arc.bag.file, "A ROS 1 bag instead (docs/formats.md)")->excludes(ar_tum);
+  add_bag_options(ar_cmd, ar_bag, &arc.bag);
+  auto* ar_live = ar_cmd->add_option("--live", arc.live_device,
+                                     "A live OpenNI2 camera instead (until Ctrl-C; tracked poses): the first (no "
+                                     "value), the n-th of `activemap devices` or a URI")
+                      ->expected(0, 1)
+                      ->excludes(ar_tum)
+                      ->excludes(ar_bag);
+  ar_cmd->add_option("--intrinsics", arc.intrinsics, "Recorded frames: fr1|fr2|fr3|fx,fy,cx,cy");
+  ar_cmd->add_option("--stride", arc.stride, "Recorded frames: use every n-th frame")->check(CLI::PositiveNumber);
+  ar_cmd->add_option("--max-frames", arc.max_frames, "Recorded frames: at most this many (0 = all)");
+  ar_cmd->add_option("--detector", arc.detector, "Recorded frames: FastestDet for the map: onnx (default) or a model path")
+      ;
+  ar_cmd->add_option("--detections", arc.detections, "TUM or bag: folder of detection files instead of the detector")
+      ;
+  ar_cmd->add_option("--poses", arc.poses, "Recorded frames: tracked (default) or groundtruth (a TUM folder's groundtruth.txt, a bag's --groundtruth)");
   ar_cmd->add_option("--place-on-table", arc.place_on_table,
                      "\"u v\": a model resting on the table at pixel (u, v) of the first frame (repeatable)")
-      ->needs(ar_tum);
+      ;
   ar_cmd->add_option("--drop-on-table", arc.drop_on_table,
                      "\"u v H\": a model released H m above the table at pixel (u, v) of the first frame")
-      ->needs(ar_tum);
+      ;
 
   try {
     cli.parse(argc, argv);
@@ -444,7 +452,10 @@ int run_cli(int argc, char** argv) {
   }
   if (*grasp_cmd) return run_grasp(grasp);
   if (*place_cmd) return run_place(place);
-  if (*ar_cmd) return run_ar(arc);
+  if (*ar_cmd) {
+    arc.live = ar_live->count() > 0;
+    return run_ar(arc);
+  }
   return kExitBadInput;
 }
 

@@ -208,9 +208,13 @@ struct ArCommandOptions {
   bool no_noise = false;
   std::optional<uint64_t> seed;
   std::filesystem::path out;     // ar.mp4 (or .avi)
-  // Recorded frames instead of the simulator (app/ar_recorded.hpp): a TUM folder, posed
-  // by the tracker or its groundtruth.txt, mapped from the same frames unless --map.
+  // Recorded frames instead of the simulator (app/ar_recorded.hpp): a TUM folder, a ROS 1
+  // bag or a live OpenNI2 camera, posed by the tracker (or the recording's ground truth),
+  // mapped from the same frames unless --map.
   std::filesystem::path tum;
+  BagOptions bag;                // or a ROS 1 bag
+  bool live = false;             // or a live OpenNI2 camera until Ctrl-C ...
+  std::string live_device;       // ... "" the first, an index or a URI
   std::string intrinsics;        // fr1 | fr2 | fr3 | "fx,fy,cx,cy"
   int stride = 1;
   int max_frames = 0;

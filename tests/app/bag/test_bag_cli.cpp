@@ -211,3 +211,27 @@ TEST(BagCli, MapOnTheTumDeskExcerptAsABag) {
   EXPECT_TRUE(std::filesystem::exists(out / "overlay.png"));
   EXPECT_EQ(read_json(out / "run.json")["config"]["source"], "bag:" + bag.string());
 }
+
+TEST(BagCli, ArOverTheTumExcerptAsABag) {
+  // The AR application over a bag's frames: the map from the same frames, a model placed on
+  // the table through the first frame's depth, one video frame per input frame.
+  const std::filesystem::path tum = std::filesystem::path(ACTIVEMAP_SHARED_DATA_DIR) / "rgbd/tum_fr1_xyz_37f";
+  if (!std::filesystem::exists(tum)) GTEST_SKIP() << "no shared data";
+  at::TempDir d;
+  const auto bag = d.path() / "fr1_xyz.bag";
+  write_tum_bag(tum, bag);
+  if (HasFatalFailure()) return;
+  const auto video = d.path() / "ar.mp4";
+  const auto r = at::run_activemap("ar --bag " + bag.string() +
+                                   " --rolling-shutter 0.016 --max-frames 10 --model "
+                                   "assets/models/glb/tank/warfare_tank.glb --size 0.1 --place-on-table \"500 318\" "
+                                   "--out " + video.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("touched the table"), std::string::npos) << r.output;
+  const auto run = read_json(d.path() / "run.json");
+  EXPECT_EQ(run["config"]["source"].get<std::string>().rfind("bag:", 0), 0u) << run.dump();
+  // Without --groundtruth a bag has no ground-truth poses: exit 2.
+  const auto g = at::run_activemap("ar --bag " + bag.string() + " --poses groundtruth --model "
+                                   "assets/models/glb/tank/warfare_tank.glb --out " + (d.path() / "g.mp4").string());
+  EXPECT_EQ(g.status, 2) << g.output;
+}

@@ -50,7 +50,7 @@ TEST(DevicesCommand, SaysNoDeviceWhenNoneIsAttached) {
   }
 }
 
-TEST(LiveCommands, WithoutADeviceTrackAndMapSaySoAndExit2) {
+TEST(LiveCommands, WithoutADeviceTrackMapAndArSaySoAndExit2) {
   if (device_attached()) GTEST_SKIP() << "an OpenNI2 device is attached";
   const TempDir tmp;
   const auto track = run_activemap("track --live --out " + (tmp.path() / "t").string());
@@ -67,6 +67,10 @@ TEST(LiveCommands, WithoutADeviceTrackAndMapSaySoAndExit2) {
           "activemap map: --live: no OpenNI2 device connected (activemap devices lists them)"),
       std::string::npos)
       << map.output;
+  const auto ar = run_activemap("ar --live --model assets/models/glb/tank/warfare_tank.glb --out " +
+                                (tmp.path() / "a.mp4").string());
+  EXPECT_EQ(ar.status, 2) << ar.output;
+  EXPECT_NE(ar.output.find("activemap ar: --live: no OpenNI2 device connected"), std::string::npos) << ar.output;
   const auto second = run_activemap("track --live 1 --out " + (tmp.path() / "t1").string());
   EXPECT_EQ(second.status, 2) << second.output;
   EXPECT_NE(second.output.find("activemap track: --live 1: no OpenNI2 device connected"),
