@@ -27,6 +27,7 @@
 #include "activemap/render/window_viewer.hpp"
 #include "activemap/slam/map/map_json.hpp"
 #include "ar_model.hpp"
+#include "body_contacts.hpp"
 #include "bag_input.hpp"
 #include "live_input.hpp"
 #include "ar_recorded.hpp"
@@ -260,8 +261,7 @@ int run_ar(const ArCommandOptions& o) {
   // --- physics ----------------------------------------------------------------------------
   physics::World world;
   std::vector<physics::BodyId> bodies;
-  std::map<physics::BodyId, std::set<physics::BodyId>> touched;  // body -> what it ever touched
-  std::map<physics::BodyId, std::set<physics::BodyId>> touching;  // ... in the last frame's steps
+  BodyContacts contacts;  // what each body touched, ever and in the last frame
   try {
     world.sync_map(map);
     physics::VirtualBodyShape shape;
@@ -275,12 +275,7 @@ int run_ar(const ArCommandOptions& o) {
   } catch (const std::invalid_argument& e) {
     return bad_input(std::string("physics: ") + e.what());
   }
-  world.on_contact([&](const physics::Contact& c) {
-    for (auto* m : {&touched, &touching}) {
-      (*m)[c.a].insert(c.b);
-      (*m)[c.b].insert(c.a);
-    }
-  });
+  contacts.attach(world);
 
   // --- camera path ------------------------------------------------------------------------
   std::vector<slam::Isometry3> poses;
@@ -346,7 +341,7 @@ int run_ar(const ArCommandOptions& o) {
     for (int i = 0; i < o.frames; ++i) {
       const auto a = std::chrono::steady_clock::now();
       if (i > 0) {
-        touching.clear();
+        contacts.new_frame();
         world.step(1.0 / o.fps);
       }
       const auto b = std::chrono::steady_clock::now();
@@ -387,9 +382,8 @@ int run_ar(const ArCommandOptions& o) {
   for (size_t k = 0; k < bodies.size(); ++k) {
     const physics::BodyId id = bodies[k];
     const std::string name = "body" + std::to_string(k + 1) + "_" + release_name(placements[k].kind);
-    const std::set<physics::BodyId>& t = touched[id];
-    const bool hit_map = std::any_of(t.begin(), t.end(), physics::is_map_body);
-    const bool on_desk = t.count(physics::kDeskId) > 0;
+    const bool hit_map = contacts.ever_hit_map(id);
+    const bool on_desk = contacts.ever_touched(id, physics::kDeskId);
     if (!world.has_body(id)) {
       std::printf("%s: fell off the desk\n", name.c_str());
       info.results.push_back({name + "_fell_off", 1.0});
@@ -400,8 +394,7 @@ int run_ar(const ArCommandOptions& o) {
     double lowest = std::numeric_limits<double>::infinity();  // of the hull, above the desk
     for (const Eigen::Vector3d& q : model->hull_points_m) lowest = std::min(lowest, map.table.height_at(T * q));
     const double speed = world.linear_velocity(id).norm();
-    const std::set<physics::BodyId>& now = touching[id];
-    const bool rests_on_map = std::any_of(now.begin(), now.end(), physics::is_map_body);
+    const bool rests_on_map = contacts.touching_map(id);
     std::printf("%s: %s a map object, %s the desk; ends at (%.3f, %.3f, %.3f) m, lowest point %.3f m above the "
                 "desk, %.3f m/s%s\n",
                 name.c_str(), hit_map ? "hit" : "did not hit", on_desk ? "touched" : "did not touch", p.x(), p.y(),

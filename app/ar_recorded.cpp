@@ -28,6 +28,7 @@
 #include "activemap/slam/io/atomic_file.hpp"
 #include "activemap/slam/map/map_json.hpp"
 #include "ar_model.hpp"
+#include "body_contacts.hpp"
 #include "ar_table_point.hpp"
 #include "map_outputs.hpp"
 #include "number_list.hpp"
@@ -366,7 +367,7 @@ int run_ar_recorded(ArRecordedInput& in, const ArCommandOptions& o) {
   wc.up_world = up;
   physics::World world(wc);
   std::vector<physics::BodyId> bodies;
-  std::map<physics::BodyId, std::set<physics::BodyId>> touched, touching;
+  BodyContacts contacts;  // what each body touched, ever and in the last frame
   Eigen::Isometry3d R_model =
       Eigen::Isometry3d::Identity();  // upright along the table normal, then --yaw
   R_model.linear() =
@@ -387,12 +388,7 @@ int run_ar_recorded(ArRecordedInput& in, const ArCommandOptions& o) {
   } catch (const std::invalid_argument& e) {
     return bad_input(std::string("physics: ") + e.what());
   }
-  world.on_contact([&](const physics::Contact& c) {
-    for (auto* m : {&touched, &touching}) {
-      (*m)[c.a].insert(c.b);
-      (*m)[c.b].insert(c.a);
-    }
-  });
+  contacts.attach(world);
 
   // --- rendering --------------------------------------------------------------------------
   const double span_s = frames.back().timestamp - frames.front().timestamp;
@@ -453,7 +449,7 @@ int run_ar_recorded(ArRecordedInput& in, const ArCommandOptions& o) {
       if (i > 0) {
         dt = f.timestamp - frames[static_cast<size_t>(i) - 1].timestamp;
         if (!(dt > 0.0) || dt > 1.0) dt = 1.0 / o.fps;
-        touching.clear();
+        contacts.new_frame();
         world.step(dt);
       }
       const auto b = Clock::now();
@@ -549,9 +545,8 @@ int run_ar_recorded(ArRecordedInput& in, const ArCommandOptions& o) {
       info.results.push_back({name + "_fell_off", 1.0});
       continue;
     }
-    const std::set<physics::BodyId>& t = touched[id];
-    const bool hit_map = std::any_of(t.begin(), t.end(), physics::is_map_body);
-    const bool on_desk = t.count(physics::kDeskId) > 0;
+    const bool hit_map = contacts.ever_hit_map(id);
+    const bool on_desk = contacts.ever_touched(id, physics::kDeskId);
     const Eigen::Isometry3d T = world.T_world_body(id);
     const Eigen::Vector3d p = T.translation();
     double lowest = std::numeric_limits<double>::infinity();  // of the hull, above the table
