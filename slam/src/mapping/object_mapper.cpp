@@ -13,6 +13,7 @@
 #include "activemap/slam/mapping/object_lines.hpp"
 #include "activemap/slam/mapping/object_voxels.hpp"
 #include "activemap/slam/mapping/occluded_sides.hpp"
+#include "activemap/slam/mapping/on_table_alignment.hpp"
 #include "activemap/slam/objects/centroid_t_test.hpp"
 #include "activemap/slam/objects/circle_fit.hpp"
 #include "activemap/slam/objects/image_box.hpp"
@@ -53,6 +54,7 @@ struct Track {
   uint64_t last_keyframe = 0;
   OrientedBox box;
   bool box_valid = false;
+  bool moved = false;  // moved by the robot and not seen since (move_object)
 
   // Sorted by (x, y, z): a deterministic order.
   const std::vector<Eigen::Vector3d>& points() const { return voxels.points(); }
@@ -83,10 +85,38 @@ struct ObjectMapper::Impl {
   TablePlane table;
   std::vector<Track> tracks;
   BorderLeads leads;  // cut-off detections that started no object (mapping/border_leads.hpp)
+  std::vector<MovedObjectAlignment> alignments;
   int next_id = 1;
   uint64_t keyframe_count = 0;
 
   void add_points(Track& t, const std::vector<Eigen::Vector3d>& pts) const { t.voxels.add(pts); }
+
+  // The track rigidly moved by T (world): points re-voxelised, solid and history moved.
+  void transform_track(Track& t, const Isometry3& T) const {
+    std::vector<Eigen::Vector3d> pts;
+    pts.reserve(t.points().size());
+    for (const auto& p : t.points()) pts.push_back(T * p);
+    t.voxels = ObjectVoxels(options.voxel_m, options.max_object_points, options.seed);
+    t.voxels.add(pts);
+    for (auto& c : t.centroid_history) c = T * c;
+    t.box.centre = T * t.box.centre;
+    t.box.R_world_object = T.linear() * t.box.R_world_object;
+  }
+
+  // The first view of a moved object: its points aligned to what the view saw.
+  void align_moved(Track& t, const std::vector<Eigen::Vector3d>& seen) {
+    const OnTableAlignment a = align_on_table(seen, t.points(), table.normal);
+    MovedObjectAlignment rec;
+    rec.id = t.id;
+    rec.ok = a.ok;
+    rec.why = a.why;
+    rec.shift_m = a.shift_m;
+    rec.turn_rad = a.turn_rad;
+    rec.pairs = a.pairs;
+    alignments.push_back(rec);
+    t.moved = false;
+    if (a.ok) transform_track(t, a.T_model_source.inverse());
+  }
 
   // Objects stand on the table: the box's bottom face on the plane, its top kept (a box
   // lifted off it is extended, one that sinks through it — the optimisation can trade
@@ -184,6 +214,9 @@ struct ObjectMapper::Impl {
     const objects::ProjectedIouResult p = objects::projected_iou_test(projected, det_box, options.min_projected_iou);
     *iou = p.iou;
     if (!p.pass) return false;
+    // A moved object's point statistics describe views of its old place: where the robot
+    // put it (the projected IoU) is the evidence until a view has aligned it.
+    if (t.moved) return true;
     const bool previous = t.last_keyframe + 1 == keyframe_count;
     const auto b1 = previous ? t.box_t1 : std::nullopt;
     const auto b2 = previous ? t.box_t2 : std::nullopt;
@@ -315,6 +348,7 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
       ++rep.created;
     } else {
       Track& t = s.tracks[static_cast<size_t>(best)];
+      if (t.moved) s.align_moved(t, dp.points_world);
       const double r_max = t.box.half_extents.norm() * (t.observations.size() >= 5 ? 0.9 : 1.0);
       const Eigen::Vector3d c = t.box.centre;
       std::vector<Eigen::Vector3d> near;
@@ -359,6 +393,33 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
   rep.merge_ms = ms_since(t_merge);
   ++s.keyframe_count;
   return rep;
+}
+
+bool ObjectMapper::move_object(int id, const Isometry3& T_new_old) {
+  for (Track& t : impl_->tracks) {
+    if (t.id != id) continue;
+    impl_->transform_track(t, T_new_old);
+    t.observations.clear();
+    t.line_views.clear();
+    t.keyframes.clear();
+    t.box_t1.reset();
+    t.box_t2.reset();
+    t.moved = true;
+    return true;
+  }
+  return false;
+}
+
+bool ObjectMapper::remove_object(int id) {
+  auto& tr = impl_->tracks;
+  const auto it = std::find_if(tr.begin(), tr.end(), [id](const Track& t) { return t.id == id; });
+  if (it == tr.end()) return false;
+  tr.erase(it);
+  return true;
+}
+
+const std::vector<ObjectMapper::MovedObjectAlignment>& ObjectMapper::moved_alignments() const {
+  return impl_->alignments;
 }
 
 std::vector<BorderLead> ObjectMapper::border_leads() const { return impl_->leads.open(map()); }

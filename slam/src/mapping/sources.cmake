@@ -5,4 +5,5 @@ target_sources(activemap_slam PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/object_lines.cpp
   ${CMAKE_CURRENT_LIST_DIR}/object_mapper.cpp
   ${CMAKE_CURRENT_LIST_DIR}/object_voxels.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/occluded_sides.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/occluded_sides.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/on_table_alignment.cpp)

@@ -327,3 +327,67 @@ TEST(ObjectMapper, ABoxCutByTheBorderLeavesALeadUntilAViewMapsIt) {
   EXPECT_EQ(mapper.object_count(), 1u);
   EXPECT_TRUE(mapper.border_leads().empty());
 }
+
+// Issue 16's living map: the robot moves the box; where it believes it put it is 9 mm off
+// where the box really stands (a slip). The first view of the moved box aligns the box's
+// points to the view: the map box ends at the true place, and no duplicate appears.
+TEST(ObjectMapper, AMovedObjectIsRealignedByTheFirstViewAndNotDuplicated) {
+  ObjectMapper mapper(shapes());
+  mapper.set_table_plane(TablePlane{});
+  auto solids = desk();
+  for (size_t k = 0; k < kEyes.size(); ++k) {
+    Isometry3 T;
+    mapper.add_keyframe(render(solids, kEyes[k], kTarget, &T, k), T, {});
+  }
+  const ObjectMap before = mapper.map();
+  const MapObject* box = find(before, "box");
+  ASSERT_NE(box, nullptr);
+  const int box_id = box->id;
+  const Eigen::Vector2d error_before = box->centre.head<2>() - solids[0].centre.head<2>();
+  const Eigen::Vector3d believed_shift(0.0, -0.10, 0.0), slip(0.008, -0.005, 0.0);
+  Isometry3 T_new_old = Isometry3::Identity();
+  T_new_old.translation() = believed_shift;
+  ASSERT_TRUE(mapper.move_object(box_id, T_new_old));
+  EXPECT_FALSE(mapper.move_object(12345, T_new_old));
+  {
+    const ObjectMap now = mapper.map();
+    const MapObject* moved = find(now, "box");
+    ASSERT_NE(moved, nullptr);
+    EXPECT_LT((moved->centre - (solids[0].centre + believed_shift)).norm(), 0.01) << "moved with the robot's belief";
+  }
+  solids[0].centre += believed_shift + slip;
+  Isometry3 T;
+  // A view that sees two of its sides (one side alone fixes the shift only across it).
+  const RgbdFrame f = render(solids, {0.25, -0.4, 0.45}, solids[0].centre, &T, 10);
+  const auto rep = mapper.add_keyframe(f, T, {});
+  // (the unmoved cup, seen from a new side, may start an object that is merged back)
+  EXPECT_EQ(rep.created, rep.merged);
+  const ObjectMap m = mapper.map();
+  EXPECT_EQ(m.objects.size(), 2u) << "no duplicate of the moved box";
+  const MapObject* after = find(m, "box");
+  ASSERT_NE(after, nullptr);
+  EXPECT_EQ(after->id, box_id);
+  // As close as the map had the box before the move (the view only re-places the points).
+  EXPECT_LT((after->centre.head<2>() - solids[0].centre.head<2>()).norm(), error_before.norm() + 0.002)
+      << "before the move the map box was " << error_before.transpose() << " m off; after " << (after->centre - solids[0].centre).transpose() << " half " << after->half_extents.transpose() << " yaw " << after->rpy.z();
+  ASSERT_EQ(mapper.moved_alignments().size(), 1u);
+  EXPECT_TRUE(mapper.moved_alignments()[0].ok) << mapper.moved_alignments()[0].why;
+  EXPECT_NEAR(mapper.moved_alignments()[0].shift_m, slip.norm(), 0.003)
+      << "turn " << mapper.moved_alignments()[0].turn_rad << " pairs " << mapper.moved_alignments()[0].pairs;
+}
+
+TEST(ObjectMapper, ARemovedObjectIsForgotten) {
+  ObjectMapper mapper(shapes());
+  mapper.set_table_plane(TablePlane{});
+  for (size_t k = 0; k < kEyes.size(); ++k) {
+    Isometry3 T;
+    mapper.add_keyframe(render(desk(), kEyes[k], kTarget, &T, k), T, {});
+  }
+  const ObjectMap before = mapper.map();
+  const MapObject* cup = find(before, "cup");
+  ASSERT_NE(cup, nullptr);
+  EXPECT_TRUE(mapper.remove_object(cup->id));
+  EXPECT_FALSE(mapper.remove_object(cup->id));
+  EXPECT_EQ(find(mapper.map(), "cup"), nullptr);
+  EXPECT_EQ(mapper.map().objects.size(), 1u);
+}

@@ -95,6 +95,28 @@ class ObjectMapper {
   MapperFrameReport add_keyframe(const RgbdFrame& frame, const Isometry3& T_world_camera,
                                  const std::vector<LineSegment2>& lines);
 
+  // The robot moved object `id` rigidly (issue 16's living map): T_new_old takes its old
+  // place to the new one (world frame). Its points, solid and centroid history move with
+  // it; the views of its old place (observations, line views, boxes, keyframes) are
+  // dropped; until a view sees it again, the projected IoU alone associates a detection of
+  // its class with it. The first keyframe after the move whose detection associates with it first
+  // aligns the object's points to that view on the table (mapping/on_table_alignment: the
+  // object may have slipped in the hand or settled), then adds the view as usual. False
+  // when there is no such object.
+  bool move_object(int id, const Isometry3& T_new_old);
+  // The object left the desk (put away): it and its points are forgotten. False when unknown.
+  bool remove_object(int id);
+  // How the first view after each move aligned its object (for reports): id, shift (m),
+  // turn (rad), pairs; ok false with why when the view was not aligned.
+  struct MovedObjectAlignment {
+    int id = 0;
+    bool ok = false;
+    double shift_m = 0.0, turn_rad = 0.0;
+    int pairs = 0;
+    std::string why;
+  };
+  const std::vector<MovedObjectAlignment>& moved_alignments() const;
+
   ObjectMap map() const;  // valid objects only
   std::vector<eval::ObjectSolid> solids() const;
   // Cut-off detections no map object explains (beyond SPEC 2.2; mapping/border_leads.hpp).
