@@ -29,7 +29,8 @@ bool PickSessionOptions::validate(std::string* why) const {
 
 struct PickSession::State {
   State(const hw::arm::ArmModel& model, const slam::ObjectMap& start, hw::Manipulator& manip, PickSessionOptions opt)
-      : manipulator(manip),
+      : arm_model(model),
+        manipulator(manip),
         options(std::move(opt)),
         planner(model, hw::grasp::gripper_geometry(model), options.planner),
         home(model.home()),
@@ -74,7 +75,9 @@ struct PickSession::State {
   }
   Result<PickAttempt> pick(size_t m);
 
+  const hw::arm::ArmModel& arm_model;
   hw::Manipulator& manipulator;
+  ManipulationObserver observer;
   PickSessionOptions options;
   hw::grasp::GraspPlanner planner;
   hw::arm::JointVector home;
@@ -101,7 +104,10 @@ Result<PickAttempt> PickSession::State::pick(size_t m) {
   const hw::grasp::GraspCandidate& c = plan.chosen();
   a.kind = c.kind;
   a.score = c.score;
+  if (observer) observer({ManipulationEvent::Kind::grasp_started, target.id, target, arm_model.T_world_ee(c.q_grasp)});
   const Result<hw::GraspReport> report = manipulator.grasp(target, manipulation::planned_grasp(c), options.motion);
+  if (observer && (!report || !report->held)) observer({ManipulationEvent::Kind::grasp_failed, target.id, target, {}});
+  if (observer && report && report->held) observer({ManipulationEvent::Kind::grasp_held, target.id, target, {}});
   if (!report) {  // not executed: the arm stayed where it was
     a.why = report.why();
     run.attempts.push_back(a);
@@ -113,6 +119,7 @@ Result<PickAttempt> PickSession::State::pick(size_t m) {
   const std::string context = "pick of map object " + std::to_string(target.id);
   if (report->held) {
     if (Status s = manipulator.put_away(); !s) return s.with_context(context);
+    if (observer) observer({ManipulationEvent::Kind::put_away, target.id, target, {}});
     run.map_after.objects.erase(run.map_after.objects.begin() + static_cast<std::ptrdiff_t>(current_index(m)));
     replan_around(target);
   } else {
@@ -171,5 +178,6 @@ Result<PickRun> PickSession::run() {
 
 const std::vector<PickAttempt>& PickSession::attempts() const { return state_->run.attempts; }
 const slam::ObjectMap& PickSession::map() const { return state_->run.map_after; }
+void PickSession::set_observer(ManipulationObserver observer) { state_->observer = std::move(observer); }
 
 }  // namespace activemap::pipeline

@@ -49,7 +49,8 @@ bool PlaceSessionOptions::validate(std::string* why) const {
 struct PlaceSession::State {
   State(const hw::arm::ArmModel& model, const slam::ObjectMap& map, hw::grasp::PlaceTask task,
         hw::Manipulator& manip, PlaceSessionOptions opt, PlaceProgress say_line)
-      : manipulator(manip),
+      : arm_model(model),
+        manipulator(manip),
         options(std::move(opt)),
         progress(std::move(say_line)),
         grasp_planner(model, hw::grasp::gripper_geometry(model), options.planner),
@@ -62,6 +63,10 @@ struct PlaceSession::State {
   void say(const std::string& line) const {
     if (progress) progress(line);
   }
+  void tell(ManipulationEvent::Kind kind, const slam::MapObject& object,
+            const slam::Isometry3& T_world_ee_grasp = slam::Isometry3::Identity()) const {
+    if (observer) observer({kind, object.id, object, T_world_ee_grasp});
+  }
   // The goal's grasp and place, executed; the map follows a placed object.
   Result<PlaceGoalResult> carry_out(const hw::grasp::TaskGoal& goal);
   // After the last goal: what was let go settles.
@@ -72,9 +77,11 @@ struct PlaceSession::State {
     return {};
   }
 
+  const hw::arm::ArmModel& arm_model;
   hw::Manipulator& manipulator;
   PlaceSessionOptions options;
   PlaceProgress progress;
+  ManipulationObserver observer;
   hw::grasp::GraspPlanner grasp_planner;
   hw::grasp::PlacePlanner place_planner;
   hw::arm::JointVector home;
@@ -116,7 +123,10 @@ Result<PlaceGoalResult> PlaceSession::State::carry_out(const hw::grasp::TaskGoal
   say(label + ": " + gr.grasp_kind + " grasp, carry over " + std::to_string(pp.T_world_ee_carry.size()) +
       " poses; executing");
   const slam::MapObject held = run.map_after.objects[idx];
+  tell(ManipulationEvent::Kind::grasp_started, held, arm_model.T_world_ee(c.q_grasp));
   const Result<hw::GraspReport> report = manipulator.grasp(held, manipulation::planned_grasp(c), options.motion);
+  if (!report || !report->held) tell(ManipulationEvent::Kind::grasp_failed, held);
+  if (report && report->held) tell(ManipulationEvent::Kind::grasp_held, held);
   if (!report) {  // not executed: the arm stayed where it was
     gr.why = report.why();
     say(label + ": " + gr.why);
@@ -140,15 +150,18 @@ Result<PlaceGoalResult> PlaceSession::State::carry_out(const hw::grasp::TaskGoal
     return s.with_context(context + ": the carry");
   if (Status s = manipulator.move_to(pp.q_place, options.motion.approach_speed_mps); !s)
     return s.with_context(context + ": the put-down");
+  // The map follows the object to where it is let go (before the fingers open, so that
+  // whoever draws the map sees it stay there while the hand leaves).
+  slam::MapObject& moved = run.map_after.objects[idx];
+  moved.centre = target.rest_centre;
+  moved.rpy.z() += pp.yaw_offset_rad;
+  moved.rpy.z() = std::atan2(std::sin(moved.rpy.z()), std::cos(moved.rpy.z()));
+  tell(ManipulationEvent::Kind::placed, moved);
   if (Status s = manipulator.open_gripper(options.release_open_s); !s) return s.with_context(context + ": the release");
   if (Status s = manipulator.move_to(pp.q_retreat, options.motion.approach_speed_mps); !s)
     return s.with_context(context + ": the retreat");
   gr.placed = true;
   say(label + ": released");
-  slam::MapObject& moved = run.map_after.objects[idx];
-  moved.centre = target.rest_centre;
-  moved.rpy.z() += pp.yaw_offset_rad;
-  moved.rpy.z() = std::atan2(std::sin(moved.rpy.z()), std::cos(moved.rpy.z()));
   return gr;
 }
 
@@ -180,6 +193,7 @@ PlaceSession::~PlaceSession() = default;
 const std::vector<hw::grasp::TaskGoal>& PlaceSession::goals() const { return state_->goals; }
 bool PlaceSession::done() const { return state_->finished; }
 const slam::ObjectMap& PlaceSession::map() const { return state_->run.map_after; }
+void PlaceSession::set_observer(ManipulationObserver observer) { state_->observer = std::move(observer); }
 
 Result<PlaceGoalResult> PlaceSession::step() {
   State& s = *state_;

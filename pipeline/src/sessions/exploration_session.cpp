@@ -598,6 +598,7 @@ ExploreResult ExplorationSession::take_result() {
   return std::move(loop_->result);
 }
 slam::ObjectMap ExplorationSession::map() const { return loop_->run.map(); }
+MapBuilder& ExplorationSession::map_builder() { return loop_->run; }
 bool ExplorationSession::done() const { return loop_->phase == Loop::Phase::kDone; }
 
 }  // namespace activemap::pipeline

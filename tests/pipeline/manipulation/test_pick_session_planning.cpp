@@ -174,3 +174,24 @@ TEST(PickSessionPlanning, BadOptionsAreBadInputNamingTheOption) {
 
 }  // namespace
 }  // namespace activemap::pipeline
+
+namespace activemap::pipeline {
+namespace {
+
+// Issue 16's living map: each pick is heard as started, held and put away, in map order.
+TEST(PickSessionPlanning, TheObserverHearsEachPickPutAway) {
+  test::RecordingManipulator arm;
+  PickSessionOptions options;
+  options.best_first = false;
+  auto session = PickSession::create(mico(), two_apart(), arm, options);
+  ASSERT_TRUE(session.ok()) << session.why();
+  std::vector<std::pair<int, ManipulationEvent::Kind>> events;
+  session->set_observer([&](const ManipulationEvent& e) { events.push_back({e.map_id, e.kind}); });
+  ASSERT_TRUE(session->run().ok());
+  using K = ManipulationEvent::Kind;
+  EXPECT_EQ(events, (std::vector<std::pair<int, K>>{{1, K::grasp_started}, {1, K::grasp_held}, {1, K::put_away},
+                                                    {2, K::grasp_started}, {2, K::grasp_held}, {2, K::put_away}}));
+}
+
+}  // namespace
+}  // namespace activemap::pipeline

@@ -136,3 +136,49 @@ TEST(PlaceSessionPlanning, BadOptionsAreBadInput) {
 
 }  // namespace
 }  // namespace activemap::pipeline
+
+namespace activemap::pipeline {
+namespace {
+
+// Issue 16's living map: the observer hears the grasp start (with the planned grasp pose),
+// the hold and the placement, at the pose the session's map gives the object afterwards.
+TEST(PlaceSessionPlanning, TheObserverHearsEveryGraspAndPlacementAtTheMapPose) {
+  test::RecordingManipulator arm;
+  auto session = PlaceSession::create(mico(), placement_map(), PlaceTask::kSortCups, arm);
+  ASSERT_TRUE(session.ok()) << session.why();
+  std::vector<ManipulationEvent> events;
+  session->set_observer([&](const ManipulationEvent& e) { events.push_back(e); });
+  const auto run = session->run();
+  ASSERT_TRUE(run.ok()) << run.why();
+  ASSERT_EQ(events.size(), 9u);
+  for (size_t g = 0; g < 3; ++g) {
+    const ManipulationEvent& start = events[3 * g];
+    EXPECT_EQ(start.kind, ManipulationEvent::Kind::grasp_started);
+    EXPECT_EQ(events[3 * g + 1].kind, ManipulationEvent::Kind::grasp_held);
+    const ManipulationEvent& placed = events[3 * g + 2];
+    EXPECT_EQ(placed.kind, ManipulationEvent::Kind::placed);
+    EXPECT_EQ(placed.map_id, start.map_id);
+    const slam::MapObject& after = with_id(run->map_after, placed.map_id);
+    EXPECT_LT((placed.object.centre - after.centre).norm(), 1e-12);
+    EXPECT_EQ(placed.object.rpy, after.rpy);
+    // The planned grasp pose holds the object between the fingertips: within the object's reach.
+    EXPECT_LT((start.T_world_ee_grasp.translation() - start.object.centre).norm(), 0.15);
+  }
+}
+
+TEST(PlaceSessionPlanning, TheObserverHearsASlippedGraspAsFailed) {
+  test::RecordingManipulator arm;
+  arm.slips = {kBlockA};
+  slam::ObjectMap map;
+  map.objects = {with_id(placement_map(), kBlockA), with_id(placement_map(), kCupLarge)};
+  auto session = PlaceSession::create(mico(), map, PlaceTask::kBlocksIntoCup, arm);
+  ASSERT_TRUE(session.ok()) << session.why();
+  std::vector<ManipulationEvent::Kind> kinds;
+  session->set_observer([&](const ManipulationEvent& e) { kinds.push_back(e.kind); });
+  ASSERT_TRUE(session->run().ok());
+  EXPECT_EQ(kinds, (std::vector<ManipulationEvent::Kind>{ManipulationEvent::Kind::grasp_started,
+                                                         ManipulationEvent::Kind::grasp_failed}));
+}
+
+}  // namespace
+}  // namespace activemap::pipeline

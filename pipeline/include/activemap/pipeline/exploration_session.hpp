@@ -26,6 +26,7 @@
 #include "activemap/hw/detection_source.hpp"
 #include "activemap/hw/frame_source.hpp"
 #include "activemap/pipeline/evaluation.hpp"
+#include "activemap/pipeline/map_builder.hpp"
 #include "activemap/slam/eval/trajectory_metrics.hpp"
 #include "activemap/slam/map/object_map.hpp"
 #include "activemap/slam/nbv/view_utility.hpp"
@@ -148,6 +149,9 @@ class ExplorationSession {
   const ExploreResult& result() const;
   ExploreResult take_result();
   slam::ObjectMap map() const;  // the map so far
+  // The map builder behind map(): after the exploration, the mission session keeps mapping
+  // with it (the living map: moved objects, views after a placement).
+  MapBuilder& map_builder();
   bool done() const;
 
  private:

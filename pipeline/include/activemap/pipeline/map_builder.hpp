@@ -41,6 +41,10 @@ class MapBuilder {
            const std::vector<slam::LineSegment2>* lines);
 
   const slam::ObjectMapper& mapper() const { return mapper_; }
+  // The robot moved map object `id` (T_new_old, world) or put it away (issue 16's living
+  // map; slam::ObjectMapper::move_object / remove_object). False when there is no such object.
+  bool move_object(int id, const slam::Isometry3& T_new_old) { return mapper_.move_object(id, T_new_old); }
+  bool remove_object(int id) { return mapper_.remove_object(id); }
   slam::ObjectMap map() const { return mapper_.map(); }
   bool has_table() const { return have_table_; }
   int mapped_frames() const { return mapped_frames_; }

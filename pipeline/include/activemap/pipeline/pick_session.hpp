@@ -18,6 +18,7 @@
 #include "activemap/hw/arm/arm_model.hpp"
 #include "activemap/hw/grasp/grasp_planner.hpp"
 #include "activemap/hw/manipulator.hpp"
+#include "activemap/pipeline/manipulation_events.hpp"
 #include "activemap/slam/map/object_map.hpp"
 #include "activemap/slam/status.hpp"
 
@@ -73,6 +74,8 @@ class PickSession {
 
   const std::vector<PickAttempt>& attempts() const;
   const slam::ObjectMap& map() const;  // the current map (picked objects removed)
+  // Told of every grasp, put-away and failure as it happens (manipulation_events.hpp).
+  void set_observer(ManipulationObserver observer);
 
  private:
   struct State;

@@ -20,6 +20,7 @@
 #include "activemap/hw/grasp/place_planner.hpp"
 #include "activemap/hw/grasp/place_tasks.hpp"
 #include "activemap/hw/manipulator.hpp"
+#include "activemap/pipeline/manipulation_events.hpp"
 #include "activemap/slam/map/object_map.hpp"
 #include "activemap/slam/status.hpp"
 
@@ -83,6 +84,8 @@ class PlaceSession {
   // Steps until done.
   Result<PlaceRun> run();
   const slam::ObjectMap& map() const;  // the current map
+  // Told of every grasp, release and failure as it happens (manipulation_events.hpp).
+  void set_observer(ManipulationObserver observer);
 
  private:
   struct State;
