@@ -30,6 +30,7 @@ struct Body {
   double mass_kg = 0.0;                                      // density x volume
   Eigen::Vector3d inertia = Eigen::Vector3d::Zero();         // principal, kg m^2
   btTransform previous = btTransform::getIdentity();         // T_world_com one step ago
+  std::optional<Eigen::Isometry3d> drive_target;              // kinematic: T_world_model to reach next step()
   slam::MapObject map_object;                                // map bodies: what they were built from
   slam::TablePlane table;                                    // the desk: its plane
 };
@@ -157,9 +158,43 @@ struct World::Impl {
     wake_all();
   }
 
-  void internal_step() {
+  // One kinematic body's motion over the internal steps of one step() call.
+  struct Drive {
+    BodyId id;
+    Eigen::Isometry3d from, to;  // T_world_model
+  };
+
+  // Puts a driven body at fraction s of its way (s = 1: exactly the target). Bullet sets
+  // a kinematic body's velocities in stepSimulation (btRigidBody::saveKinematicState)
+  // from its interpolation transform (where it was) to its world transform (where it is
+  // now), divided by the step: so the previous pose stays the interpolation transform.
+  void place_driven(const Drive& d, double s) {
+    auto it = bodies.find(d.id);
+    if (it == bodies.end()) return;  // removed by a contact callback meanwhile
+    Body& b = it->second;
+    Eigen::Isometry3d T = d.to;
+    if (s < 1.0) {
+      T.linear() = Eigen::Quaterniond(d.from.linear())
+                       .slerp(s, Eigen::Quaterniond(d.to.linear()))
+                       .toRotationMatrix();
+      T.translation() = (1.0 - s) * d.from.translation() + s * d.to.translation();
+    }
+    const btTransform t = to_bt(T * b.T_com_model.inverse());
+    const btTransform was = b.rigid->getWorldTransform();
+    const double h = config.fixed_step_s;
+    b.rigid->setInterpolationWorldTransform(was);
+    b.rigid->setWorldTransform(t);
+    btVector3 v, w;
+    btTransformUtil::calculateVelocity(was, t, h, v, w);
+    b.rigid->setLinearVelocity(v);
+    b.rigid->setAngularVelocity(w);
+    world.updateSingleAabb(b.rigid.get());
+  }
+
+  void internal_step(const std::vector<Drive>& drives = {}, double s = 1.0) {
     const double h = config.fixed_step_s;
     for (auto& [id, body] : bodies) body.previous = body.rigid->getWorldTransform();
+    for (const Drive& d : drives) place_driven(d, s);
     world.stepSimulation(h, 0, h);  // exactly one step of h
     ++steps;
     report_contacts();
@@ -328,8 +363,18 @@ void World::set_body_pose(BodyId id, const Eigen::Isometry3d& T_world_body) {
   b.rigid->setInterpolationLinearVelocity(btVector3(0, 0, 0));
   b.rigid->setInterpolationAngularVelocity(btVector3(0, 0, 0));
   b.previous = t;
+  b.drive_target.reset();
   impl_->world.updateSingleAabb(b.rigid.get());
   impl_->wake_all();
+}
+
+void World::drive_kinematic(BodyId id, const Eigen::Isometry3d& T_world_body_target) {
+  Body& b = impl_->get(id);
+  if (b.kind != BodyKind::kinematic)
+    throw std::invalid_argument("physics::World::drive_kinematic: " + id_text(id) + " is not a kinematic body");
+  if (!is_rigid_pose(T_world_body_target))
+    throw std::invalid_argument("physics::World::drive_kinematic: the target is not a finite rigid transform");
+  b.drive_target = T_world_body_target;
 }
 
 bool World::has_body(BodyId id) const { return impl_->bodies.count(id) > 0; }
@@ -355,7 +400,29 @@ void World::step(double dt_s) {
     n = w.config.max_substeps;
     w.accumulator_s = n * h;  // the rest is dropped: the world runs slower than the clock
   }
-  for (long i = 0; i < n; ++i) w.internal_step();
+  // The kinematic targets given since the last step() that ran: taken now, so that a
+  // target given by a contact callback during these steps waits for the next call.
+  std::vector<Impl::Drive> drives;
+  if (n > 0) {
+    for (auto& [id, body] : w.bodies) {
+      if (!body.drive_target) continue;
+      drives.push_back({id, to_eigen(body.rigid->getWorldTransform()) * body.T_com_model, *body.drive_target});
+      body.drive_target.reset();
+    }
+  }
+  for (long i = 0; i < n; ++i) w.internal_step(drives, static_cast<double>(i + 1) / static_cast<double>(n));
+  // Arrived: a kinematic body stands still until its next target (Bullet would keep the
+  // last step's velocity, and the solver would push with it).
+  for (const Impl::Drive& d : drives) {
+    auto it = w.bodies.find(d.id);
+    if (it == w.bodies.end()) continue;
+    btRigidBody& r = *it->second.rigid;
+    r.setInterpolationWorldTransform(r.getWorldTransform());
+    r.setLinearVelocity(btVector3(0, 0, 0));
+    r.setAngularVelocity(btVector3(0, 0, 0));
+    r.setInterpolationLinearVelocity(btVector3(0, 0, 0));
+    r.setInterpolationAngularVelocity(btVector3(0, 0, 0));
+  }
   w.accumulator_s = std::max(0.0, w.accumulator_s - n * h);
 }
 

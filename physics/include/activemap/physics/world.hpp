@@ -78,16 +78,30 @@ class World {
   void sync_map(const slam::ObjectMap& map);
 
   // A virtual body at T_world_body (pose of its model frame). Mass = density x volume;
-  // inertia and centre of mass from the solid. kinematic = fixed in space (moves only by
-  // set_body_pose). Throws std::invalid_argument on a non-finite pose, non-positive
+  // inertia and centre of mass from the solid. kinematic = no gravity, never pushed by
+  // other bodies, never listed as fallen; moves only by set_body_pose (a teleport) and
+  // drive_kinematic (a motion the solver sees). Throws std::invalid_argument on a non-finite pose, non-positive
   // density, a degenerate hull (fewer than 4 non-coplanar points) or a box with a
   // non-positive half extent.
   BodyId add_virtual_body(const VirtualBodyShape& shape, double density_kgpm3,
                           const Eigen::Isometry3d& T_world_body, bool kinematic = false);
   // Removes a virtual body; throws std::out_of_range for an unknown id.
   void remove_body(BodyId id);
-  // Teleports a virtual body (velocities set to zero).
+  // Teleports a virtual body (velocities set to zero); cancels a pending drive_kinematic.
   void set_body_pose(BodyId id, const Eigen::Isometry3d& T_world_body);
+  // Moves a kinematic body (add_virtual_body(..., kinematic = true)) to T_world_body_target
+  // (pose of its model frame) over the internal steps of the next step() call that runs
+  // at least one: internal step i of n puts it at the translation lerp / rotation slerp
+  // i/n of the way from its pose at the start of that call to the target (the last one
+  // exactly at the target), with its linear and angular velocity set to that step's
+  // motion divided by fixed_step_s, so the solver pushes and drags dynamic bodies at
+  // the arm's speed and with friction. A step() call with no internal step keeps the
+  // target pending; a second call before the step replaces it. Once there, the body
+  // stands still (zero velocities) until the next target. The body's path is exactly the
+  // targets': dynamic bodies never push it back. Throws std::out_of_range for an unknown
+  // id, std::invalid_argument for a body that is not kinematic (a dynamic one, the desk,
+  // a map object) or a target that is not a finite rigid transform.
+  void drive_kinematic(BodyId id, const Eigen::Isometry3d& T_world_body_target);
   bool has_body(BodyId id) const;
   std::vector<BodyId> virtual_bodies() const;  // ascending
 
