@@ -127,6 +127,8 @@ struct ArCompositor::Impl {
   StreamTexture image_texture, depth_texture;
   std::vector<std::unique_ptr<UploadedModel>> models;
   std::vector<std::unique_ptr<UploadedSolid>> solids;
+  std::vector<std::unique_ptr<GlMesh>> occluder_meshes;
+  std::vector<ArOccluder> occluders;
   std::vector<DirectionalLight> lights{{Eigen::Vector3f(0.3f, 0.2f, -1.0f), Eigen::Vector3f(1, 1, 1), 0.6f}};
   float ambient = 0.4f;
   ArFramebuffer fb;
@@ -139,6 +141,7 @@ struct ArCompositor::Impl {
     }
     models.clear();
     solids.clear();
+    occluder_meshes.clear();
     quad.reset();
     background.reset();
     sensor_depth.reset();
@@ -149,6 +152,17 @@ struct ArCompositor::Impl {
     depth_texture.release();
     if (empty_vao) glDeleteVertexArrays(1, &empty_vao);
     fb.release();
+  }
+
+  // The occluders into the depth buffer (the caller has masked colour off).
+  void draw_occluders(const RenderCamera& cam) const {
+    if (occluders.empty()) return;
+    flat->use();
+    set_camera_uniforms(*flat, cam);
+    for (const ArOccluder& o : occluders) {
+      set_model_uniforms(*flat, o.T_world_mesh);
+      occluder_meshes[static_cast<size_t>(o.mesh)]->draw();
+    }
   }
 
   void draw_fullscreen() const {
@@ -211,6 +225,26 @@ void ArCompositor::set_solids(const std::vector<ArSolid>& solids) {
     up->T_world_solid = s.T_world_solid.matrix().cast<float>();
     impl_->solids.push_back(std::move(up));
   }
+}
+
+int ArCompositor::add_occluder_mesh(const MeshData& mesh) {
+  if (!mesh.valid()) throw RenderError("AR occluder mesh is invalid (sizes disagree, an index out of range or no triangle)");
+  for (const Eigen::Vector3f& p : mesh.positions)
+    if (!p.allFinite()) throw RenderError("AR occluder mesh has a non-finite vertex");
+  impl_->context.make_current();
+  impl_->occluder_meshes.push_back(std::make_unique<GlMesh>(mesh));
+  return static_cast<int>(impl_->occluder_meshes.size()) - 1;
+}
+
+void ArCompositor::set_occluders(std::vector<ArOccluder> occluders) {
+  const int n = static_cast<int>(impl_->occluder_meshes.size());
+  for (const ArOccluder& o : occluders) {
+    if (o.mesh < 0 || o.mesh >= n)
+      throw RenderError("AR occluder names mesh " + std::to_string(o.mesh) + ", which does not exist (" +
+                        std::to_string(n) + " occluder meshes)");
+    if (!o.T_world_mesh.allFinite()) throw RenderError("AR occluder with a non-finite pose");
+  }
+  impl_->occluders = std::move(occluders);
 }
 
 void ArCompositor::set_desk_plane(const Eigen::Vector3d& normal, double d) {
@@ -285,6 +319,7 @@ ArFrame ArCompositor::compose(const RenderCamera& cam, const cv::Mat& camera_bgr
       set_model_uniforms(*s.flat, solid->T_world_solid);
       solid->mesh->draw();
     }
+    s.draw_occluders(cam);
   } else if (o.occlusion == ArOcclusion::sensor_depth) {
     glDepthFunc(GL_ALWAYS);
     s.depth_texture.upload(sensor_depth);
@@ -296,6 +331,7 @@ ArFrame ArCompositor::compose(const RenderCamera& cam, const cv::Mat& camera_bgr
     glUniform1f(s.sensor_depth->uniform("u_far"), static_cast<float>(cam.far_m));
     s.draw_fullscreen();
     glDepthFunc(GL_LESS);
+    s.draw_occluders(cam);  // where nearer than the measured depth (or none measured)
   }
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 

@@ -1,7 +1,7 @@
 # AR (issue 7): glTF loading, the compositor's occlusion against analytic projections,
 # video files and the contact sheet, the GLFW viewer under xvfb-run, `activemap ar`.
 activemap_add_test(render_ar_tests
-  SOURCES test_gltf_loader.cpp test_ar_compositor.cpp test_video_writer.cpp
+  SOURCES test_gltf_loader.cpp test_ar_compositor.cpp test_ar_occluders.cpp test_video_writer.cpp
   LIBS activemap_render opencv_imgproc opencv_imgcodecs)
 target_include_directories(render_ar_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 

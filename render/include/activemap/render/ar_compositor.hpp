@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "activemap/render/gltf_model.hpp"
+#include "activemap/render/mesh_data.hpp"
 #include "activemap/render/offscreen_renderer.hpp"
 #include "activemap/slam/geometry/pose.hpp"
 
@@ -30,10 +31,19 @@ struct ArInstance {
   Eigen::Matrix4f T_world_model = Eigen::Matrix4f::Identity();     // may include scale
 };
 
+// A real thing whose geometry the robot knows (its own arm's links at forward
+// kinematics): a mesh from add_occluder_mesh placed in the world. Drawn into the depth
+// buffer only (never colour), so it hides the virtual models behind it.
+struct ArOccluder {
+  int mesh = -1;                                                // from add_occluder_mesh
+  Eigen::Matrix4f T_world_mesh = Eigen::Matrix4f::Identity();  // may include scale
+};
+
 enum class ArOcclusion {
-  map_solids,    // the map's solids hide virtual models
-  sensor_depth,  // the depth image does (0 = no measurement = nothing in front)
-  none,          // virtual models are drawn over everything
+  map_solids,    // the map's solids and the occluders hide virtual models
+  sensor_depth,  // the depth image does (0 = no measurement = nothing in front), and the
+                 // occluders too (the arm may be missing from a noisy depth image)
+  none,          // virtual models are drawn over everything (occluders ignored)
 };
 
 struct ArOptions {
@@ -59,6 +69,13 @@ class ArCompositor {
 
   int add_model(const GltfModel& model);  // uploads meshes and textures; returns its index
   void set_solids(const std::vector<ArSolid>& solids);  // throws RenderError on a bad solid
+  // Uploads an occluder mesh (model frame, m); returns its index. Throws RenderError on
+  // an invalid mesh (MeshData::valid) or non-finite positions.
+  int add_occluder_mesh(const MeshData& mesh);
+  // The occluders drawn by the next compose() calls (replaces the earlier ones). Throws
+  // RenderError on an unknown mesh index or a non-finite pose; then nothing changes. The
+  // wireframe does not draw them.
+  void set_occluders(std::vector<ArOccluder> occluders);
   // The desk plane the contact shadows lie on: z = z_m (a world with z up), or any plane
   // normal . x + d = 0 with its normal pointing up (normal of any length > 0; a recorded
   // camera's world, whose up is the table's normal). Throws RenderError on a zero normal.
