@@ -1,5 +1,5 @@
 activemap_add_test(test_hw_scene
-  SOURCES test_scene_loader.cpp test_obj_mesh_loader.cpp
+  SOURCES test_scene_loader.cpp test_scene_observer.cpp test_obj_mesh_loader.cpp
   LIBS activemap_hw)
 target_include_directories(test_hw_scene PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 activemap_add_test(test_hw_sensor

@@ -151,6 +151,36 @@ void read_arm(const YAML::Node& n, const std::filesystem::path& file,
   r.report_unknown_keys();
 }
 
+// observer: {eye, target, width, height, fx, fy, cx, cy}; what is not given comes from
+// default_observer (the desk and arm already read). cx, cy default to the image centre.
+void read_observer(const YAML::Node& n, const std::filesystem::path& file, std::vector<SceneError>* errors,
+                   Scene* scene) {
+  YamlFieldReader r(n, "observer", file, errors);
+  if (!r.ok()) return;
+  ObserverSpec& o = scene->observer;
+  o.given = true;
+  auto& K = o.intrinsics;
+  r.read_int("width", &K.width, false, 16, 8192);
+  r.read_int("height", &K.height, false, 16, 8192);
+  r.read_double("fx", &K.fx, false, 1.0);
+  r.read_double("fy", &K.fy, false, 1.0);
+  K.cx = 0.5 * (K.width - 1);
+  K.cy = 0.5 * (K.height - 1);
+  r.read_double("cx", &K.cx, false);
+  r.read_double("cy", &K.cy, false);
+  const ObserverSpec fallback = default_observer(scene->desk, scene->arm.T_world_base.translation(), K);
+  o.eye = fallback.eye;
+  o.target = fallback.target;
+  const bool has_eye = r.read_vec3("eye", &o.eye);
+  const bool has_target = r.read_vec3("target", &o.target);
+  if ((o.target - o.eye).norm() < 1e-3) {
+    const std::string key = has_eye ? "eye" : has_target ? "target" : "";
+    r.error(key.empty() ? r.line() : r.line_of(key),
+            "observer: eye and target are less than 1 mm apart (the camera would look nowhere)");
+  }
+  r.report_unknown_keys();
+}
+
 void read_detector(const YAML::Node& n, const std::filesystem::path& file,
                    std::vector<SceneError>* errors, DetectorSpec* d) {
   YamlFieldReader r(n, "detector", file, errors);
@@ -388,6 +418,8 @@ SceneLoadResult load_scene(const std::filesystem::path& file) {
   if (auto n = top.node("sensor_noise")) read_noise(n, file, &errors, &scene.noise);
   if (auto n = top.node("arm")) read_arm(n, file, dir, &errors, &scene.arm);
   if (auto n = top.node("detector")) read_detector(n, file, &errors, &scene.detector);
+  if (auto n = top.node("observer")) read_observer(n, file, &errors, &scene);
+  else scene.observer = default_observer(scene.desk, scene.arm.T_world_base.translation());
   const YAML::Node objects = top.node("objects");
   if (!objects) {
     top.error(top.line(), "missing required key 'objects' (a list, may be empty: objects: [])");

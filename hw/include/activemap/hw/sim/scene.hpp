@@ -48,6 +48,29 @@ struct CameraSpec {
 };
 
 // Depth sigma(z) = a + b (z - z0)^2 (m); RGB noise sigma in 8-bit levels.
+// An external camera for the AR videos (not the wrist camera): where it stands and the
+// point it looks at, world frame. The default (default_observer) shows the desk and the
+// arm together, from the desk's side (-y) and above.
+struct ObserverSpec {
+  Eigen::Vector3d eye{0.970, -1.133, 0.966};     // world, m (default_observer of the default desk and arm)
+  Eigen::Vector3d target{0.345, -0.051, 0.245};  // the point it looks at, world, m
+  slam::PinholeCamera intrinsics;            // default 640x480, fx = fy = 525, cx 319.5, cy 239.5
+  bool given = false;                        // the scene file has an observer: section
+  // OpenCV axes (x right, y down, z forward along target - eye); world z up => image up.
+  // Looking straight down (or up) there is no up direction: world +x is image up then.
+  // Throws std::invalid_argument when eye and target coincide (the loader rejects that).
+  slam::Isometry3 T_world_camera() const;
+};
+
+// The default observer for a desk and an arm base (world, m) seen through K: it looks
+// from the desk's -y side turned 30 deg towards +x (away from the arm), 30 deg above the
+// horizontal, at a point between the arm base and the desk centre chosen so that the
+// picture is centred, as close as it can while the desk (top and bottom corners) and the
+// arm's region (0.1 m around its base, 0.75 m up) project at least 5 % of the image size
+// inside every border (so do the objects on the desk, up to 0.45 m tall or so).
+ObserverSpec default_observer(const DeskSpec& desk, const Eigen::Vector3d& arm_base_world,
+                              const slam::PinholeCamera& K = {});
+
 struct SensorNoiseSpec {
   bool enabled = true;
   double depth_sigma_a = 0.0012;
@@ -120,6 +143,7 @@ struct Scene {
   SensorNoiseSpec noise;
   ArmSpec arm;
   DetectorSpec detector;
+  ObserverSpec observer;  // always filled: default_observer when the file gives none
   std::vector<SceneObject> objects;
 
   slam::Isometry3 T_world_object(size_t i) const { return objects[i].T_world_object(desk.height); }
