@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -33,7 +34,10 @@ TEST(WorldKinematic, PushesACubeAlongItsExactPath) {
   const BodyId cube = world.add_virtual_body(box_hull(Eigen::Vector3d::Constant(0.025)), 500.0, cube_start);
   const BodyId arm = world.add_virtual_body(box_hull(Eigen::Vector3d::Constant(0.05)), 1000.0,
                                             at(0.05, 0.0, 0.05), true);
-  for (int i = 0; i < 120; ++i) world.step(kH);  // the cube settles on the desk
+  // The cube settles on the desk for 4 s: past Bullet's 2 s before a body at rest goes
+  // to sleep, so the box must wake it.
+  constexpr int kSettle = 960;
+  for (int i = 0; i < kSettle; ++i) world.step(kH);
   ASSERT_NEAR(world.T_world_body_latest(cube).translation().x(), 0.20, 1e-3);
 
   int arm_cube_contacts = 0;
@@ -53,7 +57,7 @@ TEST(WorldKinematic, PushesACubeAlongItsExactPath) {
     target = at(0.05 + 0.01 * k, 0.0, 0.05);
     world.drive_kinematic(arm, target);
     world.step(8 * kH);
-    ASSERT_EQ(world.internal_steps(), 120 + 8 * k);
+    ASSERT_EQ(world.internal_steps(), kSettle + 8 * k);
     // Exactly at the target after the call, never pushed back by the cube; the rendered
     // (interpolated) pose lags one internal step: 7/8 of the way.
     EXPECT_LT(pose_error(world.T_world_body_latest(arm), target), 1e-12) << "step " << k;
@@ -71,6 +75,8 @@ TEST(WorldKinematic, PushesACubeAlongItsExactPath) {
   for (double v : arm_speeds_mps) EXPECT_NEAR(v, 0.01 / 8 / kH, 1e-9);
   const Eigen::Vector3d moved = world.T_world_body_latest(cube).translation() - cube_start.translation();
   EXPECT_GT(moved.norm(), 0.02);
+  std::printf("pushed cube: moved %.4f m (x %+.4f, y %+.4f, z %+.4f), %d box-cube contact points\n", moved.norm(),
+              moved.x(), moved.y(), moved.z(), arm_cube_contacts);
   // Pushed ahead of the box: its back face at least at the box's front face (x = 0.35).
   EXPECT_GT(world.T_world_body_latest(cube).translation().x(), 0.35 + 0.025 - 2e-3);
   EXPECT_TRUE(world.fallen_bodies().empty());
