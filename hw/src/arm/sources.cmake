@@ -7,6 +7,7 @@ find_package(fcl 0.7 REQUIRED CONFIG)      # imported target fcl (pulls ccd, oct
 target_sources(activemap_hw PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/urdf_chain_builder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stl_mesh.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/arm_link_meshes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/arm_model.cpp
   ${CMAKE_CURRENT_LIST_DIR}/inverse_kinematics.cpp
   ${CMAKE_CURRENT_LIST_DIR}/arm_collision.cpp

@@ -9,4 +9,5 @@ activemap_add_test(arm_tests
     test_joint_path.cpp
     test_sim_arm.cpp
     test_candidate_views.cpp
+    test_arm_link_meshes.cpp
   LIBS activemap_hw)
