@@ -17,3 +17,7 @@ activemap_add_test(test_hw_replay_detections
   SOURCES test_replay_detections.cpp
   LIBS activemap_hw opencv_imgcodecs)
 target_include_directories(test_hw_replay_detections PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+activemap_add_test(test_hw_sim_camera_arm
+  SOURCES test_sim_camera_arm.cpp
+  LIBS activemap_hw opencv_imgproc)
+target_include_directories(test_hw_sim_camera_arm PRIVATE ${CMAKE_SOURCE_DIR}/tests)

@@ -3,6 +3,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "activemap/hw/arm/arm_link_meshes.hpp"
+#include "activemap/hw/arm/arm_model.hpp"
+
 #include "activemap/hw/sim/sensor_noise.hpp"
 #include "activemap/hw/sim/sim_detector.hpp"
 #include "activemap/render/mesh_data.hpp"
@@ -23,6 +26,11 @@ int load_texture(render::OffscreenRenderer& r, const std::filesystem::path& p,
 
 Eigen::Matrix4f to_matrix(const slam::Isometry3& T) { return T.matrix().cast<float>(); }
 }  // namespace
+
+struct SimCamera::ArmMeshes {
+  std::vector<arm::ArmLinkMesh> meshes;
+  std::vector<int> render_mesh;  // renderer mesh id of each
+};
 
 SimCamera::SimCamera(const Scene& scene, SimCameraOptions options)
     : scene_(scene), options_(options), renderer_(std::make_unique<render::OffscreenRenderer>()) {
@@ -68,6 +76,8 @@ SimCamera::SimCamera(const Scene& scene, SimCameraOptions options)
     it.instance_id = static_cast<uint16_t>(i + 1);
     items.push_back(it);
   }
+  scene_items_ = items;
+  object_visible_.assign(scene_.objects.size(), true);
   renderer_->set_items(std::move(items));
   std::vector<render::DirectionalLight> lights;
   for (const auto& l : scene_.lights)
@@ -78,13 +88,70 @@ SimCamera::SimCamera(const Scene& scene, SimCameraOptions options)
 
 SimCamera::~SimCamera() = default;
 
+void SimCamera::set_arm(const arm::ArmModel& model) {
+  auto meshes = std::make_unique<ArmMeshes>();
+  meshes->meshes = arm::load_arm_link_meshes(model);
+  for (const auto& m : meshes->meshes) meshes->render_mesh.push_back(renderer_->add_mesh(arm::arm_render_mesh(m.mesh)));
+  arm_ = std::move(meshes);
+  arm_model_ = &model;
+  arm_q_ = model.home();
+}
+
+void SimCamera::set_arm_joints(const arm::JointVector& q) {
+  if (!arm_model_) throw std::logic_error("SimCamera::set_arm_joints before set_arm");
+  arm_model_->check_size(q);
+  arm_q_ = q;
+}
+
+void SimCamera::set_object_pose(size_t i, const slam::Isometry3& T_world_object) {
+  if (i >= scene_.objects.size())
+    throw std::out_of_range("SimCamera::set_object_pose: no object " + std::to_string(i) + " (the scene has " +
+                            std::to_string(scene_.objects.size()) + ")");
+  const SceneObject& o = scene_.objects[i];
+  scene_items_[1 + i].T_world_model =
+      o.is_mesh() ? (T_world_object * o.T_object_mesh).matrix().cast<float>() : to_matrix(T_world_object);
+}
+
+void SimCamera::set_object_visible(size_t i, bool visible) {
+  if (i >= scene_.objects.size())
+    throw std::out_of_range("SimCamera::set_object_visible: no object " + std::to_string(i) + " (the scene has " +
+                            std::to_string(scene_.objects.size()) + ")");
+  object_visible_[i] = visible;
+}
+
+void SimCamera::update_items() {
+  std::vector<render::RenderItem> items;
+  items.reserve(scene_items_.size() + (arm_ ? arm_->meshes.size() : 0));
+  items.push_back(scene_items_[0]);
+  for (size_t i = 0; i < object_visible_.size(); ++i)
+    if (object_visible_[i]) items.push_back(scene_items_[1 + i]);
+  if (arm_model_) {
+    const auto T_world_mesh = arm::T_world_link_meshes(*arm_model_, arm_->meshes, arm_q_);
+    for (size_t k = 0; k < arm_->meshes.size(); ++k) {
+      render::RenderItem it;
+      it.mesh = arm_->render_mesh[k];
+      it.T_world_model = to_matrix(T_world_mesh[k]);
+      it.colour = Eigen::Vector3f(1, 1, 1);  // the mesh's vertex colours
+      it.instance_id = kArmInstanceId;
+      it.specular = 0.3f;
+      items.push_back(it);
+    }
+  }
+  renderer_->set_items(std::move(items));
+}
+
+render::RenderFrame SimCamera::render_view(const render::RenderCamera& camera) {
+  update_items();
+  return renderer_->render(camera);
+}
+
 SimFrame SimCamera::capture(const slam::Isometry3& T_world_camera, uint64_t index, double timestamp) {
   render::RenderCamera cam;
   cam.K = scene_.camera.intrinsics;
   cam.T_world_camera = T_world_camera;
   cam.near_m = scene_.camera.near_m;
   cam.far_m = scene_.camera.far_m;
-  render::RenderFrame rf = renderer_->render(cam);
+  render::RenderFrame rf = render_view(cam);
 
   SimFrame f;
   f.timestamp = timestamp;

@@ -1,5 +1,7 @@
 #include "activemap/hw/sim/sim_detector.hpp"
 
+#include "activemap/hw/sim/sim_camera.hpp"
+
 #include <algorithm>
 #include <map>
 #include <random>
@@ -43,6 +45,7 @@ std::vector<slam::Detection> detect_from_ids(const cv::Mat& ids,
   const double W = ids.cols, H = ids.rows;
   std::vector<slam::Detection> out;
   for (const IdStatistics& s : id_statistics(ids)) {
+    if (s.id == kDeskInstanceId || s.id == kArmInstanceId) continue;  // never objects
     if (s.id >= class_of_id.size() || class_of_id[s.id].empty()) continue;
     if (s.pixels < spec.min_pixels) continue;
     // Draw every random number for every object, used or not, so that changing one
