@@ -12,10 +12,15 @@ class NoisyExecution {
  public:
   NoisyExecution(const arm::ArmModel& model, double sigma_rad, uint64_t seed)
       : model_(model), sigma_(sigma_rad), rng_(seed) {}
-  slam::Isometry3 operator()(const arm::JointVector& q) {
-    arm::JointVector n = q;
-    for (Eigen::Index i = 0; i < n.size(); ++i) n[i] += sigma_ * noise_(rng_);
-    return model_.T_world_ee(n);
+  struct Executed {
+    arm::JointVector q;  // the joints reached, rad
+    slam::Isometry3 T_world_ee = slam::Isometry3::Identity();  // FK of q
+  };
+  Executed operator()(const arm::JointVector& q) {
+    Executed e{q};
+    for (Eigen::Index i = 0; i < e.q.size(); ++i) e.q[i] += sigma_ * noise_(rng_);
+    e.T_world_ee = model_.T_world_ee(e.q);
+    return e;
   }
 
  private:

@@ -3,7 +3,9 @@
 // room's grasp trial exactly (the same lift to the last bit); the held box is put away
 // (its body leaves the world); a map object with no true object, or one the simulator was
 // not given, is refused without the world moving; a frame sink gets a frame at once and
-// one per frame period of motion.
+// one per frame period of motion; the arm's readings follow the hand in every frame (FK of
+// the joints it reads is the world's hand pose), and with follow_approach the hand goes from
+// home along the planned approach without joint jumps.
 #include <gtest/gtest.h>
 
 #include "activemap/hw/grasp/scene_grasp_world.hpp"
@@ -121,6 +123,78 @@ TEST(SimManipulator, AFrameSinkGetsAFrameAtOnceAndOnePerFramePeriod) {
   EXPECT_EQ(frames, 1 + 4);
   ASSERT_TRUE(sim.raise_hand(0.012, 0.1).ok());  // 0.12 s at 0.1 m/s: three frames
   EXPECT_EQ(frames, 1 + 4 + 3);
+}
+
+// In every frame of a grasp the joints the arm reads put the hand where the world has it.
+void expect_reading_is_the_hand(const SimManipulator& sim, const physics::GraspWorld& world, double pad_front_z_m) {
+  const ArmReading r = sim.reading();
+  const auto& model = test::mico();
+  EXPECT_LT(arm::position_error_m(r.T_world_ee, world.ee_pose()), 1e-3);
+  EXPECT_LT(arm::rotation_error_rad(r.T_world_ee, world.ee_pose()), 2e-3);
+  EXPECT_LT(arm::position_error_m(r.T_world_ee, model.T_world_ee(r.q)), 1e-9);
+  EXPECT_EQ(r.finger_gap_m, world.finger_gap_m());
+  EXPECT_EQ(r.pad_front_z_m, pad_front_z_m);
+}
+
+TEST(SimManipulator, TheReadingsFollowTheHandInEveryFrameOfAGraspAndACarry) {
+  const sim::Scene scene = one_box_scene();
+  const slam::ObjectMap map = map_of(scene);
+  const GraspPlan plan = test::planner().plan(map, 0, test::mico().home());
+  ASSERT_TRUE(plan.ok) << plan.why;
+  SimManipulatorOptions options;
+  options.joint_noise_rad = 0.002;
+  SimManipulator sim(scene, test::mico(), map, options);
+  int frames = 0;
+  sim.set_frame_sink([&](const physics::GraspWorld& world, double pad_front_z_m) {
+    expect_reading_is_the_hand(sim, world, pad_front_z_m);
+    ++frames;
+  });
+  const auto report = sim.grasp(map.objects[0], planned(plan.chosen()), GraspMotion{});
+  ASSERT_TRUE(report.ok()) << report.why();
+  EXPECT_TRUE(report->held) << report->why;
+  EXPECT_GT(frames, 50);
+  // The carry's Cartesian motion, then back to planned joints: the readings end at them
+  // (up to the joint noise).
+  slam::Isometry3 T = sim.world().ee_pose();
+  T.translation() += Eigen::Vector3d(-0.05, 0.10, 0.03);
+  ASSERT_TRUE(sim.move_hand({T}, 0.1).ok());
+  ASSERT_TRUE(sim.move_to(plan.chosen().q_pregrasp, 0.1).ok());
+  EXPECT_LT(test::mico().distance(sim.reading().q, plan.chosen().q_pregrasp), 0.02);
+}
+
+TEST(SimManipulator, FollowingTheApproachTheHandStartsAtHomeAndTheJointsNeverJump) {
+  const sim::Scene scene = one_box_scene();
+  const slam::ObjectMap map = map_of(scene);
+  const auto& model = test::mico();
+  const GraspPlan plan = test::planner().plan(map, 0, model.home());
+  ASSERT_TRUE(plan.ok) << plan.why;
+  const GraspCandidate& c = plan.chosen();
+  ASSERT_GE(c.approach.q.size(), 2u);
+  SimManipulatorOptions options;
+  options.joint_noise_rad = 0.002;
+  options.follow_approach = true;
+  SimManipulator sim(scene, model, map, options);
+  EXPECT_EQ(model.distance(sim.reading().q, model.home()), 0.0);
+  EXPECT_LT(arm::position_error_m(sim.world().ee_pose(), model.T_world_ee(model.home())), 1e-9);
+  std::vector<arm::JointVector> readings;
+  sim.set_frame_sink([&](const physics::GraspWorld& world, double pad_front_z_m) {
+    expect_reading_is_the_hand(sim, world, pad_front_z_m);
+    readings.push_back(sim.reading().q);
+  });
+  const auto report = sim.grasp(map.objects[0], planned(c), GraspMotion{});
+  ASSERT_TRUE(report.ok()) << report.why();
+  EXPECT_TRUE(report->held) << report->why;
+  ASSERT_GT(readings.size(), 10u);
+  EXPECT_EQ(model.distance(readings.front(), model.home()), 0.0);
+  double max_step = 0.0, closest_to_pregrasp = 1e9;
+  for (size_t k = 1; k < readings.size(); ++k) {
+    max_step = std::max(max_step, (readings[k] - readings[k - 1]).cwiseAbs().maxCoeff());
+    closest_to_pregrasp = std::min(closest_to_pregrasp, model.distance(readings[k], c.q_pregrasp));
+  }
+  EXPECT_LT(max_step, 0.1);               // rad between frames
+  EXPECT_LT(closest_to_pregrasp, 0.02);   // it went through the (noisy) pre-grasp
+  // The approach took as long as the planned path (at least), not an instant.
+  EXPECT_GE(sim.time_s(), 0.9 * c.approach.duration_s() + 0.1 + GraspMotion{}.close_s + GraspMotion{}.hold_s - 1e-6);
 }
 
 }  // namespace

@@ -52,6 +52,7 @@ class RecordingManipulator final : public hw::Manipulator {
     return record({"wait", -1, duration_s});
   }
   double time_s() const override { return clock_s_; }
+  hw::ArmReading reading() const override { return {}; }  // no arm: nothing to read back
 
   // The map ids of the grasp calls, in order.
   std::vector<int> grasped_ids() const {

@@ -48,9 +48,21 @@ struct GraspReport {
   std::string why;               // when !held, for a person
 };
 
+// What the arm reads back at a moment: its joint encoders, the hand pose they give and
+// the gripper's finger positions.
+struct ArmReading {
+  arm::JointVector q;                                        // joint readings, rad
+  slam::Isometry3 T_world_ee = slam::Isometry3::Identity();  // FK of q
+  double finger_gap_m = 0.0;                                 // between the pads
+  double pad_front_z_m = 0.0;                                // the pads' far end, ee z
+};
+
 class Manipulator {
  public:
   virtual ~Manipulator() = default;
+
+  // The arm's readings now (also during a motion, e.g. from a frame callback).
+  virtual ArmReading reading() const = 0;
 
   // Grasps map object `target` (what the robot believes stands there) by `grasp` (see
   // GraspMotion). A report either way, held or not; after a grasp that does not hold, the

@@ -5,6 +5,9 @@
 // force-limited finger pads from its URDF geometry. Planned joints are executed with the
 // arm's joint noise (seeded Gaussian per joint, the scene's encoder sigma unless given) and
 // the hand goes to FK of the noisy joints; the carry's hand poses are followed as planned.
+// The joint readings (reading()) follow the hand at every moment: the noisy executed joints
+// where the hand went to planned joints, IK seeded from the previous joints along the
+// Cartesian motions between them (hw/src/grasp/joint_follower.hpp).
 // The map the sessions start from is matched to the true objects once, at construction
 // (map_scene_match.hpp): that is how a grasp of a map object finds its body. Truth stays on
 // this side: the sessions see only hw::Manipulator; the commands read the match and the
@@ -32,6 +35,11 @@ struct SimManipulatorOptions {
   uint64_t seed = 1;              // the joint noise
   bool hollow_cups = false;       // every true cup a hollow cup (placement into cups)
   double frame_dt_s = 1.0 / 15.0; // a frame every this many simulated seconds (with a frame sink)
+  // true: the hand starts at FK(home) and a grasp goes from where the hand is to the
+  // pre-grasp along PlannedGrasp::approach, in joint space (frame-long pieces of hand motion
+  // to FK of the path's joints, the last the noisy pre-grasp); false: the hand starts 5 cm
+  // behind FK(home) and is put at the pre-grasp (the results of issue 8 / 14).
+  bool follow_approach = false;
 };
 
 // Called with the world and the pads' far end (end-effector z, m) once per frame.
@@ -39,6 +47,7 @@ using GraspWorldFrameSink = std::function<void(const physics::GraspWorld& world,
 
 class FramedMotion;
 class NoisyExecution;
+class JointFollower;
 
 class SimManipulator final : public Manipulator {
  public:
@@ -61,6 +70,9 @@ class SimManipulator final : public Manipulator {
   Status put_away() override;
   Status wait(double duration_s) override;
   double time_s() const override;
+  // The joints the arm reads now (the noisy executed joints, or those following the hand),
+  // FK of them, the finger gap and the pads' far end; valid inside the frame sink too.
+  ArmReading reading() const override;
 
   // Truth, for evaluation and reports only.
   const sim::Scene& scene() const { return scene_; }
@@ -77,6 +89,7 @@ class SimManipulator final : public Manipulator {
   std::unique_ptr<physics::GraspWorld> world_;
   std::unique_ptr<FramedMotion> motion_;
   std::unique_ptr<NoisyExecution> executed_;
+  std::unique_ptr<JointFollower> joints_;
   std::vector<int> map_ids_, true_of_map_;  // the starting map's ids and their true objects
   int held_ = -1;                           // the true object in the hand after a grasp that holds
 };
