@@ -86,7 +86,8 @@ int run_place(const PlaceOptions& o) {
       return session.status().kind() == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
     }
     std::filesystem::create_directories(o.out);
-    video = std::make_unique<PlaceVideo>(*scene, hw::grasp::gripper_geometry(*model), o.out / "place.mp4", o.fps);
+    video = std::make_unique<PlaceVideo>(*scene, hw::grasp::gripper_geometry(*model), o.out / "place.mp4", o.fps,
+                                         &*sim, &*model);
     spdlog::info("{}: {} goal(s) from the map", o.task, session->goals().size());
     sim->set_frame_sink([&](const physics::GraspWorld& w, double pad_front_z_m) {
       video->add_frame(w, pad_front_z_m);
@@ -103,6 +104,8 @@ int run_place(const PlaceOptions& o) {
     for (const auto& g : run->goals) executed.push_back({g.goal, g.placed});
     check = hw::grasp::check_place_task(*sim, *task, executed);
     video->close();
+    spdlog::info("video: {} frames, {:.1f} ms rendering per frame", video->writer().frames_written(),
+                 1000.0 * video->mean_render_s());
     write_png_atomic(o.out / "place_sheet.png", video->contact_sheet());
   } catch (const render::RenderError& e) {
     std::fprintf(stderr, "activemap place: the renderer or the video writer failed: %s\n", e.what());
@@ -155,6 +158,7 @@ int run_place(const PlaceOptions& o) {
   j["goals"] = goals_json;
   j["true_left_out"] = check->true_left_out;  // true objects of the task's class no goal moved (map misses)
   j["video"] = video->writer().path().filename().string();
+  j["video_render_ms_per_frame"] = 1000.0 * video->mean_render_s();
   slam::io::write_file_atomic(o.out / "place.json", j.dump(2) + "\n");
 
   std::ostringstream md;

@@ -1,5 +1,8 @@
 #include "place_video.hpp"
 
+#include <chrono>
+#include <stdexcept>
+
 #include "activemap/render/mesh_data.hpp"
 
 namespace activemap::app {
@@ -21,10 +24,25 @@ Eigen::Vector3f class_colour(const std::string& cls) {
 }  // namespace
 
 PlaceVideo::PlaceVideo(const hw::sim::Scene& scene, const hw::grasp::GripperGeometry& gripper,
-                       const std::filesystem::path& requested, double fps)
-    : scene_(scene), gripper_(gripper) {
-  cube_ = renderer_.add_mesh(render::make_cuboid(Eigen::Vector3d::Constant(0.5), 0.0));
-  cylinder_ = renderer_.add_mesh(render::make_cylinder(0.5, 0.5, 32, 0.0));
+                       const std::filesystem::path& requested, double fps, const hw::Manipulator* arm,
+                       const hw::arm::ArmModel* arm_model)
+    : scene_(scene), gripper_(gripper), arm_(arm) {
+  if ((arm == nullptr) != (arm_model == nullptr))
+    throw std::invalid_argument("PlaceVideo: the arm needs both the manipulator and its model");
+  if (arm_model) {
+    hw::sim::SimCameraOptions no_noise;
+    no_noise.sensor_noise = false;
+    no_noise.detector_noise = false;
+    no_noise.masks = false;
+    sim_camera_ = std::make_unique<hw::sim::SimCamera>(scene, no_noise);
+    sim_camera_->set_arm(*arm_model);
+  } else {
+    renderer_ = std::make_unique<render::OffscreenRenderer>();
+  }
+  if (renderer_) {
+    cube_ = renderer_->add_mesh(render::make_cuboid(Eigen::Vector3d::Constant(0.5), 0.0));
+    cylinder_ = renderer_->add_mesh(render::make_cylinder(0.5, 0.5, 32, 0.0));
+  }
   std::vector<render::DirectionalLight> lights;
   for (const auto& l : scene.lights) {
     render::DirectionalLight d;
@@ -34,8 +52,10 @@ PlaceVideo::PlaceVideo(const hw::sim::Scene& scene, const hw::grasp::GripperGeom
     lights.push_back(d);
   }
   if (lights.empty()) lights.push_back({});
-  renderer_.set_lights(lights, static_cast<float>(scene.ambient));
-  renderer_.set_background({0.08f, 0.08f, 0.1f});
+  if (renderer_) {
+    renderer_->set_lights(lights, static_cast<float>(scene.ambient));
+    renderer_->set_background({0.08f, 0.08f, 0.1f});
+  }
   // Behind and above the arm's base, looking at the desk's centre (OpenCV axes).
   const Eigen::Vector3d eye(-0.45, 0.0, 0.80);
   const Eigen::Vector3d target(scene.desk.centre.x(), scene.desk.centre.y(), scene.desk.height + 0.12);
@@ -54,6 +74,32 @@ PlaceVideo::PlaceVideo(const hw::sim::Scene& scene, const hw::grasp::GripperGeom
 }
 
 void PlaceVideo::add_frame(const physics::GraspWorld& world, double pad_front_z_m) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const cv::Mat bgr = sim_camera_ ? render_scene(world) : render_solids(world, pad_front_z_m);
+  render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++frames_;
+  writer_->write(bgr);
+  if (world.time_s() >= next_keep_s_) {
+    kept_.push_back(bgr.clone());
+    next_keep_s_ = world.time_s() + kSheetEveryS;
+  }
+}
+
+cv::Mat PlaceVideo::render_scene(const physics::GraspWorld& world) {
+  for (size_t i = 0; i < world.object_count() && i < scene_.objects.size(); ++i) {
+    const bool present = world.present(i);
+    sim_camera_->set_object_visible(i, present);
+    if (present) sim_camera_->set_object_pose(i, world.object_pose(i));
+  }
+  const hw::ArmReading reading = arm_->reading();
+  if (reading.q.size() > 0) sim_camera_->set_arm_joints(reading.q);
+  render::RenderCamera camera = camera_;
+  camera.near_m = scene_.camera.near_m;
+  camera.far_m = std::max(scene_.camera.far_m, 4.0);
+  return sim_camera_->render_view(camera).bgr;
+}
+
+cv::Mat PlaceVideo::render_solids(const physics::GraspWorld& world, double pad_front_z_m) {
   std::vector<render::RenderItem> items;
   render::RenderItem desk;
   desk.mesh = cube_;
@@ -93,13 +139,8 @@ void PlaceVideo::add_frame(const physics::GraspWorld& world, double pad_front_z_
                                                                               gripper_.pad_width_m, gripper_.pad_length_m));
     items.push_back(pad);
   }
-  renderer_.set_items(std::move(items));
-  const cv::Mat bgr = renderer_.render(camera_).bgr;
-  writer_->write(bgr);
-  if (world.time_s() >= next_keep_s_) {
-    kept_.push_back(bgr.clone());
-    next_keep_s_ = world.time_s() + kSheetEveryS;
-  }
+  renderer_->set_items(std::move(items));
+  return renderer_->render(camera_).bgr;
 }
 
 cv::Mat PlaceVideo::contact_sheet() const {
