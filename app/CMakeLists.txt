@@ -33,6 +33,9 @@ add_executable(activemap
   ar_command.cpp
   ar_recorded.cpp
   ar_table_point.cpp
+  mission_video.cpp
+  session_placements.cpp
+  session_command.cpp
 )
 target_link_libraries(activemap PRIVATE activemap_pipeline activemap_hw activemap_render activemap_physics activemap_slam
                                         CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json

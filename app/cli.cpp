@@ -309,6 +309,31 @@ int run_cli(int argc, char** argv) {
   grasp_cmd->add_option("--force", grasp.force_n, "Finger force limit, N")->capture_default_str();
   grasp_cmd->add_option("--out", grasp.out, "Output folder (created)")->required();
 
+  // session
+  SessionOptions session;
+  auto* session_cmd = cli.add_subcommand(
+      "session",
+      "The whole mission on the simulated desk: explore with the object strategy (explore's files in\n"
+      "OUT/explore), run a pick-and-place task on the map while the map follows the moved objects, with\n"
+      "virtual glTF models in an AR physics world that holds the map, the arm's links and the held object;\n"
+      "the wrist camera re-observes each placed object. Writes wrist.mp4 and observer.mp4 (AR, arm drawn),\n"
+      "wrist_sheet.png, observer_sheet.png, map_before.json/.glb, map_after.json/.glb, session.json,\n"
+      "report.md and run.json. Exit 0 when the task succeeds");
+  session_cmd->add_option("--scene", session.scene, "Scene YAML file")->capture_default_str();
+  session_cmd->add_option("--task", session.task, "pick | blocks-into-cup | sort-cups | sort-bottles")
+      ->capture_default_str();
+  session_cmd->add_option("--model", session.models, "glTF/glb model (repeatable: one virtual model each)")->required();
+  session_cmd->add_option("--drop", session.drop,
+                          "\"x y z\" (m): where a model is dropped (repeatable; the first models; the rest are put on\n"
+                          "the first task object, beside it, then on free desk spots)");
+  session_cmd->add_option("--size", session.size_m, "Each model's longest horizontal extent, m")->capture_default_str();
+  session_cmd->add_option("--density", session.density, "Virtual models' density, kg/m^3")->capture_default_str();
+  session_cmd->add_option("--steps", session.steps, "NBV step budget of the exploration")->capture_default_str();
+  session_cmd->add_option("--seed", session.seed, "Seed of the exploration, the sensor noise and the joint noise");
+  session_cmd->add_option("--fps", session.fps, "Video frames per simulated second")->capture_default_str();
+  session_cmd->add_flag("--window", session.window, "Show the observer view in a GLFW window (needs a display)");
+  session_cmd->add_option("--out", session.out, "Output folder (created)")->required();
+
   // place
   PlaceOptions place;
   auto* place_cmd = cli.add_subcommand(
@@ -452,6 +477,7 @@ int run_cli(int argc, char** argv) {
   }
   if (*grasp_cmd) return run_grasp(grasp);
   if (*place_cmd) return run_place(place);
+  if (*session_cmd) return run_session(session);
   if (*ar_cmd) {
     arc.live = ar_live->count() > 0;
     return run_ar(arc);

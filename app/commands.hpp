@@ -184,6 +184,25 @@ struct PlaceOptions {
 };
 int run_place(const PlaceOptions& o);
 
+// activemap session --scene FILE --task TASK --model FILE.glb ... --out DIR: the whole mission
+// on the simulated desk (issue 16; app/session_command.cpp): explore (object strategy), a
+// pick-and-place task with the living map, virtual models in the AR physics world with the
+// arm, wrist.mp4 and observer.mp4, the maps before and after, session.json, report.md.
+struct SessionOptions {
+  std::filesystem::path scene = "assets/scenes/default.yaml";
+  std::string task = "blocks-into-cup";     // pick | blocks-into-cup | sort-cups | sort-bottles
+  std::vector<std::filesystem::path> models;  // glTF / glb, one virtual model each
+  std::vector<std::string> drop;            // "x y z" (m): where the first models are dropped
+  double size_m = 0.06;                     // each model's longest horizontal extent, m
+  double density = 300.0;                   // kg/m^3
+  int steps = 10;                           // NBV step budget of the exploration
+  std::optional<uint64_t> seed;             // exploration, noise, joint noise (default: explore's)
+  double fps = 15.0;                        // video frames per simulated second
+  bool window = false;
+  std::filesystem::path out;
+};
+int run_session(const SessionOptions& o);
+
 // activemap ar (--run DIR | --scene FILE --map map.json) --model FILE.glb --drop "x y z"
 // --out ar.mp4: virtual glTF models dropped, placed or fixed in the mapped desk, hidden by
 // and colliding with the map's objects (app/ar_command.cpp); MP4 (or MJPG .avi), a contact

@@ -53,23 +53,30 @@ int run_explore(const ExploreOptions& o) {
     std::fprintf(stderr, "activemap explore: %s\n", explored.why().c_str());
     return exit_code(explored.status());
   }
-  const pipeline::ExploreResult& r = explored->result;
-  const std::string& strategy = o.exploration.strategy;
-  if (r.mapped_frames == 0) {
+  if (explored->result.mapped_frames == 0) {
     std::fprintf(stderr, "activemap explore: no frame could be mapped (no reachable view, or no table plane)\n");
     return kExitFailure;
   }
-  const double loop_s = seconds_since(t0);
+  write_explore_run(o.out, *scene, o, *explored, seconds_since(t0));
+  return kExitOk;
+}
+
+void write_explore_run(const std::filesystem::path& out, const hw::sim::Scene& scene_ref, const ExploreOptions& o,
+                       const SceneExploration& explored, double loop_s) {
+  const hw::sim::Scene* scene = &scene_ref;
+  const auto t0 = Clock::now();
+  const pipeline::ExploreResult& r = explored.result;
+  const std::string& strategy = o.exploration.strategy;
   const std::string title = "Exploration of " + scene->file.filename().string() + " (" + strategy + ", seed " +
                             std::to_string(o.exploration.seed) + ", tracked poses)";
-  const slam::eval::SceneObjectMetrics& metrics = explored->metrics;
-  write_map_results(o.out, r.map, r.last_frame, r.last_pose, &metrics, title);
-  slam::io::write_file_atomic(o.out / "trajectory.tum", hw::replay::tum_trajectory_text(r.tracked));
-  slam::io::write_file_atomic(o.out / "views.json", views_json(r, strategy));
-  write_top_view_png(o.out / "top_view.png", *scene, r, title);
-  write_entropy_png(o.out / "entropy.png", r, strategy);
-  const double wall_s = seconds_since(t0);
-  slam::io::write_file_atomic(o.out / "report.md", explore_report_markdown(*scene, r, strategy, metrics, wall_s));
+  const slam::eval::SceneObjectMetrics& metrics = explored.metrics;
+  write_map_results(out, r.map, r.last_frame, r.last_pose, &metrics, title);
+  slam::io::write_file_atomic(out / "trajectory.tum", hw::replay::tum_trajectory_text(r.tracked));
+  slam::io::write_file_atomic(out / "views.json", views_json(r, strategy));
+  write_top_view_png(out / "top_view.png", *scene, r, title);
+  write_entropy_png(out / "entropy.png", r, strategy);
+  const double wall_s = loop_s + seconds_since(t0);
+  slam::io::write_file_atomic(out / "report.md", explore_report_markdown(*scene, r, strategy, metrics, wall_s));
   const int nbv_steps = static_cast<int>(
       std::count_if(r.views.begin(), r.views.end(), [](const pipeline::ExploreView& v) { return v.step > 0; }));
   RunInfo info;
@@ -95,7 +102,7 @@ int run_explore(const ExploreOptions& o) {
                   {"arm_hits", static_cast<double>(r.arm_hits)},
                   {"tracked_position_rms_m", r.tracked_position_rms_m},
                   {"wall_s", wall_s}};
-  write_run_info(o.out, info);
+  write_run_info(out, info);
   std::printf("%s: %zu objects (of %zu true): mean 3D IoU %.3f, 2D IoU %.3f, CDE %.2f cm, YAE %.1f deg, %d missed; "
               "%zu views, path %.2f m, %.1f s\n",
               strategy.c_str(), r.map.objects.size(), scene->objects.size(), metrics.mean_iou3d, metrics.mean_iou2d,
@@ -106,8 +113,7 @@ int run_explore(const ExploreOptions& o) {
                 r.arm_hits);
   std::printf("wrote %s/{map.json, map.glb, overlay.png, metrics.json, metrics.md, trajectory.tum, views.json, "
               "report.md, top_view.png, entropy.png, run.json}\n",
-              o.out.c_str());
-  return kExitOk;
+              out.c_str());
 }
 
 }  // namespace activemap::app

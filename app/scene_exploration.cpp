@@ -10,6 +10,13 @@ namespace activemap::app {
 
 Result<SceneExploration> explore_scene(const hw::sim::Scene& scene, const ExploreOptions& o,
                                        const std::function<void(const std::string&)>& progress) {
+  auto kept = explore_scene_kept(scene, o, progress);
+  if (!kept) return kept.status();
+  return std::move(kept->explored);
+}
+
+Result<KeptExploration> explore_scene_kept(const hw::sim::Scene& scene, const ExploreOptions& o,
+                                           const std::function<void(const std::string&)>& progress) {
   auto shapes = pipeline::default_shape_table();
   if (!shapes) return shapes.status();
   pipeline::sim::SimulatedRigOptions ro;
@@ -22,14 +29,16 @@ Result<SceneExploration> explore_scene(const hw::sim::Scene& scene, const Explor
   auto session = pipeline::ExplorationSession::create(r.camera(), r.arm(), r.detections(), std::move(*shapes),
                                                       r.workspace(), o.exploration, &r.evaluation());
   if (!session) return session.status().with_context(o.scene.string());
-  SceneExploration out;
+  KeptExploration out;
   try {
     (*session)->set_progress(progress);
-    out.result = (*session)->take_result();
+    out.explored.result = (*session)->take_result();
   } catch (const std::exception& e) {
     return Status::failure("the exploration failed: " + std::string(e.what()));
   }
-  out.metrics = *r.evaluation().score(out.result.map);
+  out.explored.metrics = *r.evaluation().score(out.explored.result.map);
+  out.rig = std::move(*rig);
+  out.session = std::move(*session);
   return out;
 }
 
