@@ -14,12 +14,14 @@ class BodyContacts {
  public:
   // Records every contact the world reports from now on.
   void attach(physics::World& world) {
-    world.on_contact([this](const physics::Contact& c) {
-      for (auto* m : {&touched_, &touching_}) {
-        (*m)[c.a].insert(c.b);
-        (*m)[c.b].insert(c.a);
-      }
-    });
+    world.on_contact([this](const physics::Contact& c) { record(c); });
+  }
+  // For a caller with a contact callback of its own (the world keeps one): pass them on.
+  void record(const physics::Contact& c) {
+    for (auto* m : {&touched_, &touching_}) {
+      (*m)[c.a].insert(c.b);
+      (*m)[c.b].insert(c.a);
+    }
   }
   void new_frame() { touching_.clear(); }
   bool ever_hit_map(physics::BodyId id) const { return any_map(touched_, id); }

@@ -161,6 +161,7 @@ int run_session(const SessionOptions& o) {
   }
   const double explore_s = seconds_since(te);
   write_explore_run(o.out / "explore", scene, eo, kept->explored, explore_s);
+  std::fflush(stdout);
   const slam::ObjectMap map_before = kept->session->map();
   slam::write_object_map(o.out / "map_before.json", map_before);
   slam::write_object_map_glb(o.out / "map_before.glb", map_before);
@@ -198,10 +199,12 @@ int run_session(const SessionOptions& o) {
     camera->set_arm_joints(arm.home());
     pipeline::ArmArWorldOptions wo;
     ar_world.emplace(arm, arm.home(), wo);
-    contacts.attach(ar_world->world());
     ar_world->world().on_contact([&](const physics::Contact& c) {
-      for (auto [mine, other] : {std::pair{c.a, c.b}, std::pair{c.b, c.a}})
+      contacts.record(c);
+      for (auto [mine, other] : {std::pair{c.a, c.b}, std::pair{c.b, c.a}}) {
         if (ar_world->is_arm_body(other)) links_touched[mine].insert(ar_world->arm_body_name(other));
+        if (ar_world->held_body() == other) links_touched[mine].insert("the object in the hand");
+      }
     });
     std::filesystem::create_directories(o.out);
     video = std::make_unique<MissionVideo>(*camera, arm, scene, o.out, o.fps, o.window);
@@ -316,6 +319,11 @@ int run_session(const SessionOptions& o) {
       const slam::MapObject* placed = now.find(id);
       if (!placed) continue;
       phase = "re-observing " + placed->class_name + " " + std::to_string(id);
+      if (living.container_of(id) >= 0) {  // hidden in its cup: the look goes to the cup
+        placed = now.find(living.container_of(id));
+        if (!placed) continue;
+        phase += " in cup " + std::to_string(placed->id);
+      }
       std::fprintf(stderr, "  %s\n", phase.c_str());
       std::optional<hw::arm::JointVector> q_view;
       for (const slam::Isometry3& T : views_of(placed->centre, arm.T_world_base())) {
@@ -370,6 +378,7 @@ int run_session(const SessionOptions& o) {
             (other.centre.head<2>() - T_true.translation().head<2>()).norm() < 0.05)
           ++duplicates;
       j["class"] = m->class_name;
+      if (living.container_of(id) >= 0) j["inside"] = living.container_of(id);
       j["true_name"] = scene.objects[static_cast<size_t>(ti)].name;
       j["true_centre"] = xyz(T_true.translation());
       j["map_centre"] = xyz(m->centre);
@@ -398,7 +407,7 @@ int run_session(const SessionOptions& o) {
       j["fell_off_the_desk"] = true;
     }
     j["touched_map"] = contacts.ever_hit_map(id);
-    j["touched_arm_links"] = links_touched.count(id) ? std::vector<std::string>(links_touched[id].begin(), links_touched[id].end())
+    j["touched_arm"] = links_touched.count(id) ? std::vector<std::string>(links_touched[id].begin(), links_touched[id].end())
                                                      : std::vector<std::string>{};
     models_json.push_back(j);
   }
@@ -438,18 +447,21 @@ int run_session(const SessionOptions& o) {
       continue;
     }
     char buf[160];
-    std::snprintf(buf, sizeof buf, "| %s %d | %s | %.2f | %.1f | %d |\n", p["class"].get<std::string>().c_str(),
-                  p["map_id"].get<int>(), p["true_name"].get<std::string>().c_str(),
+    const std::string where = p.contains("inside") ? " (in cup " + std::to_string(p["inside"].get<int>()) + ")" : "";
+    std::snprintf(buf, sizeof buf, "| %s %d%s | %s | %.2f | %.1f | %d |\n", p["class"].get<std::string>().c_str(),
+                  p["map_id"].get<int>(), where.c_str(), p["true_name"].get<std::string>().c_str(),
                   100.0 * p["position_error_m"].get<double>(), p["yaw_error_deg"].get<double>(),
                   p["duplicates"].get<int>());
     md << buf;
   }
-  md << "\n## Virtual models\n\n| model | final position (m) | touched the map | touched arm links |\n|---|---|---|---|\n";
+  md << "\nAn object put into a cup is hidden there: its map pose is where the robot put it (the view after the "
+        "placement refines the cup around it).\n";
+  md << "\n## Virtual models\n\n| model | final position (m) | touched the map | touched the arm |\n|---|---|---|---|\n";
   for (const auto& m : models_json) {
     md << "| " << m["model"].get<std::string>() << " | "
        << (m.contains("final_position") ? m["final_position"].dump() : "fell off the desk") << " | "
        << (m["touched_map"].get<bool>() ? "yes" : "no") << " | ";
-    for (const auto& l : m["touched_arm_links"]) md << l.get<std::string>() << " ";
+    for (const auto& l : m["touched_arm"]) md << l.get<std::string>() << " ";
     md << "|\n";
   }
   char timing[200];

@@ -41,6 +41,10 @@ arm:
   encoder_noise_deg: 0.03
   seed: 3
 
+observer:                   # the external camera of the session videos: from the arm's left, over the red cup
+  eye: [0.70, 0.95, 0.78]
+  target: [0.30, 0.0, 0.16]
+
 detector:
   enabled: true
   jitter_px: [2, 5]
@@ -59,7 +63,7 @@ objects:
      texture: textures/public_domain/Klimt_558x560.png, mass: 0.5}
   - {name: tin_can, class: can, shape: cylinder, position: [0.52, 0.14], size: [0.066, 0.066, 0.12],
      texture: textures/cc0/rock01_512.jpg, mass: 0.35}
-  - {name: wood_block, class: block, shape: cuboid, position: [0.40, 0.02], yaw: 40, size: [0.06, 0.06, 0.06],
+  - {name: wood_block, class: block, shape: cuboid, position: [0.40, 0.02], yaw: 40, size: [0.035, 0.035, 0.035],  # fits into the red cup
      texture: textures/cc0/crate_384.jpg, mass: 0.1}
   - {name: milk, class: box, mesh: models/household/cc0/tetrapak/tetrapak.obj, scale: 0.009, up: y,
      position: [0.58, -0.22], yaw: 15, mass: 1.0}

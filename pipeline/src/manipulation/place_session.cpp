@@ -64,8 +64,8 @@ struct PlaceSession::State {
     if (progress) progress(line);
   }
   void tell(ManipulationEvent::Kind kind, const slam::MapObject& object,
-            const slam::Isometry3& T_world_ee_grasp = slam::Isometry3::Identity()) const {
-    if (observer) observer({kind, object.id, object, T_world_ee_grasp});
+            const slam::Isometry3& T_world_ee_grasp = slam::Isometry3::Identity(), int container_id = -1) const {
+    if (observer) observer({kind, object.id, object, T_world_ee_grasp, container_id});
   }
   // The goal's grasp and place, executed; the map follows a placed object.
   Result<PlaceGoalResult> carry_out(const hw::grasp::TaskGoal& goal);
@@ -156,7 +156,7 @@ Result<PlaceGoalResult> PlaceSession::State::carry_out(const hw::grasp::TaskGoal
   moved.centre = target.rest_centre;
   moved.rpy.z() += pp.yaw_offset_rad;
   moved.rpy.z() = std::atan2(std::sin(moved.rpy.z()), std::cos(moved.rpy.z()));
-  tell(ManipulationEvent::Kind::placed, moved);
+  tell(ManipulationEvent::Kind::placed, moved, slam::Isometry3::Identity(), goal.into_cup ? goal.cup_map_id : -1);
   if (Status s = manipulator.open_gripper(options.release_open_s); !s) return s.with_context(context + ": the release");
   if (Status s = manipulator.move_to(pp.q_retreat, options.motion.approach_speed_mps); !s)
     return s.with_context(context + ": the retreat");

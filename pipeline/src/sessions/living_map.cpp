@@ -46,6 +46,8 @@ void LivingMap::on_event(const ManipulationEvent& e) {
       } else {
         const slam::Isometry3 T_new_old = e.object.T_world_object() * old->T_world_object().inverse();
         builder_.move_object(e.map_id, T_new_old);
+        if (e.container_id >= 0) builder_.set_inside(e.map_id, e.container_id);
+        if (e.container_id >= 0) containers_.push_back({e.map_id, e.container_id});
       }
       placed_.push_back(e.map_id);
       grasp_.reset();
@@ -80,6 +82,12 @@ slam::ObjectMap LivingMap::map() const {
                   m.objects.end());
   m.objects.push_back(*h);
   return m;
+}
+
+int LivingMap::container_of(int id) const {
+  for (const auto& [placed, container] : containers_)
+    if (placed == id) return container;
+  return -1;
 }
 
 bool LivingMap::add_frame(const slam::RgbdFrame& frame, const slam::Isometry3& T_world_camera) {

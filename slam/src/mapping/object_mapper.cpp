@@ -55,6 +55,7 @@ struct Track {
   OrientedBox box;
   bool box_valid = false;
   bool moved = false;  // moved by the robot and not seen since (move_object)
+  int inside_of = -1;  // put inside this object by the robot (set_inside)
 
   // Sorted by (x, y, z): a deterministic order.
   const std::vector<Eigen::Vector3d>& points() const { return voxels.points(); }
@@ -233,6 +234,10 @@ struct ObjectMapper::Impl {
       for (size_t j = i + 1; j < tracks.size();) {
         Track& a = tracks[i];
         Track& b = tracks[j];
+        if (a.inside_of == b.id || b.inside_of == a.id) {  // one was put inside the other
+          ++j;
+          continue;
+        }
         bool co_visible = false;
         for (uint64_t k : b.keyframes)
           if (a.keyframes.count(k)) co_visible = true;
@@ -322,7 +327,7 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
     int best = -1;
     double best_iou = 0.0;
     for (size_t i = 0; i < s.tracks.size(); ++i) {
-      if (used[i] || s.tracks[i].class_name != det.class_name) continue;
+      if (used[i] || s.tracks[i].class_name != det.class_name || s.tracks[i].inside_of >= 0) continue;
       double iou = 0.0;
       if (s.associates(s.tracks[i], box, dp.points_world, T_wc, frame.K, &iou) && iou > best_iou) {
         best = static_cast<int>(i);
@@ -408,6 +413,18 @@ bool ObjectMapper::move_object(int id, const Isometry3& T_new_old) {
     return true;
   }
   return false;
+}
+
+bool ObjectMapper::set_inside(int id, int container_id) {
+  Track* inner = nullptr;
+  bool container = false;
+  for (Track& t : impl_->tracks) {
+    if (t.id == id) inner = &t;
+    if (t.id == container_id) container = true;
+  }
+  if (!inner || !container || id == container_id) return false;
+  inner->inside_of = container_id;
+  return true;
 }
 
 bool ObjectMapper::remove_object(int id) {

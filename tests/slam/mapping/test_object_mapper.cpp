@@ -391,3 +391,32 @@ TEST(ObjectMapper, ARemovedObjectIsForgotten) {
   EXPECT_EQ(find(mapper.map(), "cup"), nullptr);
   EXPECT_EQ(mapper.map().objects.size(), 1u);
 }
+
+// A block put into a cup lies inside the cup's solid: the class-confusion merge would make one
+// object of them. Told that the robot put it there, the mapper keeps both.
+TEST(ObjectMapper, AnObjectPutInsideAnotherIsNotMergedWithIt) {
+  for (const bool told : {false, true}) {
+    ObjectMapper mapper(shapes());
+    mapper.set_table_plane(TablePlane{});
+    for (size_t k = 0; k < kEyes.size(); ++k) {
+      Isometry3 T;
+      mapper.add_keyframe(render(desk(), kEyes[k], kTarget, &T, k), T, {});
+    }
+    const ObjectMap before = mapper.map();
+    const MapObject* box = find(before, "box");
+    const MapObject* cup = find(before, "cup");
+    ASSERT_TRUE(box && cup);
+    // The cup moved into the box's place (as a block into a cup: most of it inside).
+    Isometry3 T_new_old = Isometry3::Identity();
+    T_new_old.translation() = Eigen::Vector3d(box->centre.x() - cup->centre.x(), box->centre.y() - cup->centre.y(), 0.0);
+    ASSERT_TRUE(mapper.move_object(cup->id, T_new_old));
+    if (told) {
+      ASSERT_TRUE(mapper.set_inside(cup->id, box->id));
+    }
+    EXPECT_FALSE(mapper.set_inside(cup->id, 999));
+    std::vector<TrueSolid> now = {desk()[0]};  // the box hides the cup now
+    Isometry3 T;
+    mapper.add_keyframe(render(now, kEyes[0], kTarget, &T, 10), T, {});
+    EXPECT_EQ(mapper.map().objects.size(), told ? 2u : 1u) << (told ? "kept apart" : "merged, as before");
+  }
+}

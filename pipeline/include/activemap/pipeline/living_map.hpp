@@ -5,7 +5,8 @@
 //     reached the planned grasp pose (within reach_m), rises above it by lift_m; until then
 //     (the approach, the closing) it stays where the map has it;
 //   - a placed object gets its placed pose (the mapper's points move with it:
-//     slam::ObjectMapper::move_object), a put-away one leaves the map, a failed grasp leaves
+//     slam::ObjectMapper::move_object; one put into a cup stays there, hidden and never
+//     merged with the cup: set_inside), a put-away one leaves the map, a failed grasp leaves
 //     it where the map had it;
 //   - frames given afterwards (the wrist camera's views of the placed objects) are mapped as
 //     usual: the first view of a moved object aligns it (slam/mapping/on_table_alignment)
@@ -42,6 +43,8 @@ class LivingMap {
   // Ids of the objects placed so far (in order) and put away.
   const std::vector<int>& placed_ids() const { return placed_; }
   const std::vector<int>& put_away_ids() const { return put_away_; }
+  // The object a placed object was put into (-1: on the desk).
+  int container_of(int id) const;
 
   // Maps a frame (e.g. a view of a placed object); false when the frame was not mapped.
   bool add_frame(const slam::RgbdFrame& frame, const slam::Isometry3& T_world_camera);
@@ -59,6 +62,7 @@ class LivingMap {
   std::optional<Grasp> grasp_;
   slam::Isometry3 T_world_ee_ = slam::Isometry3::Identity();
   std::vector<int> placed_, put_away_;
+  std::vector<std::pair<int, int>> containers_;  // (placed id, container id)
 };
 
 }  // namespace activemap::pipeline

@@ -26,6 +26,8 @@ struct ManipulationEvent {
   // From the lift on, the object is believed to move rigidly with the hand:
   // T_world_object(t) = T_world_ee(t) * T_world_ee_grasp^-1 * object.T_world_object().
   slam::Isometry3 T_world_ee_grasp = slam::Isometry3::Identity();
+  // placed: the map object it was put into (a cup), -1: on the desk.
+  int container_id = -1;
 };
 
 using ManipulationObserver = std::function<void(const ManipulationEvent&)>;

@@ -45,6 +45,7 @@ class MapBuilder {
   // map; slam::ObjectMapper::move_object / remove_object). False when there is no such object.
   bool move_object(int id, const slam::Isometry3& T_new_old) { return mapper_.move_object(id, T_new_old); }
   bool remove_object(int id) { return mapper_.remove_object(id); }
+  bool set_inside(int id, int container_id) { return mapper_.set_inside(id, container_id); }
   slam::ObjectMap map() const { return mapper_.map(); }
   bool has_table() const { return have_table_; }
   int mapped_frames() const { return mapped_frames_; }

@@ -104,6 +104,11 @@ class ObjectMapper {
   // object may have slipped in the hand or settled), then adds the view as usual. False
   // when there is no such object.
   bool move_object(int id, const Isometry3& T_new_old);
+  // The robot put object `id` inside object `container_id` (a block into a cup): the pair is
+  // never merged (two solids cannot share space, except this way), and the object takes no
+  // views from now on (it is hidden in its container; the map keeps where the robot put it).
+  // False when either is unknown.
+  bool set_inside(int id, int container_id);
   // The object left the desk (put away): it and its points are forgotten. False when unknown.
   bool remove_object(int id);
   // How the first view after each move aligned its object (for reports): id, shift (m),
