@@ -126,7 +126,10 @@ TEST(SceneObserver, DefaultShowsDeskArmAndObjectsOfEveryShippedScene) {
   for (const auto& f : files) {
     const SceneLoadResult r = load_scene(f);
     ASSERT_TRUE(r.scene) << f;
-    expect_everything_in_view(*r.scene);
+    Scene s = *r.scene;  // the default observer, also for a scene that gives its own (default.yaml)
+    if (s.observer.given)
+      s.observer = default_observer(s.desk, s.arm.T_world_base.translation(), s.observer.intrinsics);
+    expect_everything_in_view(s);
   }
 }
 
