@@ -214,21 +214,43 @@ int run_session(const SessionOptions& o) {
     // The virtual models: on the first task object, beside it, then on the desk.
     const std::vector<SessionPlacement> placements =
         plan_session_placements(map_before, pick_task ? std::nullopt : place_task, models, drops, scene);
-    for (size_t k = 0; k < placements.size(); ++k) {
+    const auto add_model_body = [&](size_t k, const Eigen::Vector3d& position, const std::string& what) {
       physics::VirtualBodyShape shape;
       shape.points_m = models[k].hull_points_m;
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-      T.translation() = placements[k].position;
-      model_bodies.push_back(ar_world->world().add_virtual_body(shape, o.density, T));
-      spdlog::info("model {} ({}): {} at ({:.3f}, {:.3f}, {:.3f})", k, o.models[k].filename().string(),
-                   placements[k].what, T.translation().x(), T.translation().y(), T.translation().z());
-    }
+      T.translation() = position;
+      model_bodies[k] = ar_world->world().add_virtual_body(shape, o.density, T);
+      spdlog::info("model {} ({}): {} at ({:.3f}, {:.3f}, {:.3f})", k, o.models[k].filename().string(), what,
+                   position.x(), position.y(), position.z());
+    };
+    model_bodies.assign(placements.size(), -1);
+    for (size_t k = 0; k < placements.size(); ++k)
+      if (!placements[k].in_hands_way) add_model_body(k, placements[k].position, placements[k].what);
+    // The model in the arm's way: dropped onto the hand once the hand of the first grasp
+    // stands above the object (within 1 cm of the grasp pose's vertical, 2 cm or more up).
+    std::optional<slam::Isometry3> hand_way_grasp;
+    bool hand_way_done = false;
+    const auto drop_in_hands_way = [&](const slam::Isometry3& T_world_ee) {
+      if (hand_way_done || !hand_way_grasp) return;
+      const Eigen::Vector3d d = T_world_ee.translation() - hand_way_grasp->translation();
+      if (d.head<2>().norm() > 0.01 || d.z() < 0.02) return;
+      hand_way_done = true;
+      for (size_t k = 0; k < placements.size(); ++k)
+        if (placements[k].in_hands_way) add_model_body(k, hand_way_position(T_world_ee, 0.25), placements[k].what);
+    };
+    const pipeline::ManipulationObserver living_observer = living.observer();
+    const pipeline::ManipulationObserver observer = [&](const pipeline::ManipulationEvent& e) {
+      living_observer(e);
+      if (e.kind == pipeline::ManipulationEvent::Kind::grasp_started && !hand_way_grasp)
+        hand_way_grasp = e.T_world_ee_grasp;
+    };
     ar_world->update(arm.home(), living.map(), std::nullopt, 0.5);  // the models settle
 
     const double dt = 1.0 / o.fps;
     auto frame = [&]() {
       const hw::ArmReading reading = sim->reading();
       living.set_hand(reading.T_world_ee);
+      drop_in_hands_way(reading.T_world_ee);
       const physics::GraspWorld& w = sim->world();
       for (size_t i = 0; i < w.object_count(); ++i) {
         camera->set_object_visible(i, w.present(i));
@@ -245,7 +267,7 @@ int run_session(const SessionOptions& o) {
       mf.caption = phase;
       mf.time_s = sim->time_s();
       for (size_t k = 0; k < model_bodies.size(); ++k) {
-        if (!ar_world->world().has_body(model_bodies[k])) continue;
+        if (model_bodies[k] < 0 || !ar_world->world().has_body(model_bodies[k])) continue;
         const Eigen::Matrix4f T = ar_world->world().T_world_body(model_bodies[k]).matrix().cast<float>() *
                                   models[k].T_body_gltf;
         mf.models.push_back({model_index[k], T});
@@ -268,7 +290,7 @@ int run_session(const SessionOptions& o) {
         std::fprintf(stderr, "activemap session: %s\n", session.why().c_str());
         return exit_code(session.status());
       }
-      session->set_observer(living.observer());
+      session->set_observer(observer);
       while (!session->done()) {
         auto a = session->step();
         if (!a) {
@@ -290,7 +312,7 @@ int run_session(const SessionOptions& o) {
         std::fprintf(stderr, "activemap session: %s\n", session.why().c_str());
         return exit_code(session.status());
       }
-      session->set_observer(living.observer());
+      session->set_observer(observer);
       auto run = session->run();
       if (!run) {
         std::fprintf(stderr, "activemap session: %s\n", run.why().c_str());
@@ -400,7 +422,9 @@ int run_session(const SessionOptions& o) {
   for (size_t k = 0; k < model_bodies.size(); ++k) {
     const physics::BodyId id = model_bodies[k];
     nlohmann::json j = {{"model", o.models[k].filename().string()}, {"body", id}};
-    if (ar_world->world().has_body(id)) {
+    if (id < 0) {
+      j["placed"] = false;  // in the hand's way, but no grasp started
+    } else if (ar_world->world().has_body(id)) {
       const Eigen::Vector3d p = ar_world->world().T_world_body_latest(id).translation();
       j["final_position"] = xyz(p);
     } else {
@@ -459,7 +483,10 @@ int run_session(const SessionOptions& o) {
   md << "\n## Virtual models\n\n| model | final position (m) | touched the map | touched the arm |\n|---|---|---|---|\n";
   for (const auto& m : models_json) {
     md << "| " << m["model"].get<std::string>() << " | "
-       << (m.contains("final_position") ? m["final_position"].dump() : "fell off the desk") << " | "
+       << (m.contains("final_position")      ? m["final_position"].dump()
+           : m.value("placed", true) ? std::string("fell off the desk")
+                                     : std::string("not placed (no grasp)"))
+       << " | "
        << (m["touched_map"].get<bool>() ? "yes" : "no") << " | ";
     for (const auto& l : m["touched_arm"]) md << l.get<std::string>() << " ";
     md << "|\n";

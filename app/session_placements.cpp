@@ -38,14 +38,7 @@ std::vector<SessionPlacement> plan_session_placements(const slam::ObjectMap& map
       continue;
     }
     if (first && auto_k == 1) {
-      Eigen::Vector2d toward_base = -first->centre.head<2>();
-      if (toward_base.norm() < 1e-6) toward_base = -Eigen::Vector2d::UnitX();
-      toward_base.normalize();
-      const double r = footprint_radius(*first) + model_radius(models[k]) + 0.01;
-      const Eigen::Vector2d xy = first->centre.head<2>() + r * toward_base;
-      const Eigen::Vector3d p(xy.x(), xy.y(), desk_z + 0.001);
-      out.push_back({p, "on the desk beside " + first->class_name + " " + std::to_string(first->id)});
-      taken.push_back(p);
+      out.push_back({Eigen::Vector3d::Zero(), "dropped onto the hand at the first grasp", true});
       continue;
     }
     // A free desk spot, the nearest to the desk's centre.
@@ -71,6 +64,10 @@ std::vector<SessionPlacement> plan_session_placements(const slam::ObjectMap& map
     taken.push_back(*best);
   }
   return out;
+}
+
+Eigen::Vector3d hand_way_position(const slam::Isometry3& T_world_ee, double drop_height_m) {
+  return T_world_ee.translation() + Eigen::Vector3d(0.0, 0.0, drop_height_m);
 }
 
 }  // namespace activemap::app

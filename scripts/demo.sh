@@ -8,8 +8,8 @@
 # desk's milk carton, which every init view cuts, is mapped) into OUT/explore/, as
 # `activemap explore --strategy object --leads`. Then blocks-into-cup on that map: the arm
 # puts the wooden block into the red cup while the map follows the block; two toy trucks
-# (glTF) stand in the AR world, one on the block (the hand knocks it off) and one on the
-# desk beside it; the wrist camera looks at the placed block afterwards. Videos from the
+# (glTF) in the AR world: one stands on the block and rides along, one is dropped onto the
+# arm, which knocks it away; the wrist camera looks at the placed block afterwards. Videos from the
 # wrist and from an observer camera show the AR over the simulated frames, arm included.
 set -euo pipefail
 BUILD=${1:-build}

@@ -58,7 +58,7 @@ TEST(Cli, SceneCheckPrintsFileAndLineForEachProblem) {
   EXPECT_NE(r.output.find("unknown key 'hue'"), std::string::npos) << r.output;
   const Result ok = run("scene check assets/scenes/default.yaml");
   EXPECT_EQ(ok.status, 0) << ok.output;
-  EXPECT_NE(ok.output.find("observer (default): eye ["), std::string::npos) << ok.output;
+  EXPECT_NE(ok.output.find("observer (given): eye [0.700, 0.950, 0.780]"), std::string::npos) << ok.output;
 }
 
 TEST(Cli, RenderInitViewsWritesFourCompleteViews) {
