@@ -26,6 +26,7 @@
 #include "activemap/render/video_writer.hpp"
 #include "activemap/render/window_viewer.hpp"
 #include "activemap/slam/map/map_json.hpp"
+#include "ar_map_solids.hpp"
 #include "ar_model.hpp"
 #include "body_contacts.hpp"
 #include "bag_input.hpp"
@@ -70,19 +71,6 @@ std::filesystem::path scene_of_run(const std::filesystem::path& run) {
   } catch (const std::exception&) {
   }
   return {};
-}
-
-std::vector<render::ArSolid> solids_of_map(const slam::ObjectMap& map) {
-  std::vector<render::ArSolid> out;
-  for (const slam::MapObject& o : map.objects) {
-    if (!slam::valid_object(o) || o.shape == slam::ObjectShape::unknown) continue;
-    render::ArSolid s;
-    s.kind = o.shape == slam::ObjectShape::cylinder ? render::ArSolid::Kind::cylinder : render::ArSolid::Kind::cuboid;
-    s.T_world_solid = o.T_world_object();
-    s.half_extents = o.half_extents;
-    out.push_back(s);
-  }
-  return out;
 }
 
 // A 50-degree arc around `target`, 0.42 m away horizontally and 0.32 m above it, on the
@@ -310,7 +298,7 @@ int run_ar(const ArCommandOptions& o) {
     camera = std::make_unique<hw::sim::SimCamera>(scene, copt);
     compositor = std::make_unique<render::ArCompositor>();
     model_index = compositor->add_model(model->gltf);
-    compositor->set_solids(solids_of_map(map));
+    compositor->set_solids(ar_solids_of_map(map));
     compositor->set_desk_height(desk_z);
     std::vector<render::DirectionalLight> lights;
     for (const auto& l : scene.lights)

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <opencv2/imgproc.hpp>
 
+#include "ar_map_solids.hpp"
+
 namespace activemap::app {
 namespace {
 
@@ -28,19 +30,6 @@ std::vector<cv::Mat> eight_of(const std::vector<cv::Mat>& kept) {
 }
 
 }  // namespace
-
-std::vector<render::ArSolid> ar_solids_of_map(const slam::ObjectMap& map) {
-  std::vector<render::ArSolid> out;
-  for (const slam::MapObject& o : map.objects) {
-    if (!slam::valid_object(o) || o.shape == slam::ObjectShape::unknown) continue;
-    render::ArSolid s;
-    s.kind = o.shape == slam::ObjectShape::cylinder ? render::ArSolid::Kind::cylinder : render::ArSolid::Kind::cuboid;
-    s.T_world_solid = o.T_world_object();
-    s.half_extents = o.half_extents;
-    out.push_back(s);
-  }
-  return out;
-}
 
 MissionVideo::MissionVideo(hw::sim::SimCamera& camera, const hw::arm::ArmModel& model, const hw::sim::Scene& scene,
                            const std::filesystem::path& out_dir, double fps, bool window)

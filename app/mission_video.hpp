@@ -80,7 +80,4 @@ class MissionVideo {
   double wrist_ms_ = 0.0, observer_ms_ = 0.0, compose_ms_ = 0.0;
 };
 
-// The living map's solids for the compositor (valid cuboids and cylinders).
-std::vector<render::ArSolid> ar_solids_of_map(const slam::ObjectMap& map);
-
 }  // namespace activemap::app

@@ -60,17 +60,6 @@ std::string task_list() {
 
 nlohmann::json xyz(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-slam::RgbdFrame rgbd_of(const hw::sim::SimFrame& f) {
-  slam::RgbdFrame r;
-  r.timestamp = f.timestamp;
-  r.index = f.index;
-  r.bgr = f.bgr;
-  r.depth = f.depth;
-  r.K = f.K;
-  r.detections = f.detections;
-  return r;
-}
-
 // Camera poses that look at `target` from the arm's side (the wrist camera looks away from
 // the base), nearest first.
 std::vector<slam::Isometry3> views_of(const Eigen::Vector3d& target, const slam::Isometry3& T_world_base) {
@@ -365,7 +354,7 @@ int run_session(const SessionOptions& o) {
       }
       if (Status s = sim->wait(0.4); !s) continue;
       for (int k = 0; k < 2; ++k) {
-        living.add_frame(rgbd_of(video->last_wrist()), arm.T_world_camera(sim->reading().q));
+        living.add_frame(hw::sim::to_rgbd_frame(video->last_wrist()), arm.T_world_camera(sim->reading().q));
         if (Status s = sim->wait(dt); !s) break;
       }
     }

@@ -88,6 +88,17 @@ SimCamera::SimCamera(const Scene& scene, SimCameraOptions options)
 
 SimCamera::~SimCamera() = default;
 
+slam::RgbdFrame to_rgbd_frame(const SimFrame& f) {
+  slam::RgbdFrame r;
+  r.timestamp = f.timestamp;
+  r.index = f.index;
+  r.bgr = f.bgr;
+  r.depth = f.depth;
+  r.K = f.K;
+  r.detections = f.detections;
+  return r;
+}
+
 void SimCamera::set_arm(const arm::ArmModel& model) {
   auto meshes = std::make_unique<ArmMeshes>();
   meshes->meshes = arm::load_arm_link_meshes(model);

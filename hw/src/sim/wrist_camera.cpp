@@ -19,12 +19,7 @@ FrameRead WristCamera::next() {
   FrameRead r;
   r.kind = FrameRead::Kind::kFrame;
   r.index = index;
-  r.frame.timestamp = arm_.time_s();
-  r.frame.index = index;
-  r.frame.bgr = f.bgr;
-  r.frame.depth = f.depth;
-  r.frame.K = f.K;
-  r.frame.detections = std::move(f.detections);
+  r.frame = to_rgbd_frame(f);
   return r;
 }
 

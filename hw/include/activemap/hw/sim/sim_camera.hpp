@@ -17,6 +17,7 @@
 #include "activemap/hw/sim/scene.hpp"
 #include "activemap/render/offscreen_renderer.hpp"
 #include "activemap/slam/frames/detection.hpp"
+#include "activemap/slam/frames/rgbd_frame.hpp"
 #include "activemap/slam/seed_mix.hpp"
 
 namespace activemap::hw::arm {
@@ -39,6 +40,10 @@ struct SimFrame {
   cv::Mat ids;          // CV_16U instance ids (ground truth)
   std::vector<slam::Detection> detections;
 };
+
+// The frame as a camera gives it (noisy colour and depth, intrinsics, time, detections): what
+// the sessions may see of a simulated frame.
+slam::RgbdFrame to_rgbd_frame(const SimFrame& f);
 
 struct SimCameraOptions {
   bool sensor_noise = true;    // and the scene's sensor_noise.enabled
