@@ -6,6 +6,7 @@
 // session reports, the camera sizes), the files of the run. Bad --task and --model exit 2.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -67,6 +68,11 @@ TEST(SessionCli, BadTaskOrModelExitsTwo) {
   EXPECT_EQ(testing::run_activemap("session --task sort-cups --fps 0" + kModel + out).status, 2);
   EXPECT_EQ(testing::run_activemap("session --task sort-cups --drop \"0.4 0\"" + kModel + out).status, 2);
   EXPECT_EQ(testing::run_activemap("session --scene /nonexistent.yaml" + kModel + out).status, 2);
+  if (!std::getenv("DISPLAY")) {
+    const auto window = testing::run_activemap("session --window" + kModel + out);
+    EXPECT_EQ(window.status, 2) << "--window without a display";
+    EXPECT_NE(window.output.find("--window"), std::string::npos) << window.output;
+  }
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "run" / "session.json"));
 }
 
