@@ -25,6 +25,8 @@ add_executable(activemap
   explore_outputs.cpp
   explore_command.cpp
   bench_command.cpp
+  bench_table.cpp
+  bench_shard.cpp
   grasp_command.cpp
   place_command.cpp
   map_for_manipulation.cpp

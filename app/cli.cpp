@@ -292,6 +292,19 @@ int run_cli(int argc, char** argv) {
   bench_cmd->add_flag("--leads", bench.exploration.follow_leads, "object runs follow leads (explore --leads)");
   bench_cmd->add_flag("--no-noise", [&bench](int64_t) { bench.noise = false; }, "Turn the sensor and detector noise off");
   bench_cmd->add_option("--out", bench.out, "Output folder (created)")->required();
+  bench_cmd->add_option("--shard", bench.shard,
+                        "K/N: only the runs i (of the full run list) with i mod N = K-1, and the manifest "
+                        "shard-K-of-N.json instead of the tables (bench-merge makes them)");
+
+  // bench-merge
+  BenchMergeOptions bmerge;
+  auto* bmerge_cmd = cli.add_subcommand(
+      "bench-merge",
+      "The tables of a bench run in shards (bench --shard K/N): table.csv, table.md, the IoU bars and run.json\n"
+      "from the shards' manifests and run folders, as one bench would write them");
+  bmerge_cmd->add_option("--out", bmerge.out, "Output folder (created)")->required();
+  bmerge_cmd->add_option("shards", bmerge.shards, "The shards' --out folders (or their shard-K-of-N.json files)")
+      ->required();
 
   // grasp
   GraspOptions grasp;
@@ -475,6 +488,7 @@ int run_cli(int argc, char** argv) {
     }
     return run_bench(bench);
   }
+  if (*bmerge_cmd) return run_bench_merge(bmerge);
   if (*grasp_cmd) return run_grasp(grasp);
   if (*place_cmd) return run_place(place);
   if (*session_cmd) return run_session(session);

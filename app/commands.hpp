@@ -151,10 +151,19 @@ struct BenchOptions {
   // follow_leads only for the object strategy.
   pipeline::ExplorationOptions exploration;
   std::filesystem::path out;
+  std::string shard;  // "K/N": only this shard's runs, and shard-K-of-N.json instead of the tables
 };
 int run_bench(const BenchOptions& o);
 nlohmann::json bench_config_json(const BenchOptions& o);
 Status read_bench_config(const std::filesystem::path& file, BenchOptions* o);
+
+// activemap bench-merge --out DIR SHARD...: the tables of `bench --shard K/N` shards (each a
+// folder with shard-K-of-N.json manifests, or a manifest) as one bench would write them.
+struct BenchMergeOptions {
+  std::vector<std::filesystem::path> shards;
+  std::filesystem::path out;
+};
+int run_bench_merge(const BenchMergeOptions& o);
 
 // activemap grasp --scene FILE (--map RUN/map.json | --explore object|init) --trials N --out DIR:
 // pick every map object in the physics grasp world, N times; grasp.json, grasp.md, run.json.

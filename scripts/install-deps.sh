@@ -21,6 +21,8 @@ PACKAGES=(
   # recorded and live RGB-D input: ROS 1 bags (rosbag_storage; sensor_msgs for the bag
   # interoperability test), OpenNI2 cameras
   librosbag-storage-dev libsensor-msgs-dev libopenni2-dev
+  # the bench in shards on one machine (bench --shard K/N through GNU parallel; its test)
+  parallel
   # a rebuild of unchanged sources from the cache (used when present)
   ccache
   # tests and benchmarks; xvfb + xauth for the window viewer under xvfb-run
