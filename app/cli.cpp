@@ -292,7 +292,7 @@ int run_cli(int argc, char** argv) {
   bench_cmd->add_flag("--leads", bench.exploration.follow_leads, "object runs follow leads (explore --leads)");
   bench_cmd->add_flag("--no-noise", [&bench](int64_t) { bench.noise = false; }, "Turn the sensor and detector noise off");
   bench_cmd->add_option("--out", bench.out, "Output folder (created)")->required();
-  bench_cmd->add_option("--shard", bench.shard,
+  auto* bench_shard = bench_cmd->add_option("--shard", bench.shard,
                         "K/N: only the runs i (of the full run list) with i mod N = K-1, and the manifest "
                         "shard-K-of-N.json instead of the tables (bench-merge makes them)");
 
@@ -484,6 +484,10 @@ int run_cli(int argc, char** argv) {
   if (*bench_cmd) {
     if (bench.scenes.empty()) {
       std::fprintf(stderr, "activemap bench: give --scenes DIR (or a --config naming them)\n");
+      return kExitBadInput;
+    }
+    if (bench_shard->count() > 0 && bench.shard.empty()) {
+      std::fprintf(stderr, "activemap bench: --shard '': give K/N, shard K of N (e.g. --shard 1/4)\n");
       return kExitBadInput;
     }
     return run_bench(bench);

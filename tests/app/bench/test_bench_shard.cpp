@@ -278,6 +278,11 @@ TEST(BenchShard, BadShardValuesExitWithStatusTwo) {
         << bad << ": " << r.output;
     EXPECT_FALSE(fs::exists(out)) << bad << ": nothing written";
   }
+  // An empty --shard is bad input too, not the whole bench.
+  const CommandResult empty = run(kBench + " --shard '' --out " + (dir.path() / "empty").string());
+  EXPECT_EQ(empty.status, 2) << empty.output;
+  EXPECT_NE(empty.output.find("activemap bench: --shard '': give K/N"), std::string::npos) << empty.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "empty"));
 }
 
 }  // namespace
