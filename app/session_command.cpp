@@ -27,6 +27,7 @@
 #include "activemap/pipeline/place_session.hpp"
 #include "activemap/pipeline/sim/scene_evaluation.hpp"
 #include "activemap/render/render_error.hpp"
+#include "activemap/slam/eval/object_metrics.hpp"
 #include "activemap/render/window_viewer.hpp"
 #include "activemap/slam/io/atomic_file.hpp"
 #include "activemap/slam/map/map_glb.hpp"
@@ -79,14 +80,6 @@ std::vector<slam::Isometry3> views_of(const Eigen::Vector3d& target, const slam:
         out.push_back(T);
       }
   return out;
-}
-
-// The yaw error of a cuboid modulo its symmetry (90 deg when its footprint is square within
-// 1 cm, else 180 deg), rad.
-double yaw_error(double a, double b, bool square) {
-  const double period = square ? std::numbers::pi / 2 : std::numbers::pi;
-  double d = std::fmod(std::abs(a - b), period);
-  return std::min(d, period - d);
 }
 
 }  // namespace
@@ -381,8 +374,10 @@ int run_session(const SessionOptions& o) {
       }
       const Eigen::Isometry3d T_true = w.object_pose(static_cast<size_t>(ti));
       const double true_yaw = std::atan2(T_true.linear()(1, 0), T_true.linear()(0, 0));
-      const bool cylinder = m->shape == slam::ObjectShape::cylinder;
-      const bool square = std::abs(m->half_extents.x() - m->half_extents.y()) < 0.005;
+      const slam::eval::YawSymmetry symmetry =
+          m->shape == slam::ObjectShape::cylinder ? slam::eval::YawSymmetry::none
+          : std::abs(m->half_extents.x() - m->half_extents.y()) < 0.005 ? slam::eval::YawSymmetry::quarter
+                                                                         : slam::eval::YawSymmetry::half;
       int duplicates = 0;
       for (const auto& other : map_after.objects)
         if (other.id != id && other.class_name == m->class_name &&
@@ -394,7 +389,7 @@ int run_session(const SessionOptions& o) {
       j["true_centre"] = xyz(T_true.translation());
       j["map_centre"] = xyz(m->centre);
       j["position_error_m"] = (m->centre - T_true.translation()).norm();
-      j["yaw_error_deg"] = cylinder ? 0.0 : yaw_error(m->rpy.z(), true_yaw, square) / kDeg;
+      j["yaw_error_deg"] = slam::eval::yaw_error_deg(m->rpy.z(), true_yaw, symmetry);
       j["duplicates"] = duplicates;
       placed_json.push_back(j);
     }

@@ -145,6 +145,17 @@ std::vector<TrueSolid> desk() {
           {"cup", ObjectShape::cylinder, {0.47, 0.09, 0.05}, {0.04, 0.04, 0.05}}};
 }
 
+// The desk's box and cup mapped from the three views.
+ObjectMapper mapped_desk() {
+  ObjectMapper mapper(shapes());
+  mapper.set_table_plane(TablePlane{});
+  for (size_t k = 0; k < kEyes.size(); ++k) {
+    Isometry3 T;
+    mapper.add_keyframe(render(desk(), kEyes[k], kTarget, &T, k), T, {});
+  }
+  return mapper;
+}
+
 const MapObject* find(const ObjectMap& m, const std::string& cls) {
   for (const auto& o : m.objects)
     if (o.class_name == cls) return &o;
@@ -332,13 +343,8 @@ TEST(ObjectMapper, ABoxCutByTheBorderLeavesALeadUntilAViewMapsIt) {
 // where the box really stands (a slip). The first view of the moved box aligns the box's
 // points to the view: the map box ends at the true place, and no duplicate appears.
 TEST(ObjectMapper, AMovedObjectIsRealignedByTheFirstViewAndNotDuplicated) {
-  ObjectMapper mapper(shapes());
-  mapper.set_table_plane(TablePlane{});
+  ObjectMapper mapper = mapped_desk();
   auto solids = desk();
-  for (size_t k = 0; k < kEyes.size(); ++k) {
-    Isometry3 T;
-    mapper.add_keyframe(render(solids, kEyes[k], kTarget, &T, k), T, {});
-  }
   const ObjectMap before = mapper.map();
   const MapObject* box = find(before, "box");
   ASSERT_NE(box, nullptr);
@@ -377,12 +383,7 @@ TEST(ObjectMapper, AMovedObjectIsRealignedByTheFirstViewAndNotDuplicated) {
 }
 
 TEST(ObjectMapper, ARemovedObjectIsForgotten) {
-  ObjectMapper mapper(shapes());
-  mapper.set_table_plane(TablePlane{});
-  for (size_t k = 0; k < kEyes.size(); ++k) {
-    Isometry3 T;
-    mapper.add_keyframe(render(desk(), kEyes[k], kTarget, &T, k), T, {});
-  }
+  ObjectMapper mapper = mapped_desk();
   const ObjectMap before = mapper.map();
   const MapObject* cup = find(before, "cup");
   ASSERT_NE(cup, nullptr);
@@ -396,12 +397,7 @@ TEST(ObjectMapper, ARemovedObjectIsForgotten) {
 // object of them. Told that the robot put it there, the mapper keeps both.
 TEST(ObjectMapper, AnObjectPutInsideAnotherIsNotMergedWithIt) {
   for (const bool told : {false, true}) {
-    ObjectMapper mapper(shapes());
-    mapper.set_table_plane(TablePlane{});
-    for (size_t k = 0; k < kEyes.size(); ++k) {
-      Isometry3 T;
-      mapper.add_keyframe(render(desk(), kEyes[k], kTarget, &T, k), T, {});
-    }
+    ObjectMapper mapper = mapped_desk();
     const ObjectMap before = mapper.map();
     const MapObject* box = find(before, "box");
     const MapObject* cup = find(before, "cup");
