@@ -13,6 +13,10 @@ activemap_add_test(test_hw_init_views_reachable
   SOURCES test_init_views_reachable.cpp
   LIBS activemap_hw)
 target_include_directories(test_hw_init_views_reachable PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+activemap_add_test(test_hw_household_scenes
+  SOURCES test_household_scenes.cpp
+  LIBS activemap_hw)
+target_include_directories(test_hw_household_scenes PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 activemap_add_test(test_hw_replay_detections
   SOURCES test_replay_detections.cpp
   LIBS activemap_hw opencv_imgcodecs)

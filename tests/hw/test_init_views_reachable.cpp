@@ -1,6 +1,9 @@
 // The init views (SPEC 5) must be views the arm can actually take on every shipped scene.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include "activemap/hw/arm/arm_collision.hpp"
 #include "activemap/hw/arm/inverse_kinematics.hpp"
 #include "activemap/hw/arm/scene_arm.hpp"
@@ -13,6 +16,12 @@ using namespace activemap;
 TEST(InitViewsReachable, EveryShippedSceneCanBeSeenFromItsFourInitViews) {
   std::vector<std::string> files = {"assets/scenes/default.yaml"};
   for (int i = 1; i <= 7; ++i) files.push_back("assets/scenes/paper/scene" + std::to_string(i) + ".yaml");
+  std::vector<std::string> household;  // issue 17: every file there
+  for (const auto& e : std::filesystem::directory_iterator(activemap::testing::source_dir() / "assets/scenes/household"))
+    if (e.path().extension() == ".yaml") household.push_back("assets/scenes/household/" + e.path().filename().string());
+  std::sort(household.begin(), household.end());
+  EXPECT_GE(household.size(), 7u);
+  files.insert(files.end(), household.begin(), household.end());
   for (const auto& f : files) {
     const hw::sim::Scene scene = hw::sim::load_scene_or_throw(activemap::testing::source_dir() / f);
     const hw::arm::ArmModel model = hw::arm::load_arm_model(scene.arm);
