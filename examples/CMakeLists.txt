@@ -12,3 +12,18 @@ echo \"$out\" | tail -12; echo \"$out\" | grep -Eq 'against the truth: mean 3D I
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(Examples.ExploreDefault PROPERTIES TIMEOUT 600)
 endif()
+
+# A contact sheet of scene files from one camera (docs/simulator.md, "Shipped scenes").
+add_executable(scene_sheet scene_sheet.cpp)
+target_link_libraries(scene_sheet PRIVATE activemap_hw activemap_render opencv_imgcodecs opencv_imgproc)
+activemap_target_defaults(scene_sheet)
+if(ACTIVEMAP_BUILD_TESTS)
+  # Two household scenes into one sheet: it must exit 0 and write a PNG; a bad camera is bad input (2).
+  add_test(NAME Examples.SceneSheet
+           COMMAND sh -c "d=$(mktemp -d) && $<TARGET_FILE:scene_sheet> $d/s.png '-0.12 -0.42 0.78 0.42 0.0 0.04' \
+assets/scenes/household/breakfast.yaml assets/scenes/household/coffee_break.yaml && \
+head -c 8 $d/s.png | od -An -c | grep -q 'P   N   G' && \
+{ $<TARGET_FILE:scene_sheet> $d/t.png '1 2 3' assets/scenes/household/breakfast.yaml; test $? -eq 2; } && \
+test ! -e $d/t.png; r=$?; rm -rf $d; exit $r"
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endif()
