@@ -25,3 +25,9 @@ activemap_add_test(test_hw_sim_camera_arm
   SOURCES test_sim_camera_arm.cpp
   LIBS activemap_hw opencv_imgproc)
 target_include_directories(test_hw_sim_camera_arm PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+# The committed mug mesh is what scripts/make_mug_mesh.py writes (issue 17).
+add_test(NAME MugMesh.ScriptWritesTheCommittedFiles
+         COMMAND sh -c "d=$(mktemp -d) && python3 scripts/make_mug_mesh.py --out $d >/dev/null && \
+cmp $d/mug.obj assets/models/household/own/mug/mug.obj && cmp $d/mug.mtl assets/models/household/own/mug/mug.mtl; \
+r=$?; rm -rf $d; exit $r"
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
