@@ -63,7 +63,7 @@ objects:
   - {name: meat_can, class: can, mesh: models/household/ycb/YcbPottedMeatCan/textured_simple_reoriented.obj, shape: cuboid,
      position: [0.450, -0.083], yaw: 34, colour: [0.45, 0.55, 1.0], mass: 0.37}
   # 3 mm from the chef can
-  - {name: mustard, class: bottle, mesh: models/household/ycb/YcbMustardBottle/textured_simple_reoriented.obj, shape: cylinder,
+  - {name: mustard, class: bottle, mesh: models/household/ycb/YcbMustardBottle/textured_simple_reoriented.obj, shape: cuboid,
      position: [0.552, 0.000], yaw: 90, colour: [1.0, 0.85, 0.15], mass: 0.60}
   - {name: yogurt, class: bottle, mesh: models/household/cc0/yogurtBottle/yogurtBottle.obj, scale: 0.008, up: y, shape: cylinder,
      position: [0.360, 0.050], colour: [1, 1, 1], mass: 0.50}

@@ -65,7 +65,7 @@ objects:
   # thin side along y, 2 mm from the mustard's true cylinder (the oval bottle itself is 2 cm away)
   - {name: jelly_box, class: box, mesh: models/household/ycb/YcbGelatinBox/textured_simple_reoriented.obj, shape: cuboid,
      position: [0.624, -0.040], yaw: -41, colour: [1.0, 0.35, 0.40], mass: 0.10}
-  - {name: mustard, class: bottle, mesh: models/household/ycb/YcbMustardBottle/textured_simple_reoriented.obj, shape: cylinder,
+  - {name: mustard, class: bottle, mesh: models/household/ycb/YcbMustardBottle/textured_simple_reoriented.obj, shape: cuboid,
      position: [0.612, 0.025], colour: [1.0, 0.85, 0.15], mass: 0.60}
   - {name: milk_carton, class: box, mesh: models/household/cc0/tetrapak/tetrapak.obj, scale: 0.009, up: y, shape: cuboid,
      position: [0.617, 0.119], colour: [1, 1, 1], mass: 1.00}

@@ -69,7 +69,7 @@ objects:
      position: [0.380, 0.200], colour: [1, 1, 1], mass: 0.50}
   - {name: face_cream, class: jar, mesh: models/household/cc0/cosmeticsPot/cosmeticsPot.obj, scale: 0.01, up: y, shape: cylinder,
      position: [0.470, 0.210], colour: [1, 1, 1], mass: 0.10}
-  - {name: mustard, class: bottle, mesh: models/household/ycb/YcbMustardBottle/textured_simple_reoriented.obj, shape: cylinder,
+  - {name: mustard, class: bottle, mesh: models/household/ycb/YcbMustardBottle/textured_simple_reoriented.obj, shape: cuboid,
      position: [0.535, 0.095], colour: [1.0, 0.85, 0.15], mass: 0.60}
   - {name: wood_figure, class: toy, mesh: models/household/cc0/woodToy/woodToy.obj, scale: 0.01, up: y, shape: cuboid,
      position: [0.625, 0.125], yaw: 10, colour: [1, 1, 1], mass: 0.10}
