@@ -7,6 +7,8 @@ add_library(activemap_hw STATIC
   src/sim/yaml_field_reader.cpp
   src/sim/obj_mesh_loader.cpp
   src/sim/sensor_noise.cpp
+  src/sim/sensor_noise_normal_stream.cpp
+  src/sim/sensor_noise_reference.cpp
   src/sim/sim_detector.cpp
   src/sim/sim_camera.cpp
   src/sim/wrist_camera.cpp

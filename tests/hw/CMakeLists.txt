@@ -3,7 +3,7 @@ activemap_add_test(test_hw_scene
   LIBS activemap_hw)
 target_include_directories(test_hw_scene PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 activemap_add_test(test_hw_sensor
-  SOURCES test_sensor_noise.cpp test_sim_detector.cpp
+  SOURCES test_sensor_noise.cpp test_sensor_noise_fast.cpp test_sim_detector.cpp
   LIBS activemap_hw)
 activemap_add_test(test_hw_sim_camera
   SOURCES test_sim_camera.cpp

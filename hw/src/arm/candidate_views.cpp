@@ -5,6 +5,8 @@
 #include <numbers>
 #include <random>
 
+#include "activemap/hw/arm/wrist_reach.hpp"
+
 namespace activemap::hw::arm {
 namespace {
 
@@ -56,6 +58,7 @@ std::vector<CandidateView> sample_candidate_views(InverseKinematics& ik, const A
   std::vector<CandidateView> views;
   const auto spots = options.random ? random_spots(options) : grid_spots(options);
   const ScopedIkRestarts restarts(ik, options.ik_restarts);
+  const WristReach wrist(ik.model());  // rejects, before IK, poses no joints can reach
   for (const Spot& s : spots) {
     if (options.max_views > 0 && views.size() >= options.max_views) break;
     ++st.sampled;
@@ -64,6 +67,10 @@ std::vector<CandidateView> sample_candidate_views(InverseKinematics& ik, const A
                                             std::cos(s.elevation) * std::sin(s.azimuth), std::sin(s.elevation));
     CandidateView v;
     if (!slam::camera_look_at(eye, target, &v.T_world_camera)) continue;
+    if (options.wrist_prefilter && wrist.certainly_unreachable(v.T_world_camera)) {  // IK would fail after every restart
+      ++st.unreachable;
+      continue;
+    }
     const IkResult r = ik.reach_camera_pose(v.T_world_camera, seed, options.reach);
     if (!r.ok) {
       ++st.unreachable;

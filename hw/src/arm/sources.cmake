@@ -15,6 +15,7 @@ target_sources(activemap_hw PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/sim_arm.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fk_prior.cpp
   ${CMAKE_CURRENT_LIST_DIR}/candidate_views.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wrist_reach.cpp
   ${CMAKE_CURRENT_LIST_DIR}/desk_reach.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_arm.cpp
   ${CMAKE_CURRENT_LIST_DIR}/map_collision_scene.cpp

@@ -9,5 +9,6 @@ activemap_add_test(arm_tests
     test_joint_path.cpp
     test_sim_arm.cpp
     test_candidate_views.cpp
+    test_wrist_reach.cpp
     test_arm_link_meshes.cpp
   LIBS activemap_hw)

@@ -31,6 +31,9 @@ struct ViewSamplingOptions {
   // unreachable samples cost all restarts; 4 find the same views as 64 on the MICO.
   int ik_restarts = 4;
   ReachTolerance reach;  // reachability check of every kept view
+  // Skip IK for samples the wrist bound (wrist_reach.hpp) proves unreachable; false: IK on
+  // every sample (the reference: the same views, slower).
+  bool wrist_prefilter = true;
 };
 
 struct CandidateView {
