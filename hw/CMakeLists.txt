@@ -8,6 +8,7 @@ add_library(activemap_hw STATIC
   src/sim/obj_mesh_loader.cpp
   src/sim/sensor_noise.cpp
   src/sim/sensor_noise_normal_stream.cpp
+  src/sim/sensor_noise_depth_row.cpp
   src/sim/sensor_noise_reference.cpp
   src/sim/sim_detector.cpp
   src/sim/sim_camera.cpp
@@ -33,3 +34,5 @@ file(GLOB ACTIVEMAP_HW_PARTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*
 foreach(part ${ACTIVEMAP_HW_PARTS})
   include(${part})
 endforeach()
+# The depth model's row kernel has SIMD clones that must round exactly as the scalar code.
+set_source_files_properties(src/sim/sensor_noise_depth_row.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")

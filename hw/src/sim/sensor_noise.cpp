@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "activemap/hw/sim/sensor_noise_normal_stream.hpp"
+#include "activemap/hw/sim/sensor_noise_reference.hpp"
+#include "sensor_noise_depth_row.hpp"
 
 // Bit for bit the model of sensor_noise_reference.cpp (tests/hw/test_sensor_noise_fast.cpp
 // checks it), faster: one pass over the image, a row at a time (edges, range, noise), the
@@ -24,75 +26,45 @@ double depth_quantum(const SensorNoiseSpec& s, double fx, double z) {
 }
 
 namespace {
-// std::round (halves away from zero), exactly, without a library call: the magic-number
-// rint (ties to even) on |t| < 2^52, then the ties that went to the even floor go up.
-inline double round_half_away(double t) {
-  const double a = std::abs(t);
-  double r = a < 4503599627370496.0 ? (a + 4503599627370496.0) - 4503599627370496.0 : a;
-  if (r - a == -0.5) r += 1.0;
-  return std::copysign(r, t);
-}
-
-// One row of invalidate_depth: `up`/`down` are the rows above/below (nullptr at the border,
-// where the pixel itself stands in for the missing neighbour).
-void invalidate_row(const float* up, const float* row, const float* down, int W, const SensorNoiseSpec& s,
-                    float* out) {
-  for (int u = 0; u < W; ++u) {
-    const float z = row[u];
-    if (!(z > 0.0f) || !std::isfinite(z) || z < s.min_range_m || z > s.max_range_m) {
-      out[u] = 0.0f;
-      continue;
-    }
-    const double thr = std::max(s.edge_threshold_m, s.edge_threshold_rel * z);
-    const float nb[4] = {u > 0 ? row[u - 1] : z, u + 1 < W ? row[u + 1] : z, up ? up[u] : z, down ? down[u] : z};
-    bool ok = true;
-    for (float n : nb) ok &= (n > 0.0f) && !(std::abs(n - z) > thr);
-    out[u] = ok ? z : 0.0f;
-  }
+// One row of invalidate_depth (the border rows stand in for their missing neighbours).
+void invalidate_row(const cv::Mat& depth, int v, const SensorNoiseSpec& s, float* out) {
+  const float* row = depth.ptr<float>(v);
+  const float* up = v > 0 ? depth.ptr<float>(v - 1) : row;
+  const float* down = v + 1 < depth.rows ? depth.ptr<float>(v + 1) : row;
+  detail::invalidate_depth_row(up, row, down, depth.cols, s.min_range_m, s.max_range_m, s.edge_threshold_m,
+                               s.edge_threshold_rel, out);
 }
 }  // namespace
 
 cv::Mat invalidate_depth(const cv::Mat& depth, const SensorNoiseSpec& s) {
   CV_Assert(depth.type() == CV_32FC1);
   cv::Mat out(depth.size(), CV_32FC1);
-  const int H = depth.rows, W = depth.cols;
-  for (int v = 0; v < H; ++v)
-    invalidate_row(v > 0 ? depth.ptr<float>(v - 1) : nullptr, depth.ptr<float>(v),
-                   v + 1 < H ? depth.ptr<float>(v + 1) : nullptr, W, s, out.ptr<float>(v));
+  for (int v = 0; v < depth.rows; ++v) invalidate_row(depth, v, s, out.ptr<float>(v));
   return out;
 }
 
 cv::Mat apply_depth_noise(const cv::Mat& depth, const SensorNoiseSpec& s, double fx, uint64_t seed) {
   CV_Assert(depth.type() == CV_32FC1);
+  // A NaN step quantises nothing yet makes the quantum NaN: only the reference does that case.
+  if (std::isnan(s.disparity_step_px)) return reference::apply_depth_noise(depth, s, fx, seed);
   const int H = depth.rows, W = depth.cols;
   cv::Mat out(depth.size(), CV_32FC1);
   NormalStream normal(seed);  // the draws of cv::RNG(seed).fill(NORMAL, 0, 1), row by row
   std::vector<float> n(static_cast<size_t>(W));
-  const double fb = fx * s.baseline_m;
-  const double step = s.disparity_step_px;
-  const bool quantise = step > 0.0;
-  const double a = s.depth_sigma_a, b = s.depth_sigma_b, z0 = s.depth_sigma_z0;
-  const double min_z = s.min_range_m, max_z = s.max_range_m;
+  detail::DepthRowModel m;
+  m.sigma_a = s.depth_sigma_a;
+  m.sigma_b = s.depth_sigma_b;
+  m.sigma_z0 = s.depth_sigma_z0;
+  m.fb = fx * s.baseline_m;
+  m.step = s.disparity_step_px;
+  m.quantise = m.step > 0.0;
+  m.min_z = s.min_range_m;
+  m.max_z = s.max_range_m;
+  std::vector<float> valid(static_cast<size_t>(W));
   for (int v = 0; v < H; ++v) {
-    float* o = out.ptr<float>(v);
-    invalidate_row(v > 0 ? depth.ptr<float>(v - 1) : nullptr, depth.ptr<float>(v),
-                   v + 1 < H ? depth.ptr<float>(v + 1) : nullptr, W, s, o);
+    invalidate_row(depth, v, s, valid.data());
     normal.fill(n.data(), W);
-    for (int u = 0; u < W; ++u) {
-      const double z = o[u];
-      if (z <= 0.0) continue;
-      // depth_sigma and depth_quantum, inlined with the same operations in the same order
-      const double dz = z - z0;
-      const double sigma = a + b * dz * dz;
-      const double q = quantise ? z * z * step / fb : 0.0;
-      const double var_gauss = std::max(0.0, sigma * sigma - q * q / 12.0);
-      double zn = z + std::sqrt(var_gauss) * n[u];
-      if (quantise && zn > 0.0) {
-        const double d = round_half_away(fb / zn / step) * step;
-        zn = d > 0.0 ? fb / d : 0.0;
-      }
-      o[u] = (zn >= min_z && zn <= max_z) ? static_cast<float>(zn) : 0.0f;
-    }
+    detail::depth_noise_row(valid.data(), n.data(), W, m, out.ptr<float>(v));
   }
   return out;
 }
