@@ -23,6 +23,9 @@ add_executable(activemap
   pose_choice.cpp
   sim_input.cpp
   explore_outputs.cpp
+  object_history_outputs.cpp
+  line_plot.cpp
+  bench_table1.cpp
   explore_command.cpp
   bench_command.cpp
   bench_table.cpp

@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "activemap/slam/io/atomic_file.hpp"
+#include "bench_table1.hpp"
 #include "map_outputs.hpp"
 
 namespace activemap::app {
@@ -22,6 +23,7 @@ struct Row {
   bool ok = false;
   double iou3d = 0, iou2d = 0, cde_cm = 0, yae_deg = 0, path_m = 0, views = 0, wall_s = 0;
   int missed = 0;
+  int true_objects = 0, degraded = 0;  // true objects; degraded during the run (0 for an older build's run)
   std::vector<std::tuple<std::string, double, double>> objects;  // name, 3D IoU, 2D IoU
 };
 
@@ -40,6 +42,8 @@ Row read_row(const BenchRun& j) {
     r.views = res.at("views");
     r.wall_s = res.at("wall_s");
     r.missed = static_cast<int>(res.value("missed", 0.0));
+    r.true_objects = static_cast<int>(res.value("objects", 0.0));
+    r.degraded = static_cast<int>(res.value("degraded", 0.0));
     std::ifstream mf(j.dir / "metrics.json");
     const auto m = nlohmann::json::parse(mf);
     for (const auto& o : m.at("objects"))
@@ -161,7 +165,7 @@ std::string write_bench_tables(const std::filesystem::path& out, const std::vect
                                size_t n_scenes, const std::vector<std::string>& strategies, const BenchOptions& o,
                                const std::string& footer) {
   // table.csv
-  std::string csv = "scene,strategy,seed,iou3d,iou2d,cde_cm,yae_deg,path_m,views,wall_s,missed,status,cpu_s\n";
+  std::string csv = "scene,strategy,seed,iou3d,iou2d,cde_cm,yae_deg,path_m,views,wall_s,missed,status,cpu_s,degraded,objects\n";
   std::map<std::string, std::map<std::string, Mean>> per_scene;  // scene -> strategy
   std::map<std::string, Mean> per_strategy;
   std::vector<Row> rows;
@@ -169,9 +173,9 @@ std::string write_bench_tables(const std::filesystem::path& out, const std::vect
     const Row r = read_row(j);
     rows.push_back(r);
     char buf[320];
-    std::snprintf(buf, sizeof buf, "%s,%s,%d,%.4f,%.4f,%.3f,%.3f,%.3f,%.0f,%.2f,%d,%s,%.2f\n", j.scene.c_str(),
+    std::snprintf(buf, sizeof buf, "%s,%s,%d,%.4f,%.4f,%.3f,%.3f,%.3f,%.0f,%.2f,%d,%s,%.2f,%d,%d\n", j.scene.c_str(),
                   j.strategy.c_str(), j.seed, r.iou3d, r.iou2d, r.cde_cm, r.yae_deg, r.path_m, r.views, r.wall_s,
-                  r.missed, r.ok ? "ok" : "failed", j.cpu_s);
+                  r.missed, r.ok ? "ok" : "failed", j.cpu_s, r.degraded, r.true_objects);
     csv += buf;
     per_scene[j.scene][j.strategy].add(r);
   }
@@ -256,6 +260,19 @@ std::string write_bench_tables(const std::filesystem::path& out, const std::vect
     write_iou_bars(out / png, bar_scene, strategies, bars, objects);
     md += "\n![per-object IoU, " + bar_scene + "](" + png + ")\n";
   }
+  // The Table-1 section (bench_table1.hpp), also alone in table1.md.
+  std::vector<Table1Run> t1;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    Table1Run t;
+    t.scene = runs[i].scene, t.strategy = runs[i].strategy, t.seed = runs[i].seed, t.ok = rows[i].ok;
+    t.iou3d = rows[i].iou3d, t.iou2d = rows[i].iou2d, t.cde_cm = rows[i].cde_cm, t.yae_deg = rows[i].yae_deg,
+    t.path_m = rows[i].path_m, t.views = rows[i].views, t.objects = rows[i].true_objects, t.degraded = rows[i].degraded;
+    if (t.ok) read_table1_extras(runs[i].dir, &t);
+    t1.push_back(std::move(t));
+  }
+  const std::string table1 = write_bench_table1(out, bench_set_name(o.scenes), t1, strategies);
+  slam::io::write_file_atomic(out / "table1.md", table1);
+  md += "\n" + table1;
   md += footer;
   slam::io::write_file_atomic(out / "table.md", md);
   return md;

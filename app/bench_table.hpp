@@ -1,8 +1,10 @@
 #pragma once
 // The bench's tables from its run folders, one function for `bench` and `bench-merge`:
 // table.csv (one row per run, in the run list's order), table.md (per scene and strategy
-// the mean over the seeds, the mean over the scenes per strategy, the margins of object)
-// and the per-object IoU bars (iou_<scene>.png). docs/formats.md, "Bench tables".
+// the mean over the seeds, the mean over the scenes per strategy, the margins of object,
+// then the Table-1 section of bench_table1.hpp, also alone in table1.md), the per-object
+// IoU bars (iou_<scene>.png) and the object-history plots (history_*.png).
+// docs/formats.md, "Bench tables".
 #include <cstddef>
 #include <filesystem>
 #include <string>

@@ -1,7 +1,7 @@
 // activemap explore: the closed exploration loop (pipeline::ExplorationSession) on the
 // simulated rig of a scene (pipeline::sim::SimulatedRig), and its run folder: map.json,
 // map.glb, overlay.png, metrics.json, metrics.md, trajectory.tum, views.json, report.md
-// (top_view.png, entropy.png), run.json (with the config that repeats the run).
+// (top_view.png, entropy.png), object_history.csv/.png, run.json (with the config that repeats the run).
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -15,6 +15,8 @@
 #include "commands.hpp"
 #include "explore_outputs.hpp"
 #include "map_results.hpp"
+#include "map_outputs.hpp"
+#include "object_history_outputs.hpp"
 #include "run_info.hpp"
 #include "scene_exploration.hpp"
 #include "scene_input.hpp"
@@ -70,7 +72,13 @@ void write_explore_run(const std::filesystem::path& out, const hw::sim::Scene& s
   const std::string title = "Exploration of " + scene->file.filename().string() + " (" + strategy + ", seed " +
                             std::to_string(o.exploration.seed) + ", tracked poses)";
   const slam::eval::SceneObjectMetrics& metrics = explored.metrics;
-  write_map_results(out, r.map, r.last_frame, r.last_pose, &metrics, title);
+  const nlohmann::json history = object_history_json(r.object_history);
+  // metrics.json: "degraded" and "degraded_objects" beside the per-object rows ("objects").
+  write_map_results(out, r.map, r.last_frame, r.last_pose, &metrics, title,
+                    {{"degraded", history["degraded"]}, {"degraded_objects", history["degraded_objects"]}});
+  slam::io::write_file_atomic(out / "metrics.md",
+                              metrics_markdown(metrics, title) + object_history_markdown(r.object_history));
+  write_object_history(out, r.object_history, strategy + ", seed " + std::to_string(o.exploration.seed));
   slam::io::write_file_atomic(out / "trajectory.tum", hw::replay::tum_trajectory_text(r.tracked));
   slam::io::write_file_atomic(out / "views.json", views_json(r, strategy));
   write_top_view_png(out / "top_view.png", *scene, r, title);
@@ -92,6 +100,8 @@ void write_explore_run(const std::filesystem::path& out, const hw::sim::Scene& s
                   {"yae_deg", metrics.mean_yae_deg},
                   {"missed", metrics.missed},
                   {"false_positives", metrics.false_positives},
+                  {"objects", history["objects"].get<double>()},
+                  {"degraded", history["degraded"].get<double>()},
                   {"path_m", r.path_m},
                   {"views", static_cast<double>(r.views.size())},
                   {"nbv_steps", static_cast<double>(nbv_steps)},
@@ -112,7 +122,7 @@ void write_explore_run(const std::filesystem::path& out, const hw::sim::Scene& s
                 "(views.json: arm_hit)\n",
                 r.arm_hits);
   std::printf("wrote %s/{map.json, map.glb, overlay.png, metrics.json, metrics.md, trajectory.tum, views.json, "
-              "report.md, top_view.png, entropy.png, run.json}\n",
+              "report.md, top_view.png, entropy.png, object_history.csv, object_history.png, run.json}\n",
               out.c_str());
 }
 

@@ -107,7 +107,8 @@ struct ExplorationSession::Loop {
   bool camera_stopped = false;  // the camera gave its last frame
   double ba_s = 0.0;
   double frame_s = 0.0, track_s = 0.0, detect_s = 0.0, grid_s = 0.0, candidate_s = 0.0, plan_s = 0.0,
-         strategy_s = 0.0, evaluation_s = 0.0;
+         strategy_s = 0.0, evaluation_s = 0.0, history_s = 0.0;
+  int history_scores = 0;  // evaluations of the map for the object history
   std::vector<double> pose_sq_errors;
 
   static TrackedPoseOptions pose_options(const ExplorationOptions& c) {
@@ -344,6 +345,15 @@ struct ExplorationSession::Loop {
     result.steps.push_back(st);
     v.objects_after = st.objects;
     v.entropy_after = st.entropy;
+    if (evaluation) {  // reads the map only: the exploration is the same without it
+      const auto te = Clock::now();
+      if (const auto scored = evaluation->score(map)) {
+        const auto rows = object_history_rows(v.step, static_cast<int>(result.views.size()), *scored, map);
+        result.object_history.insert(result.object_history.end(), rows.begin(), rows.end());
+        ++history_scores;
+      }
+      history_s += seconds_since(te);
+    }
     result.views.push_back(v);
   }
 
@@ -534,7 +544,11 @@ struct ExplorationSession::Loop {
                                                      {"candidates", candidate_s},
                                                      {"planning", plan_s},
                                                      {"strategy", strategy_s},
-                                                     {"evaluation", evaluation_s}});
+                                                     {"evaluation", evaluation_s},
+                                                     {"object_history", history_s}});
+    if (history_scores > 0)
+      spdlog::info("object history: {} evaluations of the map, {:.2f} ms each", history_scores,
+                   1e3 * history_s / history_scores);
     phase = Phase::kDone;
   }
 

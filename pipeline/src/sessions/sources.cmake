@@ -7,4 +7,5 @@ target_sources(activemap_pipeline PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/mapping_session.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tracking_session.cpp
   ${CMAKE_CURRENT_LIST_DIR}/exploration_session.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/object_history.cpp
 )

@@ -7,4 +7,5 @@ target_sources(activemap_slam PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/iou_solid.cpp
   ${CMAKE_CURRENT_LIST_DIR}/object_metrics.cpp
   ${CMAKE_CURRENT_LIST_DIR}/map_solids.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/paired_difference.cpp
 )

@@ -5,3 +5,10 @@ activemap_add_test(app_bench_shard_tests
   LIBS nlohmann_json::nlohmann_json)
 target_include_directories(app_bench_shard_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 add_dependencies(app_bench_shard_tests activemap)
+
+# The bench's Table-1 section (issue 17) on a small real bench.
+activemap_add_test(app_bench_table1_tests
+  SOURCES test_bench_table1.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_include_directories(app_bench_table1_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+add_dependencies(app_bench_table1_tests activemap)

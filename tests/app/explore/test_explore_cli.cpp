@@ -2,7 +2,12 @@
 // (two NBV steps), the files it writes and their numbers; bad input exits with 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "common/run_activemap.hpp"
@@ -134,4 +139,72 @@ TEST(ExploreCli, TheObjectStrategyFollowsALeadToTheMilkCartonTheInitViewsCut) {
   const auto plain = read_json(without / "views.json")["views"];
   ASSERT_EQ(plain.size(), 5u);
   EXPECT_TRUE(plain[4]["leads"].empty());
+}
+
+namespace {
+std::vector<std::vector<std::string>> read_csv_rows(const std::filesystem::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream f(p);
+  std::string line;
+  while (std::getline(f, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+}  // namespace
+
+// The object history (issue 17): after every view a row per true object; the keyframes
+// that observed it never fall; the last rows are the final metrics; the degraded objects
+// in run.json, metrics.json and metrics.md follow the rule (final more than 0.05 below the best).
+TEST(ExploreCli, TheObjectHistoryHasEveryTrueObjectAfterEveryViewAndEndsAtTheFinalMetrics) {
+  activemap::testing::TempDir dir;
+  const auto out = dir.path() / "run";
+  const CommandResult r = run("explore --scene assets/scenes/paper/scene1.yaml --strategy object --steps 1 --seed 1 "
+                              "--out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "object_history.png"));
+  const auto rows = read_csv_rows(out / "object_history.csv");
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"step", "view", "object", "class", "keyframes", "iou3d", "iou2d"}));
+  const auto metrics = read_json(out / "metrics.json");
+  const auto views = read_json(out / "views.json")["views"];
+  const size_t n_obj = metrics["objects"].size();
+  ASSERT_EQ(n_obj, 4u);
+  ASSERT_EQ(rows.size(), 1 + views.size() * n_obj) << "a row per true object after every view";
+  std::map<std::string, int> last_keyframes;
+  std::map<std::string, double> best, last;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 7u);
+    const size_t view = (i - 1) / n_obj;
+    EXPECT_EQ(std::stoul(rows[i][1]), view);
+    EXPECT_EQ(std::stoi(rows[i][0]), views[view]["step"].get<int>());
+    EXPECT_EQ(rows[i][2], metrics["objects"][(i - 1) % n_obj]["name"]);
+    const std::string& name = rows[i][2];
+    const int k = std::stoi(rows[i][4]);
+    const double iou3d = std::stod(rows[i][5]);
+    EXPECT_GE(k, last_keyframes[name]) << name << " at view " << view;
+    last_keyframes[name] = k;
+    EXPECT_EQ(k == 0, iou3d == 0.0) << "a missed object has no keyframes and no IoU";
+    best[name] = std::max(best[name], iou3d);
+    last[name] = iou3d;
+  }
+  int degraded = 0;
+  for (const auto& o : metrics["objects"]) {
+    const std::string name = o["name"];
+    EXPECT_NEAR(last[name], o["iou3d"].get<double>(), 1e-4) << name << ": the last row is the final map's";
+    EXPECT_GT(last_keyframes[name], 0) << name << " is in plain view on scene 1";
+    degraded += last[name] < best[name] - 0.05;
+  }
+  const auto res = read_json(out / "run.json")["results"];
+  EXPECT_EQ(res["objects"].get<double>(), 4.0);
+  EXPECT_EQ(res["degraded"].get<double>(), degraded);
+  EXPECT_EQ(metrics["degraded"].get<int>(), degraded);
+  EXPECT_EQ(metrics["degraded_objects"].size(), static_cast<size_t>(degraded));
+  std::ifstream md(out / "metrics.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(std::to_string(degraded) + " of 4 objects degraded"), std::string::npos) << text;
 }

@@ -5,4 +5,5 @@ activemap_add_test(slam_eval_object_tests
     test_iou_solid.cpp
     test_iou_footprint.cpp
     test_object_metrics.cpp
+    test_paired_difference.cpp
   LIBS activemap_slam)

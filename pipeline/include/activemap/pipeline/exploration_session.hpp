@@ -13,7 +13,8 @@
 // once it has one), the map's objects, and what depth saw on the desk that no map object
 // explains (slam/map/desk_occupancy.hpp), grown by collision_margin_m, renewed before every
 // move. A camera that stops (FrameRead::Kind::kEnd) ends the exploration after the move in
-// progress. Truth enters only through the optional Evaluation, for scores.
+// progress. Truth enters only through the optional Evaluation, for scores (the final map's
+// and, after every view, each true object's IoU: ExploreResult::object_history).
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -27,6 +28,7 @@
 #include "activemap/hw/frame_source.hpp"
 #include "activemap/pipeline/evaluation.hpp"
 #include "activemap/pipeline/map_builder.hpp"
+#include "activemap/pipeline/object_history.hpp"
 #include "activemap/slam/eval/trajectory_metrics.hpp"
 #include "activemap/slam/map/object_map.hpp"
 #include "activemap/slam/nbv/view_utility.hpp"
@@ -113,6 +115,8 @@ struct ExploreResult {
   int arm_hits = 0;                   // evaluation: executed paths on which the arm truly hit something
   std::string stop_reason;
   double tracked_position_rms_m = 0.0;  // evaluation: tracked vs true camera position at the mapped frames
+  // Evaluation: every true object after every view (pipeline/object_history.hpp), in view order.
+  std::vector<ObjectHistoryRow> object_history;
   slam::RgbdFrame last_frame;         // the last mapped frame, for the overlay
   slam::Isometry3 last_pose = slam::Isometry3::Identity();
   std::vector<std::pair<std::string, double>> timings_s;
