@@ -214,8 +214,8 @@ int run_bench(const BenchOptions& o) {
           " jobs; the runs took " + std::to_string(static_cast<int>(cpu_total)) + " s of CPU in all.\n");
   write_run_info(o.out, info);
   std::printf("%s", md.c_str());
-  std::printf("wrote %s/{table.csv, table.md, run.json, runs/}; %zu runs, %d failed, %.1f s\n", o.out.c_str(),
-              jobs.size(), failed, info.wall_s);
+  std::printf("wrote %s/{table.csv, table.md, table1.md, history_*.png, run.json, runs/}; %zu runs, %d failed, %.1f s\n",
+              o.out.c_str(), jobs.size(), failed, info.wall_s);
   return failed ? kExitFailure : kExitOk;
 }
 

@@ -265,8 +265,8 @@ int run_bench_merge(const BenchMergeOptions& o) {
                   {"children_cpu_s", cpu_total}};
   write_run_info(o.out, info);
   std::printf("%s", md.c_str());
-  std::printf("wrote %s/{table.csv, table.md, run.json} from %zu shards; %zu runs, %d failed\n", o.out.c_str(),
-              ms.size(), runs.size(), failed);
+  std::printf("wrote %s/{table.csv, table.md, table1.md, history_*.png, run.json} from %zu shards; %zu runs, %d failed\n",
+              o.out.c_str(), ms.size(), runs.size(), failed);
   return failed ? kExitFailure : kExitOk;
 }
 

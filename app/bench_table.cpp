@@ -165,7 +165,8 @@ std::string write_bench_tables(const std::filesystem::path& out, const std::vect
                                size_t n_scenes, const std::vector<std::string>& strategies, const BenchOptions& o,
                                const std::string& footer) {
   // table.csv
-  std::string csv = "scene,strategy,seed,iou3d,iou2d,cde_cm,yae_deg,path_m,views,wall_s,missed,status,cpu_s,degraded,objects\n";
+  std::string csv =
+      "scene,strategy,seed,iou3d,iou2d,cde_cm,yae_deg,path_m,views,wall_s,missed,degraded,objects,status,cpu_s\n";
   std::map<std::string, std::map<std::string, Mean>> per_scene;  // scene -> strategy
   std::map<std::string, Mean> per_strategy;
   std::vector<Row> rows;
@@ -173,9 +174,9 @@ std::string write_bench_tables(const std::filesystem::path& out, const std::vect
     const Row r = read_row(j);
     rows.push_back(r);
     char buf[320];
-    std::snprintf(buf, sizeof buf, "%s,%s,%d,%.4f,%.4f,%.3f,%.3f,%.3f,%.0f,%.2f,%d,%s,%.2f,%d,%d\n", j.scene.c_str(),
+    std::snprintf(buf, sizeof buf, "%s,%s,%d,%.4f,%.4f,%.3f,%.3f,%.3f,%.0f,%.2f,%d,%d,%d,%s,%.2f\n", j.scene.c_str(),
                   j.strategy.c_str(), j.seed, r.iou3d, r.iou2d, r.cde_cm, r.yae_deg, r.path_m, r.views, r.wall_s,
-                  r.missed, r.ok ? "ok" : "failed", j.cpu_s, r.degraded, r.true_objects);
+                  r.missed, r.degraded, r.true_objects, r.ok ? "ok" : "failed", j.cpu_s);
     csv += buf;
     per_scene[j.scene][j.strategy].add(r);
   }

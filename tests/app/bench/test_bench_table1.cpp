@@ -40,11 +40,11 @@ TEST(BenchTable1, TheTableOneSectionHasTheStrategiesThePairedStatisticsAndTheDeg
   std::ifstream csv(out / "table.csv");
   std::string header, line;
   std::getline(csv, header);
-  EXPECT_NE(header.find(",degraded,objects"), std::string::npos) << header;
+  EXPECT_NE(header.find(",missed,degraded,objects,status,"), std::string::npos) << header;
   int csv_rows = 0;
   while (std::getline(csv, line)) {
     ++csv_rows;
-    EXPECT_EQ(line.substr(line.size() - 2), ",4") << "scene 1 has four true objects: " << line;
+    EXPECT_NE(line.find(",4,ok,"), std::string::npos) << "scene 1 has four true objects: " << line;
   }
   EXPECT_EQ(csv_rows, 4);
 

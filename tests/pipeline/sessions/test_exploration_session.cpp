@@ -89,6 +89,15 @@ TEST(ExplorationSession, RunsThroughAnArmThatIsNotTheSimulatorsAndWithoutTruthTh
   ASSERT_TRUE(metrics);
   EXPECT_GT(metrics->mean_iou3d, 0.5);
   EXPECT_EQ(ra.arm_hits, 0) << "the map's collision scene kept the arm off the true objects";
+  // The object history: every true object after every view, the last view's rows the final map's.
+  ASSERT_EQ(ra.object_history.size(), ra.views.size() * metrics->rows.size());
+  EXPECT_TRUE(rb.object_history.empty()) << "no truth, no history";
+  const size_t last = ra.object_history.size() - metrics->rows.size();
+  for (size_t i = 0; i < metrics->rows.size(); ++i) {
+    EXPECT_EQ(ra.object_history[last + i].object, metrics->rows[i].name);
+    EXPECT_EQ(ra.object_history[last + i].view, static_cast<int>(ra.views.size()) - 1);
+    EXPECT_EQ(ra.object_history[last + i].iou3d, metrics->rows[i].iou3d) << metrics->rows[i].name;
+  }
   // The same run.
   ASSERT_EQ(ra.views.size(), rb.views.size());
   for (size_t i = 0; i < ra.views.size(); ++i)
