@@ -38,6 +38,7 @@ add_executable(activemap
   mission_video.cpp
   session_placements.cpp
   session_command.cpp
+  detector_stats_command.cpp
 )
 target_link_libraries(activemap PRIVATE activemap_pipeline activemap_hw activemap_render activemap_physics activemap_slam
                                         CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json

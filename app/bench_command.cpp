@@ -36,6 +36,7 @@ void visit_fields(BenchOptions& o, V& v) {
   v("seeds", o.seeds);
   v("jobs", o.jobs);
   v("noise", o.noise);
+  v("detector_model", o.detector_model);
   v.nested("exploration", o.exploration);
 }
 
@@ -61,6 +62,7 @@ ExploreOptions job_options(const BenchOptions& o, const BenchRun& j) {
   e.exploration.follow_leads = o.exploration.follow_leads && j.strategy == "object";
   e.noise = o.noise;
   e.noise_seed = static_cast<uint64_t>(j.seed);
+  e.detector_model = o.detector_model;
   e.out = j.dir;
   return e;
 }

@@ -181,7 +181,8 @@ std::string write_bench_tables(const std::filesystem::path& out, const std::vect
   std::string md = "# Exploration bench\n\n" + std::to_string(n_scenes) + " scenes x " +
                    std::to_string(strategies.size()) + " strategies x " + std::to_string(o.seeds) +
                    " seeds, " + std::to_string(o.exploration.steps) +
-                   " NBV steps after the four init views; tracked poses, sensor and detector noise on" +
+                   " NBV steps after the four init views; tracked poses, sensor and detector noise on; detector " +
+                   (o.detector_model.empty() ? std::string("each scene's model") : o.detector_model) +
                    (o.exploration.follow_leads ? "; the object strategy follows leads (--leads)" : "") + ". "
                    "Each cell: mean over the seeds.\n\n";
   const std::string head =

@@ -39,6 +39,13 @@ void add_bag_options(CLI::App* cmd, CLI::Option* bag, BagOptions* o) {
                   "--poses groundtruth and the errors")
       ->needs(bag);
 }
+// --detector-model jitter|onnx (docs/simulator.md, "Detector model"): overrides the scene's.
+void add_detector_model(CLI::App* cmd, std::string* model) {
+  cmd->add_option("--detector-model", *model,
+                  "Simulator: where the detections come from, jitter (the model on the true boxes) or onnx "
+                  "(FastestDet on the rendered image); default: the scene's detector.model")
+      ->check(CLI::IsMember({"jitter", "onnx"}));
+}
 }  // namespace
 
 int run_cli(int argc, char** argv) {
@@ -84,6 +91,7 @@ int run_cli(int argc, char** argv) {
   rend->add_option("--out", render.out, "Output folder (created)")->required();
   rend->add_flag("--no-noise", render.no_noise, "Turn the sensor and detector noise off");
   rend->add_option("--seed", render.seed, "Seed of the sensor and detector noise (default: the scene's)");
+  add_detector_model(rend, &render.detector_model);
 
   // arm
   ArmOptions arm;
@@ -213,6 +221,7 @@ int run_cli(int argc, char** argv) {
   map_cmd->add_flag("--no-noise", map.no_noise, "Simulator: turn the sensor and detector noise off");
   map_cmd->add_option("--seed", map.seed, "Seed of the noise, the tracker and the mapper (default: the scene's)");
   map_cmd->add_option("--out", map.out, "Output folder (created)")->required();
+  add_detector_model(map_cmd, &map.detector_model);
 
   // devices
   auto* devices_cmd = cli.add_subcommand(
@@ -272,6 +281,7 @@ int run_cli(int argc, char** argv) {
       ->capture_default_str();
   expl_cmd->add_flag("--no-noise", [&expl](int64_t) { expl.noise = false; }, "Turn the sensor and detector noise off");
   expl_cmd->add_option("--out", expl.out, "Output folder (created)")->required();
+  add_detector_model(expl_cmd, &expl.detector_model);
 
   // bench
   BenchOptions bench;
@@ -292,9 +302,23 @@ int run_cli(int argc, char** argv) {
   bench_cmd->add_flag("--leads", bench.exploration.follow_leads, "object runs follow leads (explore --leads)");
   bench_cmd->add_flag("--no-noise", [&bench](int64_t) { bench.noise = false; }, "Turn the sensor and detector noise off");
   bench_cmd->add_option("--out", bench.out, "Output folder (created)")->required();
+  add_detector_model(bench_cmd, &bench.detector_model);
   auto* bench_shard = bench_cmd->add_option("--shard", bench.shard,
                         "K/N: only the runs i (of the full run list) with i mod N = K-1, and the manifest "
                         "shard-K-of-N.json instead of the tables (bench-merge makes them)");
+
+  // detector-stats
+  DetectorStatsOptions dstats;
+  auto* dstats_cmd = cli.add_subcommand(
+      "detector-stats",
+      "FastestDet on the renders against the true boxes: stats.json, stats.md and the fitted jitter model\n"
+      "(detector.yaml, a scene's detector: block)");
+  dstats_cmd->add_option("--scenes", dstats.scenes, "Scene YAML file or folder of them (repeatable)");
+  dstats_cmd->add_option("--views", dstats.views, "init: the four init views; random: those and N random views")
+      ->capture_default_str();
+  dstats_cmd->add_option("--views-per-scene", dstats.views_per_scene, "N random views per scene")->capture_default_str();
+  dstats_cmd->add_option("--seed", dstats.seed, "Seed of the random views and the sensor noise")->capture_default_str();
+  dstats_cmd->add_option("--out", dstats.out, "Output folder (created)");
 
   // bench-merge
   BenchMergeOptions bmerge;
@@ -346,6 +370,7 @@ int run_cli(int argc, char** argv) {
   session_cmd->add_option("--fps", session.fps, "Video frames per simulated second")->capture_default_str();
   session_cmd->add_flag("--window", session.window, "Show the observer view in a GLFW window (needs a display)");
   session_cmd->add_option("--out", session.out, "Output folder (created)")->required();
+  add_detector_model(session_cmd, &session.detector_model);
 
   // place
   PlaceOptions place;
@@ -493,6 +518,7 @@ int run_cli(int argc, char** argv) {
     return run_bench(bench);
   }
   if (*bmerge_cmd) return run_bench_merge(bmerge);
+  if (*dstats_cmd) return run_detector_stats(dstats);
   if (*grasp_cmd) return run_grasp(grasp);
   if (*place_cmd) return run_place(place);
   if (*session_cmd) return run_session(session);

@@ -44,6 +44,7 @@ struct RenderOptions {
   std::filesystem::path out;
   bool no_noise = false;
   std::optional<uint64_t> seed;  // overrides the scene's sensor and detector seeds
+  std::string detector_model;    // --detector-model jitter|onnx; empty = the scene's detector.model
 };
 int run_render(const RenderOptions& o);
 
@@ -106,6 +107,7 @@ struct MapOptions {
   std::filesystem::path truth;   // recorded input: true objects (YAML) to score the map against
   bool no_noise = false;
   std::optional<uint64_t> seed;  // sensor, detector, tracker and mapper seeds
+  std::string detector_model;    // simulator: --detector-model jitter|onnx (empty = the scene's)
   std::filesystem::path out;
 };
 int run_map(const MapOptions& o);
@@ -131,6 +133,7 @@ struct ExploreOptions {
   pipeline::ExplorationOptions exploration;  // strategy, seed, steps, frame spacing, ...
   std::optional<uint64_t> noise_seed;        // sensor and detector (default: the scene's); --seed sets it too
   bool noise = true;
+  std::string detector_model;                // --detector-model jitter|onnx; empty = the scene's
   std::filesystem::path out;
 };
 int run_explore(const ExploreOptions& o);
@@ -147,6 +150,7 @@ struct BenchOptions {
   int seeds = 3;                   // seeds 1..N
   int jobs = 2;                    // workers at once
   bool noise = true;
+  std::string detector_model;      // --detector-model jitter|onnx for every run; empty = each scene's
   // Every run's exploration options; each run sets its strategy and seed, and
   // follow_leads only for the object strategy.
   pipeline::ExplorationOptions exploration;
@@ -208,9 +212,22 @@ struct SessionOptions {
   std::optional<uint64_t> seed;             // exploration, noise, joint noise (default: explore's)
   double fps = 15.0;                        // video frames per simulated second
   bool window = false;
+  std::string detector_model;               // --detector-model jitter|onnx; empty = the scene's
   std::filesystem::path out;
 };
 int run_session(const SessionOptions& o);
+
+// activemap detector-stats --scenes DIR_OR_FILE... --views init|random --views-per-scene N
+// --seed S --out DIR: FastestDet on the renders against the true boxes, and the fitted
+// jitter model (app/detector_stats_command.cpp, hw/sim/detector_calibration.hpp).
+struct DetectorStatsOptions {
+  std::vector<std::filesystem::path> scenes;  // YAML files or folders of them
+  std::string views = "random";               // init: the four init views; random: those and N random
+  int views_per_scene = 8;
+  uint64_t seed = 1;                          // random views and sensor noise
+  std::filesystem::path out;
+};
+int run_detector_stats(const DetectorStatsOptions& o);
 
 // activemap ar (--run DIR | --scene FILE --map map.json) --model FILE.glb --drop "x y z"
 // --out ar.mp4: virtual glTF models dropped, placed or fixed in the mapped desk, hidden by

@@ -28,6 +28,7 @@ void visit_fields(ExploreOptions& o, V& v) {
   v("scene", o.scene);
   v("noise", o.noise);
   v("noise_seed", o.noise_seed);
+  v("detector_model", o.detector_model);
   v.nested("exploration", o.exploration);
 }
 

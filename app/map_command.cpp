@@ -57,6 +57,8 @@ struct MapInputs {
 // The simulator along a scripted path. Returns an exit code.
 int simulated_inputs(const MapOptions& o, const std::string& poses, MapInputs* in) {
   in->scene = load_scene_for_command(o.scene);
+  if (in->scene && !o.detector_model.empty())  // --detector-model overrides the scene's
+    in->scene->detector.model = hw::sim::parse_detector_model(o.detector_model).value_or(in->scene->detector.model);
   if (!in->scene) return kExitBadInput;
   hw::replay::SimSequenceOptions so;
   so.path = o.views;

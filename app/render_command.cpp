@@ -56,6 +56,7 @@ int run_render(const RenderOptions& o) {
   copt.sensor_noise = !o.no_noise;
   copt.detector_noise = !o.no_noise;
   copt.seed = o.seed;
+  copt.detector_model = hw::sim::parse_detector_model(o.detector_model);  // empty: the scene's
   std::unique_ptr<hw::sim::SimCamera> camera;
   try {
     camera = std::make_unique<hw::sim::SimCamera>(scene, copt);

@@ -23,6 +23,7 @@ Result<KeptExploration> explore_scene_kept(const hw::sim::Scene& scene, const Ex
   ro.noise = o.noise;
   ro.noise_seed = o.noise_seed;
   ro.arm_seed = o.exploration.seed;
+  ro.detector_model = hw::sim::parse_detector_model(o.detector_model);  // empty: the scene's
   auto rig = pipeline::sim::SimulatedRig::make(scene, ro);
   if (!rig) return rig.status();
   pipeline::sim::SimulatedRig& r = **rig;

@@ -124,6 +124,7 @@ int run_session(const SessionOptions& o) {
   eo.exploration.strategy = "object";
   eo.exploration.follow_leads = true;
   eo.exploration.steps = o.steps;
+  eo.detector_model = o.detector_model;
   if (o.seed) {  // as explore --seed: the sensor and detector noise too
     eo.exploration.seed = *o.seed;
     eo.noise_seed = *o.seed;
@@ -176,6 +177,7 @@ int run_session(const SessionOptions& o) {
     sim.emplace(scene, arm, map_before, so);
     hw::sim::SimCameraOptions co;
     co.seed = eo.noise_seed;
+    co.detector_model = hw::sim::parse_detector_model(o.detector_model);
     camera.emplace(scene, co);
     camera->set_arm(arm);
     camera->set_arm_joints(arm.home());

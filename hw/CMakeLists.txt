@@ -8,6 +8,7 @@ add_library(activemap_hw STATIC
   src/sim/obj_mesh_loader.cpp
   src/sim/sensor_noise.cpp
   src/sim/sim_detector.cpp
+  src/sim/detector_calibration.cpp
   src/sim/sim_camera.cpp
   src/sim/wrist_camera.cpp
   src/sim/ground_truth.cpp

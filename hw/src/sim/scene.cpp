@@ -10,6 +10,14 @@ namespace activemap::hw::sim {
 
 const char* shape_name(Shape s) { return s == Shape::kCylinder ? "cylinder" : "cuboid"; }
 
+const char* detector_model_name(DetectorModel m) { return m == DetectorModel::kOnnx ? "onnx" : "jitter"; }
+
+std::optional<DetectorModel> parse_detector_model(const std::string& s) {
+  if (s == "jitter") return DetectorModel::kJitter;
+  if (s == "onnx") return DetectorModel::kOnnx;
+  return std::nullopt;
+}
+
 slam::Isometry3 SceneObject::T_world_object(double desk_z) const {
   slam::Isometry3 T = slam::Isometry3::Identity();
   T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();

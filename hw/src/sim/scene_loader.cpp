@@ -182,10 +182,43 @@ void read_observer(const YAML::Node& n, const std::filesystem::path& file, std::
 }
 
 void read_detector(const YAML::Node& n, const std::filesystem::path& file,
-                   std::vector<SceneError>* errors, DetectorSpec* d) {
+                   const std::filesystem::path& dir, std::vector<SceneError>* errors, DetectorSpec* d) {
   YamlFieldReader r(n, "detector", file, errors);
   if (!r.ok()) return;
   r.read_bool("enabled", &d->enabled);
+  std::string model;
+  if (r.read_string("model", &model)) {
+    if (const auto m = parse_detector_model(model)) d->model = *m;
+    else r.error("model", "detector.model: '" + model + "' is not jitter or onnx");
+  }
+  d->onnx = read_path(r, "onnx", dir, "detector network", false);
+  r.read_double("score_threshold", &d->score_threshold, false, 0.0, 1.0);
+  const YAML::Node classes = r.node("classes");
+  if (classes) {
+    if (!classes.IsMap()) {
+      r.error("classes", "detector.classes: expected a mapping detector name -> scene class (e.g. book: box)");
+    } else {
+      d->classes.clear();
+      for (auto it = classes.begin(); it != classes.end(); ++it) {
+        if (!it->second.IsScalar() || it->second.Scalar().empty())
+          r.error(it->second.Mark().line + 1,
+                  "detector.classes." + it->first.Scalar() + ": expected a scene class name");
+        else d->classes[it->first.Scalar()] = it->second.Scalar();
+      }
+    }
+  }
+  r.read_double("miss_rate_small", &d->miss_rate_small, false, 0.0, 1.0);
+  r.read_int("small_px", &d->small_px, false, 0, 100000);
+  r.read_double("miss_rate_truncated", &d->miss_rate_truncated, false, 0.0, 1.0);
+  r.read_double("false_positives_per_image", &d->false_positives_per_image, false, 0.0, 100.0);
+  if (r.read_vec2("false_positive_size_px", &d->false_positive_size_px) &&
+      (d->false_positive_size_px.x() < 2.0 || d->false_positive_size_px.y() < d->false_positive_size_px.x()))
+    r.error("false_positive_size_px", "detector.false_positive_size_px: need 2 <= min <= max");
+  Eigen::Vector2d fp_score;
+  if (r.read_vec2("false_positive_score", &fp_score)) {
+    d->false_positive_score_mean = fp_score.x();
+    d->false_positive_score_sigma = fp_score.y();
+  }
   Eigen::Vector2d jitter;
   if (r.read_vec2("jitter_px", &jitter)) {
     if (jitter.x() < 0 || jitter.y() < jitter.x())
@@ -221,6 +254,12 @@ void read_detector(const YAML::Node& n, const std::filesystem::path& file,
         d->confusions[it->first.Scalar()] = alts;
       }
     }
+  }
+  if (d->model == DetectorModel::kOnnx && d->onnx.empty() && !r.has("onnx")) {
+    std::error_code ec;
+    const auto fallback = asset_root() / "detector" / "FastestDet.onnx";
+    if (!std::filesystem::is_regular_file(fallback, ec))
+      r.error("model", "detector.model: onnx needs the network, " + fallback.string() + " is missing (give onnx: PATH)");
   }
   r.report_unknown_keys();
 }
@@ -417,7 +456,7 @@ SceneLoadResult load_scene(const std::filesystem::path& file) {
   if (auto n = top.node("camera")) read_camera(n, file, &errors, &scene.camera);
   if (auto n = top.node("sensor_noise")) read_noise(n, file, &errors, &scene.noise);
   if (auto n = top.node("arm")) read_arm(n, file, dir, &errors, &scene.arm);
-  if (auto n = top.node("detector")) read_detector(n, file, &errors, &scene.detector);
+  if (auto n = top.node("detector")) read_detector(n, file, dir, &errors, &scene.detector);
   if (auto n = top.node("observer")) read_observer(n, file, &errors, &scene);
   else scene.observer = default_observer(scene.desk, scene.arm.T_world_base.translation());
   const YAML::Node objects = top.node("objects");

@@ -6,6 +6,7 @@
 #include "activemap/hw/arm/arm_link_meshes.hpp"
 #include "activemap/hw/arm/arm_model.hpp"
 
+#include "activemap/hw/replay/fastestdet_detector.hpp"
 #include "activemap/hw/sim/sensor_noise.hpp"
 #include "activemap/hw/sim/sim_detector.hpp"
 #include "activemap/render/mesh_data.hpp"
@@ -87,6 +88,10 @@ SimCamera::SimCamera(const Scene& scene, SimCameraOptions options)
 }
 
 SimCamera::~SimCamera() = default;
+
+DetectorModel SimCamera::detector_model() const {
+  return options_.detector_model.value_or(scene_.detector.model);
+}
 
 slam::RgbdFrame to_rgbd_frame(const SimFrame& f) {
   slam::RgbdFrame r;
@@ -187,6 +192,16 @@ SimFrame SimCamera::capture(const slam::Isometry3& T_world_camera, uint64_t inde
         if (p[u] < no_noise.min_range_m || p[u] > no_noise.max_range_m) p[u] = 0.0f;
     }
     f.bgr = rf.bgr;
+  }
+  if (detector_model() == DetectorModel::kOnnx) {
+    if (!onnx_) {
+      replay::FastestDetOptions o;
+      o.model = scene_.detector.onnx;
+      o.score_threshold = scene_.detector.score_threshold;
+      onnx_ = std::make_unique<replay::FastestDetDetector>(o);
+    }
+    f.detections = filter_onnx_detections(onnx_->detect(f.bgr), rf.ids, scene_.detector);
+    return f;
   }
   SimDetectorOptions dopt;
   dopt.with_masks = options_.masks;

@@ -1,12 +1,47 @@
 #include "activemap/hw/sim/sim_detector.hpp"
 
 #include "activemap/hw/sim/sim_camera.hpp"
+#include "activemap/slam/seed_mix.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <random>
 
 namespace activemap::hw::sim {
+
+namespace {
+// False positives: their own random stream (the objects' draws stay as they are).
+void add_false_positives(const cv::Mat& ids, const std::vector<std::string>& class_of_id, const DetectorSpec& spec,
+                         uint64_t seed, std::vector<slam::Detection>* out) {
+  std::vector<std::string> classes;
+  for (const auto& c : class_of_id)
+    if (!c.empty() && std::find(classes.begin(), classes.end(), c) == classes.end()) classes.push_back(c);
+  if (classes.empty()) return;
+  std::mt19937_64 rng(slam::mix_seed(seed, 0x6670ULL));  // "fp"
+  std::poisson_distribution<int> count(spec.false_positives_per_image);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> score(spec.false_positive_score_mean, spec.false_positive_score_sigma);
+  const double W = ids.cols, H = ids.rows;
+  const double lo = spec.false_positive_size_px.x(), hi = spec.false_positive_size_px.y();
+  const int n = count(rng);
+  for (int k = 0; k < n; ++k) {
+    const double w = std::min(W - 1, lo + (hi - lo) * unit(rng)), h = std::min(H - 1, lo + (hi - lo) * unit(rng));
+    const double x1 = (W - 1 - w) * unit(rng), y1 = (H - 1 - h) * unit(rng);
+    const size_t c = std::min(classes.size() - 1, static_cast<size_t>(unit(rng) * static_cast<double>(classes.size())));
+    const double s = score(rng);
+    slam::Detection d;
+    d.class_name = classes[c];
+    d.x1 = x1;
+    d.y1 = y1;
+    d.x2 = x1 + w;
+    d.y2 = y1 + h;
+    d.score = std::clamp(s, 0.05, 0.999);
+    d.truncated = d.x1 <= 0.5 || d.y1 <= 0.5 || d.x2 >= W - 1.5 || d.y2 >= H - 1.5;
+    out->push_back(std::move(d));
+  }
+}
+}  // namespace
 
 std::vector<IdStatistics> id_statistics(const cv::Mat& ids) {
   CV_Assert(ids.type() == CV_16UC1);
@@ -67,7 +102,11 @@ std::vector<slam::Detection> detect_from_ids(const cv::Mat& ids,
     d.truncated = s.u_min == 0 || s.v_min == 0 || s.u_max == ids.cols - 1 || s.v_max == ids.rows - 1;
     d.score = 1.0;
     if (options.noise) {
-      if (miss_draw < spec.miss_rate) continue;
+      double miss_rate = spec.miss_rate;
+      if (spec.small_px > 0 && spec.miss_rate_small >= 0.0 && s.v_max - s.v_min + 1 < spec.small_px)
+        miss_rate = spec.miss_rate_small;
+      if (d.truncated && spec.miss_rate_truncated >= 0.0) miss_rate = spec.miss_rate_truncated;
+      if (miss_draw < miss_rate) continue;
       if (confuse_draw < spec.confusion_rate) {
         auto it = spec.confusions.find(d.class_name);
         if (it != spec.confusions.end() && !it->second.empty()) {
@@ -86,6 +125,32 @@ std::vector<slam::Detection> detect_from_ids(const cv::Mat& ids,
     if (options.with_masks) {
       cv::compare(ids, cv::Scalar(s.id), d.mask, cv::CMP_EQ);
     }
+    out.push_back(std::move(d));
+  }
+  if (options.noise && spec.false_positives_per_image > 0.0) add_false_positives(ids, class_of_id, spec, seed, &out);
+  return out;
+}
+
+std::vector<slam::Detection> filter_onnx_detections(std::vector<slam::Detection> detections,
+                                                    const cv::Mat& ids, const DetectorSpec& spec) {
+  CV_Assert(ids.type() == CV_16UC1);
+  std::vector<slam::Detection> out;
+  const double W = ids.cols, H = ids.rows;
+  for (slam::Detection& d : detections) {
+    if (!spec.classes.empty()) {
+      const auto it = spec.classes.find(d.class_name);
+      if (it == spec.classes.end()) continue;
+      d.class_name = it->second;
+    }
+    const int u0 = std::clamp(static_cast<int>(std::floor(d.x1)), 0, ids.cols - 1);
+    const int v0 = std::clamp(static_cast<int>(std::floor(d.y1)), 0, ids.rows - 1);
+    const int u1 = std::clamp(static_cast<int>(std::ceil(d.x2)), 0, ids.cols - 1);
+    const int v1 = std::clamp(static_cast<int>(std::ceil(d.y2)), 0, ids.rows - 1);
+    const cv::Mat roi = ids(cv::Range(v0, v1 + 1), cv::Range(u0, u1 + 1));
+    const int arm = cv::countNonZero(roi == kArmInstanceId);
+    if (2 * arm > static_cast<int>(roi.total())) continue;  // mostly the arm: never an object
+    d.mask.release();
+    d.truncated = d.x1 <= 0.5 || d.y1 <= 0.5 || d.x2 >= W - 1.5 || d.y2 >= H - 1.5;
     out.push_back(std::move(d));
   }
   return out;

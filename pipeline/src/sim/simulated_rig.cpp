@@ -25,6 +25,7 @@ Result<std::unique_ptr<SimulatedRig>> SimulatedRig::open(const std::filesystem::
 Result<std::unique_ptr<SimulatedRig>> SimulatedRig::make(const hw::sim::Scene& scene, SimulatedRigOptions options) {
   std::unique_ptr<SimulatedRig> rig(new SimulatedRig());
   rig->scene_ = scene;
+  if (options.detector_model) rig->scene_.detector.model = *options.detector_model;
   const hw::sim::Scene& s = rig->scene_;
   try {
     rig->model_ = std::make_unique<hw::arm::ArmModel>(hw::arm::load_arm_model(s.arm));

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -96,7 +97,23 @@ struct ArmSpec {
   uint64_t seed = 3;
 };
 
+// Where a frame's detections come from: the jitter model (boxes from the id image, with
+// the noise below) or the real FastestDet (COCO-80, OpenCV DNN) run on the colour image.
+enum class DetectorModel { kJitter, kOnnx };
+
+const char* detector_model_name(DetectorModel m);  // "jitter", "onnx"
+// "jitter" / "onnx"; nullopt for anything else.
+std::optional<DetectorModel> parse_detector_model(const std::string& s);
+
 struct DetectorSpec {
+  DetectorModel model = DetectorModel::kJitter;
+  // onnx only: the network (resolved; empty = assets/detector/FastestDet.onnx) and the
+  // score below which its boxes are dropped.
+  std::filesystem::path onnx;
+  double score_threshold = 0.55;
+  // onnx only: detector name -> scene class (e.g. book -> box). Non-empty: detections
+  // whose name is not a key are dropped; empty: every COCO name is kept as it is.
+  std::map<std::string, std::string> classes;
   bool enabled = true;
   double jitter_min_px = 2.0;   // each box side moves by a uniform magnitude in
   double jitter_max_px = 5.0;   //   [min, max] with a random sign (0, 0 = off)
@@ -106,6 +123,17 @@ struct DetectorSpec {
   int min_pixels = 60;          // fewer visible pixels: not detectable
   uint64_t seed = 7;
   std::map<std::string, std::vector<std::string>> confusions;  // class -> look-alikes
+  // Extensions fitted to FastestDet (docs/simulator.md); each is off when absent and then
+  // leaves the detections exactly as without it. A negative rate = use miss_rate.
+  double miss_rate_small = -1.0;      // objects whose tight box is < small_px tall
+  int small_px = 0;                   //   (0 = no small class)
+  double miss_rate_truncated = -1.0;  // objects whose visible pixels touch the border
+  // False positives: a Poisson number per frame (mean below, 0 = none), drawn from their
+  // own random stream after the objects; box sides uniform in the size range (px), class
+  // uniform over the scene's classes, score from its own normal.
+  double false_positives_per_image = 0.0;
+  Eigen::Vector2d false_positive_size_px{20.0, 120.0};
+  double false_positive_score_mean = 0.6, false_positive_score_sigma = 0.05;
 };
 
 struct SceneObject {

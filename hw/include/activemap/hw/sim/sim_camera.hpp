@@ -23,6 +23,9 @@
 namespace activemap::hw::arm {
 class ArmModel;
 }
+namespace activemap::hw::replay {
+class FastestDetDetector;
+}
 
 namespace activemap::hw::sim {
 
@@ -50,6 +53,7 @@ struct SimCameraOptions {
   bool detector_noise = true;  // and the scene's detector.enabled
   bool masks = true;
   std::optional<uint64_t> seed;  // overrides the scene's sensor and detector seeds
+  std::optional<DetectorModel> detector_model;  // overrides the scene's detector.model
 };
 
 class SimCamera {
@@ -83,6 +87,8 @@ class SimCamera {
   std::string renderer_name() const { return renderer_->renderer_name(); }
   // Class name by instance id (empty for the desk and for nothing).
   const std::vector<std::string>& class_of_id() const { return class_of_id_; }
+  // The detector model the frames' detections come from (the scene's or the override).
+  DetectorModel detector_model() const;
 
  private:
   Scene scene_;
@@ -95,6 +101,7 @@ class SimCamera {
   struct ArmMeshes;
   std::unique_ptr<ArmMeshes> arm_;
   arm::JointVector arm_q_;
+  std::unique_ptr<replay::FastestDetDetector> onnx_;  // model onnx: loaded at the first capture
 
   void update_items();  // the renderer's items from the current state
 };

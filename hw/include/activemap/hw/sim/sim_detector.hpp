@@ -32,4 +32,10 @@ std::vector<slam::Detection> detect_from_ids(const cv::Mat& ids,
                                              const DetectorSpec& spec,
                                              const SimDetectorOptions& options, uint64_t seed);
 
+// The real detector's boxes made scene-like: names mapped by spec.classes (non-empty map:
+// names not in it dropped), boxes of which more than half the pixels (by the id image) are
+// the arm dropped, no masks, `truncated` when the box touches the border.
+std::vector<slam::Detection> filter_onnx_detections(std::vector<slam::Detection> detections,
+                                                    const cv::Mat& ids, const DetectorSpec& spec);
+
 }  // namespace activemap::hw::sim

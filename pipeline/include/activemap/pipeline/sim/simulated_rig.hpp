@@ -28,6 +28,7 @@ struct SimulatedRigOptions {
   bool noise = true;                   // sensor and detector models (and the scene's own switches)
   std::optional<uint64_t> noise_seed;  // overrides the scene's sensor and detector seeds
   uint64_t arm_seed = 1;               // mixed with the scene's arm seed: the encoder noise
+  std::optional<hw::sim::DetectorModel> detector_model;  // overrides the scene's detector.model
 };
 
 class SimulatedRig {
