@@ -1,6 +1,11 @@
 // The association and statistics of detector-stats on hand-made frames whose answer is
 // known, the fitted jitter model, and the command's bad input.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "activemap/hw/sim/detector_calibration.hpp"
 #include "common/run_activemap.hpp"
@@ -152,4 +157,25 @@ TEST(DetectorStatsCommand, BadInputExitsTwoWithAMessage) {
   r = activemap::testing::run_activemap("detector-stats --scenes assets/scenes/no_such.yaml --out /tmp/activemap_dstats_unused");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("no such file or folder"), std::string::npos) << r.output;
+}
+
+// bench --detector-model reaches every run (its run.json config) and the table's header.
+TEST(DetectorModelCli, BenchRecordsTheDetectorModel) {
+  const std::string out = "/tmp/activemap_bench_onnx_" + std::to_string(::getpid());
+  std::filesystem::remove_all(out);
+  const auto r = activemap::testing::run_activemap(
+      "-q bench --scenes assets/scenes/paper/scene1.yaml --strategies init --seeds 1 --jobs 1 --detector-model onnx "
+      "--out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream run_json(out + "/runs/scene1_init_s1/run.json");
+  const nlohmann::json j = nlohmann::json::parse(run_json);
+  EXPECT_EQ(j["config"]["detector_model"], "onnx");
+  std::ifstream bench_json(out + "/run.json");
+  EXPECT_EQ(nlohmann::json::parse(bench_json)["config"]["detector_model"], "onnx");
+  std::ifstream md(out + "/table.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("detector onnx"), std::string::npos) << text.substr(0, 400);
+  std::filesystem::remove_all(out);
+  EXPECT_EQ(activemap::testing::run_activemap("bench --scenes assets/scenes/paper/scene1.yaml --detector-model yolo "
+                                              "--out " + out).status, 2);
 }
