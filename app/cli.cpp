@@ -318,6 +318,9 @@ int run_cli(int argc, char** argv) {
       ->capture_default_str();
   dstats_cmd->add_option("--views-per-scene", dstats.views_per_scene, "N random views per scene")->capture_default_str();
   dstats_cmd->add_option("--seed", dstats.seed, "Seed of the random views and the sensor noise")->capture_default_str();
+  dstats_cmd->add_option("--classes", dstats.classes,
+                         "Class map for every scene, \"detector name:scene class,...\" (e.g. \"cup:cup,book:box\"); "
+                         "default: each scene's detector.classes");
   dstats_cmd->add_option("--out", dstats.out, "Output folder (created)");
 
   // bench-merge

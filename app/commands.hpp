@@ -225,6 +225,7 @@ struct DetectorStatsOptions {
   std::string views = "random";               // init: the four init views; random: those and N random
   int views_per_scene = 8;
   uint64_t seed = 1;                          // random views and sensor noise
+  std::string classes;                        // "coco:scene,...": every scene's detector.classes
   std::filesystem::path out;
 };
 int run_detector_stats(const DetectorStatsOptions& o);

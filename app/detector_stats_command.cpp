@@ -8,6 +8,7 @@
 #include <numbers>
 #include <opencv2/core/utility.hpp>
 #include <random>
+#include <sstream>
 
 #include "activemap/hw/replay/fastestdet_detector.hpp"
 #include "activemap/hw/sim/detector_calibration.hpp"
@@ -85,6 +86,20 @@ double fastestdet_ms(const cv::Mat& bgr, int threads) {
   return ms[ms.size() / 2];
 }
 
+// "a:b,c:d" -> {a: b, c: d}; nullopt on a pair without a name on each side.
+std::optional<std::map<std::string, std::string>> parse_class_map(const std::string& text) {
+  std::map<std::string, std::string> out;
+  std::stringstream ss(text);
+  std::string pair;
+  while (std::getline(ss, pair, ',')) {
+    const auto colon = pair.find(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 == pair.size()) return std::nullopt;
+    out[pair.substr(0, colon)] = pair.substr(colon + 1);
+  }
+  if (out.empty()) return std::nullopt;
+  return out;
+}
+
 }  // namespace
 
 int run_detector_stats(const DetectorStatsOptions& o) {
@@ -97,6 +112,11 @@ int run_detector_stats(const DetectorStatsOptions& o) {
   if (o.views != "init" && o.views != "random") return bad("--views '" + o.views + "': give init or random");
   if (o.views_per_scene < 0) return bad("--views-per-scene must be >= 0");
   if (o.out.empty()) return bad("give --out DIR");
+  std::optional<std::map<std::string, std::string>> class_map;
+  if (!o.classes.empty()) {
+    class_map = parse_class_map(o.classes);
+    if (!class_map) return bad("--classes '" + o.classes + "': give \"detector name:scene class,...\"");
+  }
   std::string error;
   const auto files = scene_files(o.scenes, &error);
   if (files.empty()) return bad(error);
@@ -107,6 +127,7 @@ int run_detector_stats(const DetectorStatsOptions& o) {
       for (const auto& e : r.errors) std::fprintf(stderr, "activemap detector-stats: %s\n", e.str().c_str());
       return kExitBadInput;
     }
+    if (class_map) r.scene->detector.classes = *class_map;
     scenes.push_back(std::move(*r.scene));
   }
 

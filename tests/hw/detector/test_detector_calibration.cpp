@@ -154,6 +154,9 @@ TEST(DetectorStatsCommand, BadInputExitsTwoWithAMessage) {
   r = activemap::testing::run_activemap("detector-stats --scenes assets/scenes/default.yaml --views sideways --out /tmp/activemap_dstats_unused");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--views 'sideways'"), std::string::npos) << r.output;
+  r = activemap::testing::run_activemap("detector-stats --scenes assets/scenes/default.yaml --classes cup --out /tmp/activemap_dstats_unused");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--classes 'cup'"), std::string::npos) << r.output;
   r = activemap::testing::run_activemap("detector-stats --scenes assets/scenes/no_such.yaml --out /tmp/activemap_dstats_unused");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("no such file or folder"), std::string::npos) << r.output;
