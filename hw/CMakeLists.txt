@@ -11,6 +11,7 @@ add_library(activemap_hw STATIC
   src/sim/sensor_noise_depth_row.cpp
   src/sim/sensor_noise_reference.cpp
   src/sim/sim_detector.cpp
+  src/sim/detector_calibration.cpp
   src/sim/sim_camera.cpp
   src/sim/wrist_camera.cpp
   src/sim/ground_truth.cpp
