@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "activemap/slam/mapping/box_segmentation.hpp"
 #include "activemap/slam/objects/background_filters.hpp"
 
 namespace activemap::slam {
@@ -30,6 +31,7 @@ DetectionPoints detection_points(const RgbdFrame& frame, const Isometry3& T_worl
   const int stride = std::max(1, o.pixel_stride);
   std::vector<Eigen::Vector3d> cam;
   std::vector<double> depths;
+  std::vector<BoxSample> grid;  // pixel and depth of each sample, for the box segmentation
   for (int v = v0; v <= v1; v += stride) {
     const float* drow = frame.depth.ptr<float>(v);
     const uint8_t* mrow = use_mask ? det.mask.ptr<uint8_t>(v) : nullptr;
@@ -41,6 +43,7 @@ DetectionPoints detection_points(const RgbdFrame& frame, const Isometry3& T_worl
       ++out.valid_depth;
       cam.push_back(frame.K.backproject(u, v, z));
       depths.push_back(z);
+      grid.push_back({u, v, z});
     }
   }
   if (cam.empty()) {
@@ -49,13 +52,26 @@ DetectionPoints detection_points(const RgbdFrame& frame, const Isometry3& T_worl
   }
   const std::vector<char> near_enough = objects::depth_boxplot_keep(depths, o.boxplot_whisker);
   std::vector<Eigen::Vector3d> world;
+  std::vector<BoxSample> kept_grid;
   world.reserve(cam.size());
   for (size_t i = 0; i < cam.size(); ++i)
-    if (near_enough[i]) world.push_back(T_world_camera * cam[i]);
+    if (near_enough[i]) {
+      world.push_back(T_world_camera * cam[i]);
+      kept_grid.push_back(grid[i]);
+    }
   if (o.use_table) {
     const Eigen::Hyperplane<double, 3> plane(table.normal, table.d);
-    world = objects::select_kept(world, objects::table_distance_keep(world, plane, o.min_height_m));
+    const std::vector<char> above = objects::table_distance_keep(world, plane, o.min_height_m);
+    world = objects::select_kept(world, above);
+    std::vector<BoxSample> g;
+    for (size_t i = 0; i < above.size(); ++i)
+      if (above[i]) g.push_back(kept_grid[i]);
+    kept_grid = std::move(g);
   }
+  // A box without a mask: the depth-connected region that fills it (the desk is gone, so
+  // objects standing side by side no longer connect through it).
+  if (!use_mask && o.segment_box && world.size() == kept_grid.size())
+    world = objects::select_kept(world, segment_box(kept_grid, u0, v0, u1, v1, stride, o.segmentation));
   out.points_world = std::move(world);
   if (out.points_world.empty()) out.why_empty = "every point was background (table or far side)";
   return out;

@@ -130,11 +130,15 @@ struct ObjectMapper::Impl {
   // resting on the table with slice refinement. nullopt when the points do not give one.
   std::optional<OrientedBox> initial_solid(Track& t, const std::vector<Eigen::Vector3d>& pts) const {
     if (static_cast<int>(pts.size()) < std::min(options.min_points, 10)) return std::nullopt;
-    if (t.shape == ObjectShape::unknown) t.shape = objects::resolve_shape(shapes, t.class_name, pts, table.normal);
+    if (t.shape == ObjectShape::unknown || (options.shape_from_evidence && t.keyframes.size() >= 2))
+      t.shape = options.shape_from_evidence
+                    ? objects::resolve_shape_with_evidence(shapes, t.class_name, pts, table.normal)
+                    : objects::resolve_shape(shapes, t.class_name, pts, table.normal);
     if (t.shape == ObjectShape::unknown) t.shape = ObjectShape::cuboid;
     if (t.shape == ObjectShape::cylinder) {
       const Eigen::Hyperplane<double, 3> plane(table.normal, table.d);
-      const objects::CylinderFit c = objects::fit_upright_cylinder(pts, &plane, options.cylinder_top, options.cylinder_wall_circle);
+      const objects::CylinderFit c = objects::fit_upright_cylinder(pts, &plane, options.cylinder_top, options.cylinder_wall_circle,
+                                                                   options.cylinder_taper);
       if (c.status != objects::Status::ok || !(c.radius > 0.0) || !(c.half_height > 0.0)) return std::nullopt;
       OrientedBox b;
       b.centre = c.centre;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "activemap/slam/objects/tight_box.hpp"
@@ -182,7 +183,41 @@ double quantile(std::vector<double> v, double q) {
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
+constexpr double kBand_m = 0.015;         // height bands of the taper test, m
+constexpr int kMinBandPoints = 15;
+constexpr double kMinBandArc_rad = 1.05;  // 60 deg of the circle seen in a band
+constexpr double kTaperMargin_m = 0.001;  // a band this much wider than the circle: a taper
+constexpr double kMaxTaperRatio = 1.4;
 }  // namespace
+
+double widest_band_radius(const std::vector<Eigen::Vector2d>& top_view, const std::vector<double>& heights,
+                          const Eigen::Vector2d& centre, double z_low, double z_high) {
+  if (top_view.size() != heights.size() || !(z_high > z_low)) return std::numeric_limits<double>::quiet_NaN();
+  const int bands = std::max(1, static_cast<int>(std::floor((z_high - z_low) / kBand_m)));
+  const double step = (z_high - z_low) / bands;
+  std::vector<std::vector<double>> radii(static_cast<size_t>(bands));
+  std::vector<std::vector<double>> angles(static_cast<size_t>(bands));
+  for (size_t i = 0; i < heights.size(); ++i) {
+    if (!(heights[i] >= z_low) || !(heights[i] < z_high)) continue;
+    const int k = std::min(bands - 1, static_cast<int>((heights[i] - z_low) / step));
+    const Eigen::Vector2d d = top_view[i] - centre;
+    radii[static_cast<size_t>(k)].push_back(d.norm());
+    angles[static_cast<size_t>(k)].push_back(std::atan2(d.y(), d.x()));
+  }
+  double widest = std::numeric_limits<double>::quiet_NaN();
+  for (size_t k = 0; k < radii.size(); ++k) {
+    if (static_cast<int>(radii[k].size()) < kMinBandPoints) continue;
+    // The arc the band covers: 2 pi minus its largest angular gap.
+    auto& a = angles[k];
+    std::sort(a.begin(), a.end());
+    double gap = a.front() + 2.0 * std::numbers::pi - a.back();
+    for (size_t j = 1; j < a.size(); ++j) gap = std::max(gap, a[j] - a[j - 1]);
+    if (2.0 * std::numbers::pi - gap < kMinBandArc_rad) continue;
+    const double r = quantile(radii[k], 0.5);
+    if (!(r <= widest)) widest = r;
+  }
+  return widest;
+}
 
 double robust_cylinder_top(const std::vector<double>& heights, const std::vector<Eigen::Vector2d>& top_view,
                            const Eigen::Vector2d& circle_centre, double radius) {
@@ -199,7 +234,8 @@ double robust_cylinder_top(const std::vector<double>& heights, const std::vector
 }
 
 CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
-                                 const Eigen::Hyperplane<double, 3>* table, CylinderTop top_rule, bool wall_circle) {
+                                 const Eigen::Hyperplane<double, 3>* table, CylinderTop top_rule, bool wall_circle,
+                                 bool tapered_envelope) {
   CylinderFit out;
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
   double bottom_plane = 0.0;
@@ -254,6 +290,11 @@ CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_worl
     }
   }
   out.radius = c.radius;
+  if (tapered_envelope) {
+    const double widest = widest_band_radius(top, heights, c.centre, z0 + kWallBottomGap_m, zmax);
+    if (std::isfinite(widest) && widest > c.radius + kTaperMargin_m && widest < kMaxTaperRatio * c.radius)
+      out.radius = widest;
+  }
   out.rms = c.rms;
   out.half_height = 0.5 * (zmax - z0);
   out.centre = R_t * Eigen::Vector3d(c.centre.x(), c.centre.y(), 0.5 * (zmax + z0));

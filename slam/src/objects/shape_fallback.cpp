@@ -11,6 +11,9 @@
 namespace activemap::slam::objects {
 
 namespace {
+constexpr double kClearFitRatio = 0.5;  // the rectangle fits at least twice as well ...
+constexpr double kMinAspect = 1.3;      // ... and is clearly longer than wide
+
 // Distance of p to the boundary of the rectangle (centre, yaw, half extents).
 double distance_to_rect_boundary(const Eigen::Vector2d& p, const OrientedRect2& r) {
   const double c = std::cos(r.yaw), s = std::sin(r.yaw);
@@ -36,6 +39,7 @@ ShapeFitChoice choose_shape_by_fit(const std::vector<Eigen::Vector3d>& points_wo
   // points in that frame, scored by the outline's distance to the rectangle boundary.
   // (The minimum-area rectangle alone is ambiguous for an L of two faces.)
   double best_rect = std::numeric_limits<double>::infinity();
+  double best_aspect = 1.0;
   for (int k = 0; k < 90; ++k) {
     const double yaw = (-45.0 + k) * std::numbers::pi / 180.0;
     const double c = std::cos(yaw), s = std::sin(yaw);
@@ -56,9 +60,15 @@ ShapeFitChoice choose_shape_by_fit(const std::vector<Eigen::Vector3d>& points_wo
       const double d = distance_to_rect_boundary(p, rect);
       sum += d * d;
     }
-    best_rect = std::min(best_rect, std::sqrt(sum / static_cast<double>(outline.size())));
+    const double rms = std::sqrt(sum / static_cast<double>(outline.size()));
+    if (rms < best_rect) {
+      best_rect = rms;
+      const double lo_side = rect.half_extent.minCoeff(), hi_side = rect.half_extent.maxCoeff();
+      best_aspect = lo_side > 0.0 ? hi_side / lo_side : std::numeric_limits<double>::infinity();
+    }
   }
   choice.rect_rms = best_rect;
+  choice.rect_aspect = best_aspect;
   choice.circle_rms =
       circle.status == Status::ok ? circle.rms : std::numeric_limits<double>::infinity();
   choice.shape = choice.circle_rms < choice.rect_rms ? ObjectShape::cylinder : ObjectShape::cuboid;
@@ -71,6 +81,18 @@ ObjectShape resolve_shape(const ShapeTable& table, std::string_view class_name,
   const ObjectShape s = table.lookup(class_name);
   if (s != ObjectShape::unknown) return s;
   return choose_shape_by_fit(points_world, table_normal).shape;
+}
+
+ObjectShape resolve_shape_with_evidence(const ShapeTable& table, std::string_view class_name,
+                                        const std::vector<Eigen::Vector3d>& points_world,
+                                        const Eigen::Vector3d& table_normal, int min_points) {
+  const ObjectShape s = table.lookup(class_name);
+  if (s != ObjectShape::cylinder) return resolve_shape(table, class_name, points_world, table_normal);
+  if (static_cast<int>(points_world.size()) < min_points) return s;
+  const ShapeFitChoice c = choose_shape_by_fit(points_world, table_normal);
+  if (c.shape == ObjectShape::cuboid && c.rect_rms <= kClearFitRatio * c.circle_rms && c.rect_aspect >= kMinAspect)
+    return ObjectShape::cuboid;
+  return s;
 }
 
 }  // namespace activemap::slam::objects

@@ -66,3 +66,45 @@ TEST(DetectionPoints, EmptyCasesSayWhy) {
   EXPECT_TRUE(p.points_world.empty());
   EXPECT_NE(p.why_empty.find("no valid depth"), std::string::npos);
 }
+
+// Two objects side by side on the table seen from above: the detection box of the cube
+// (tops at 0.4 m) also takes in part of a taller neighbour (top at 0.3 m) on its right. With
+// no mask, the box segmentation keeps the cube's region only.
+TEST(DetectionPoints, WithoutAMaskTheRegionThatFillsTheBoxStays) {
+  Isometry3 T;
+  RgbdFrame f = scene_frame(&T);
+  f.depth.at<float>(240, 320) = 0.4f;
+  f.depth.at<float>(242, 322) = 0.4f;
+  // The neighbour: the top of a 0.2 m tall block whose left edge reaches 15 px into the box.
+  for (int v = 170; v <= 310; ++v)
+    for (int u = 376; u < 480; ++u) f.depth.at<float>(v, u) = 0.3f;
+  Detection d;
+  d.class_name = "block";
+  d.x1 = 320 - 70;
+  d.x2 = 320 + 70;
+  d.y1 = 240 - 70;
+  d.y2 = 240 + 70;
+  DetectionPointsOptions plain;
+  plain.segment_box = false;
+  const DetectionPoints mixed = detection_points(f, T, d, TablePlane{}, plain);
+  int high = 0;
+  for (const auto& x : mixed.points_world) high += x.z() > 0.15;
+  ASSERT_GT(high, 100) << "the neighbour must reach into the box for this test";
+  const DetectionPoints p = detection_points(f, T, d, TablePlane{});
+  ASSERT_FALSE(p.points_world.empty()) << p.why_empty;
+  for (const auto& x : p.points_world) EXPECT_NEAR(x.z(), 0.1, 1e-6);
+  EXPECT_EQ(p.points_world.size() + static_cast<size_t>(high), mixed.points_world.size());
+}
+
+TEST(BoxSegmentation, PicksTheRegionFillingTheBoxAndKeepsAllWithoutRegions) {
+  std::vector<BoxSample> s;
+  // A 20 x 20 sample object at 0.5 m filling the box, a 4 x 20 strip at 0.8 m on the left.
+  for (int gy = 0; gy < 20; ++gy)
+    for (int gx = 0; gx < 24; ++gx) s.push_back({100 + 2 * gx, 100 + 2 * gy, gx < 4 ? 0.8 : 0.5});
+  const auto keep = segment_box(s, 100, 100, 146, 138, 2);
+  ASSERT_EQ(keep.size(), s.size());
+  for (size_t i = 0; i < s.size(); ++i) EXPECT_EQ(keep[i] != 0, s[i].z < 0.6) << i;
+  // Three lone samples: no region of 8, all kept.
+  const std::vector<BoxSample> few{{0, 0, 0.5}, {4, 0, 0.9}, {8, 0, 1.3}};
+  for (char k : segment_box(few, 0, 0, 8, 0, 2)) EXPECT_EQ(k, 1);
+}

@@ -202,3 +202,29 @@ TEST(CircleFit, ACircleFarLargerThanItsPointsIsDegenerate) {
     EXPECT_NEAR(f.radius, 0.045, 1e-6);
   }
 }
+
+// A tapered cup (radius 3 cm at the foot, 4 cm at the rim, 10 cm tall) seen all round: the
+// plain fit takes the mean wall; the tapered envelope takes the widest band (the rim's,
+// within the band's half height of taper: 4 cm - 0.75 cm * 1/10 = 3.93 cm). A straight
+// cylinder keeps its radius.
+TEST(CircleFit, TaperedCupIsAsWideAsItsRim) {
+  std::vector<Eigen::Vector3d> cup, can;
+  for (int k = 0; k < 60; ++k) {
+    const double z = 0.001 + 0.099 * k / 59.0;
+    for (int a = 0; a < 72; ++a) {
+      const double t = a * 2.0 * M_PI / 72.0;
+      const double r = 0.03 + 0.01 * z / 0.1;
+      cup.emplace_back(0.4 + r * std::cos(t), 0.1 + r * std::sin(t), z);
+      can.emplace_back(0.4 + 0.035 * std::cos(t), 0.1 + 0.035 * std::sin(t), z);
+    }
+  }
+  const Eigen::Hyperplane<double, 3> table(Eigen::Vector3d::UnitZ(), 0.0);
+  const auto plain = fit_upright_cylinder(cup, &table, CylinderTop::robust, true, false);
+  const auto envelope = fit_upright_cylinder(cup, &table, CylinderTop::robust, true, true);
+  ASSERT_EQ(envelope.status, Status::ok);
+  EXPECT_LT(plain.radius, 0.038);
+  EXPECT_NEAR(envelope.radius, 0.0393, 0.001);
+  const auto straight = fit_upright_cylinder(can, &table, CylinderTop::robust, true, true);
+  EXPECT_NEAR(straight.radius, 0.035, 1e-4);
+  EXPECT_TRUE(std::isnan(widest_band_radius({}, {}, Eigen::Vector2d::Zero(), 0.0, 0.1)));
+}

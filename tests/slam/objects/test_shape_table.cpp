@@ -67,3 +67,30 @@ TEST(ShapeFallback, CircleOrRectangleByFit) {
   EXPECT_EQ(resolve_shape(*t, "cup", arc), ObjectShape::cuboid);      // the table wins
   EXPECT_EQ(resolve_shape(*t, "thing", arc), ObjectShape::cylinder);  // fallback
 }
+
+// A bottle class (a cylinder to the table) whose points outline a 9.6 x 6 cm rectangle with
+// rounded corners is a cuboid by evidence; a round one stays a cylinder, and so does the
+// oblong one with too few points.
+TEST(ShapeTable, ClearEvidenceOverridesTheTablesCylinder) {
+  std::string error;
+  const auto parsed = ShapeTable::parse("classes:\n  bottle: cylinder\n", "test", &error);
+  ASSERT_TRUE(parsed) << error;
+  const ShapeTable& table = *parsed;
+  std::vector<Eigen::Vector3d> oblong, round;
+  for (int k = 0; k < 10; ++k) {
+    const double z = 0.02 + 0.015 * k;
+    for (int i = 0; i <= 40; ++i) {
+      const double s = -1.0 + 2.0 * i / 40.0;
+      oblong.emplace_back(0.048 * s, 0.030, z);
+      oblong.emplace_back(0.048 * s, -0.030, z);
+      oblong.emplace_back(0.048, 0.030 * s, z);
+      oblong.emplace_back(-0.048, 0.030 * s, z);
+      const double t = M_PI * s;
+      round.emplace_back(0.04 * std::cos(t), 0.04 * std::sin(t), z);
+    }
+  }
+  EXPECT_EQ(resolve_shape_with_evidence(table, "bottle", oblong), ObjectShape::cuboid);
+  EXPECT_EQ(resolve_shape_with_evidence(table, "bottle", round), ObjectShape::cylinder);
+  const std::vector<Eigen::Vector3d> few(oblong.begin(), oblong.begin() + 100);
+  EXPECT_EQ(resolve_shape_with_evidence(table, "bottle", few), ObjectShape::cylinder);
+}

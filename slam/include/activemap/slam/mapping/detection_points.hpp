@@ -2,7 +2,8 @@
 // The object points of one detection (SPEC 2.2): the valid depth pixels inside the
 // detection's mask (or box when it has none), back-projected into the world; then the
 // background is removed: points farther than Q3 + 1.5 IQR in camera depth (box-plot rule)
-// and points within 1 cm of the table plane (or below it) are dropped.
+// and points within 1 cm of the table plane (or below it) are dropped; without a mask,
+// only the depth-connected region that fills the box best stays (segment_box).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "activemap/slam/frames/detection.hpp"
 #include "activemap/slam/frames/rgbd_frame.hpp"
 #include "activemap/slam/map/object_map.hpp"
+#include "activemap/slam/mapping/box_segmentation.hpp"
 
 namespace activemap::slam {
 
@@ -18,6 +20,10 @@ struct DetectionPointsOptions {
   double min_height_m = 0.01;     // above the table plane
   double boxplot_whisker = 1.5;
   bool use_table = true;          // false when no plane is known yet
+  // A detection without a mask keeps only the depth-connected region that fills its box
+  // best (mapping/box_segmentation.hpp; beyond SPEC 2.2).
+  bool segment_box = true;
+  BoxSegmentationOptions segmentation;
 };
 
 struct DetectionPoints {

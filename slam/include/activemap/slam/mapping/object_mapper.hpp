@@ -60,6 +60,12 @@ struct ObjectMapperOptions {
   // (objects/robust_faces.hpp); both remove a 1-3 mm bias of the noisy points' extremes.
   bool cylinder_wall_circle = true;
   bool robust_cuboid_faces = true;
+  // Beyond SPEC 2.5: household objects. A cylinder class whose points clearly outline a
+  // rectangle becomes a cuboid (objects::resolve_shape_with_evidence; decided again at each
+  // refit once seen in two keyframes), and a tapered cylinder is as wide as its widest band
+  // (fit_upright_cylinder's tapered_envelope).
+  bool shape_from_evidence = true;
+  bool cylinder_taper = true;
   // Beyond SPEC 2.6: box sides an occluder cuts (mapping/occluded_sides.hpp) give no
   // tightness residual, and such boxes no centre term.
   bool occlusion_aware_boxes = true;

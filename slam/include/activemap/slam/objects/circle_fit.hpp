@@ -55,9 +55,21 @@ enum class CylinderTop {
 // 5 mm above the bottom to 8 mm below the top, when there are at least 30 and the fit
 // moves the radius and the centre by at most 4 mm: the top disc's rim, up to the boundary
 // margin inside the circle, otherwise pulls it 1-2 mm in.
+// tapered_envelope: a cup wider at the rim than at the foot (or any upright solid of
+// revolution) is bounded by its widest part: with the centre fixed, the median distance
+// of the points in each 1.5 cm height band that has at least 15 points over a 60 deg arc;
+// when the widest band lies more than 1 mm outside the circle (and within 1.4 x its
+// radius) the radius is that band's.
 CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
                                  const Eigen::Hyperplane<double, 3>* table = nullptr,
-                                 CylinderTop top = CylinderTop::highest, bool wall_circle = false);
+                                 CylinderTop top = CylinderTop::highest, bool wall_circle = false,
+                                 bool tapered_envelope = false);
+
+// The widest height band of an upright solid about `centre` (top view, m): over bands of
+// 1.5 cm between z_low and z_high, those with at least 15 points over a 60 deg arc, the
+// largest median distance to the centre. NaN when no band qualifies.
+double widest_band_radius(const std::vector<Eigen::Vector2d>& top_view, const std::vector<double>& heights,
+                          const Eigen::Vector2d& centre, double z_low, double z_high);
 
 // The robust top height of points (heights along the axis, top-view positions), given the
 // fitted circle: see CylinderTop::robust. NaN when there are no points.

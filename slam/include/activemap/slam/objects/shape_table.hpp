@@ -37,6 +37,7 @@ struct ShapeFitChoice {
   ObjectShape shape = ObjectShape::unknown;  // unknown: too few points to decide
   double circle_rms = 0.0;                   // m, circle fit on the top-view outline
   double rect_rms = 0.0;                     // m, distance of the outline to the min-area rectangle
+  double rect_aspect = 1.0;                  // long over short side of that best rectangle
 };
 
 // Geometric fallback: the points' top view (in the table frame of `table_normal`) is
@@ -50,5 +51,15 @@ ShapeFitChoice choose_shape_by_fit(const std::vector<Eigen::Vector3d>& points_wo
 ObjectShape resolve_shape(const ShapeTable& table, std::string_view class_name,
                           const std::vector<Eigen::Vector3d>& points_world,
                           const Eigen::Vector3d& table_normal = Eigen::Vector3d::UnitZ());
+
+// Beyond SPEC 2.5: the table's cylinder for a class, unless the points say clearly
+// otherwise (a mustard bottle's rounded-rectangle cross-section, seen from enough sides):
+// at least `min_points` points, the outline's rectangle fit at most half the circle
+// fit's rms, and the rectangle at least 1.3 times as long as wide: then a cuboid. A
+// cuboid class and an unknown class are as resolve_shape.
+ObjectShape resolve_shape_with_evidence(const ShapeTable& table, std::string_view class_name,
+                                        const std::vector<Eigen::Vector3d>& points_world,
+                                        const Eigen::Vector3d& table_normal = Eigen::Vector3d::UnitZ(),
+                                        int min_points = 150);
 
 }  // namespace activemap::slam::objects
