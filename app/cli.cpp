@@ -42,9 +42,10 @@ void add_bag_options(CLI::App* cmd, CLI::Option* bag, BagOptions* o) {
 // --detector-model jitter|onnx (docs/simulator.md, "Detector model"): overrides the scene's.
 void add_detector_model(CLI::App* cmd, std::string* model) {
   cmd->add_option("--detector-model", *model,
-                  "Simulator: where the detections come from, jitter (the model on the true boxes) or onnx "
-                  "(FastestDet on the rendered image); default: the scene's detector.model")
-      ->check(CLI::IsMember({"jitter", "onnx"}));
+                  "Simulator: where the detections come from, jitter (the model on the true boxes), onnx "
+                  "(FastestDet on the rendered image) or realistic (the jitter model with FastestDet's statistics, "
+                  "assets/detector/realistic.yaml); default: the scene's detector.model")
+      ->check(CLI::IsMember({"jitter", "onnx", "realistic"}));
 }
 }  // namespace
 
@@ -273,9 +274,11 @@ int run_cli(int argc, char** argv) {
                        "object: rank views by f exp(-travel / SCALE), travel the camera's straight-line move, m "
                        "(beyond the paper; 0: by f alone)")
       ->capture_default_str();
-  expl_cmd->add_flag("--leads", expl.exploration.follow_leads,
-                     "object: follow leads, detections cut by the image border that started no object: views "
-                     "around them, ranked first, and the stop rule waits for them (beyond SPEC 4 and the paper)");
+  expl.exploration.follow_leads = true;  // the object strategy's default since issue 17 (docs/explore.md)
+  expl_cmd->add_flag("--leads,!--no-leads", expl.exploration.follow_leads,
+                     "object: follow leads (the default; --no-leads: the paper's strategy), detections cut by the "
+                     "image border that started no object: views around them, ranked first, and the stop rule "
+                     "waits for them (beyond SPEC 4 and the paper)");
   expl_cmd->add_option("--collision-margin", expl.exploration.collision_margin_m,
                        "The map's objects grow by this in the arm's collision scene, m")
       ->capture_default_str();
@@ -299,7 +302,9 @@ int run_cli(int argc, char** argv) {
   bench_cmd->add_option("--seeds", bench.seeds, "Seeds 1..N per scene and strategy")->capture_default_str();
   bench_cmd->add_option("--jobs", bench.jobs, "Workers at once")->capture_default_str();
   bench_cmd->add_option("--steps", bench.exploration.steps, "NBV step budget")->capture_default_str();
-  bench_cmd->add_flag("--leads", bench.exploration.follow_leads, "object runs follow leads (explore --leads)");
+  bench.exploration.follow_leads = true;
+  bench_cmd->add_flag("--leads,!--no-leads", bench.exploration.follow_leads,
+                      "object runs follow leads (the default; --no-leads: the paper's strategy; explore --leads)");
   bench_cmd->add_flag("--no-noise", [&bench](int64_t) { bench.noise = false; }, "Turn the sensor and detector noise off");
   bench_cmd->add_option("--out", bench.out, "Output folder (created)")->required();
   add_detector_model(bench_cmd, &bench.detector_model);

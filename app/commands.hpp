@@ -44,7 +44,7 @@ struct RenderOptions {
   std::filesystem::path out;
   bool no_noise = false;
   std::optional<uint64_t> seed;  // overrides the scene's sensor and detector seeds
-  std::string detector_model;    // --detector-model jitter|onnx; empty = the scene's detector.model
+  std::string detector_model;    // --detector-model jitter|onnx|realistic; empty = the scene's detector.model
 };
 int run_render(const RenderOptions& o);
 
@@ -107,7 +107,7 @@ struct MapOptions {
   std::filesystem::path truth;   // recorded input: true objects (YAML) to score the map against
   bool no_noise = false;
   std::optional<uint64_t> seed;  // sensor, detector, tracker and mapper seeds
-  std::string detector_model;    // simulator: --detector-model jitter|onnx (empty = the scene's)
+  std::string detector_model;    // simulator: --detector-model jitter|onnx|realistic (empty = the scene's)
   std::filesystem::path out;
 };
 int run_map(const MapOptions& o);
@@ -133,7 +133,7 @@ struct ExploreOptions {
   pipeline::ExplorationOptions exploration;  // strategy, seed, steps, frame spacing, ...
   std::optional<uint64_t> noise_seed;        // sensor and detector (default: the scene's); --seed sets it too
   bool noise = true;
-  std::string detector_model;                // --detector-model jitter|onnx; empty = the scene's
+  std::string detector_model;                // --detector-model jitter|onnx|realistic; empty = the scene's
   std::filesystem::path out;
 };
 int run_explore(const ExploreOptions& o);
@@ -150,7 +150,7 @@ struct BenchOptions {
   int seeds = 3;                   // seeds 1..N
   int jobs = 2;                    // workers at once
   bool noise = true;
-  std::string detector_model;      // --detector-model jitter|onnx for every run; empty = each scene's
+  std::string detector_model;      // --detector-model jitter|onnx|realistic for every run; empty = each scene's
   // Every run's exploration options; each run sets its strategy and seed, and
   // follow_leads only for the object strategy.
   pipeline::ExplorationOptions exploration;
@@ -212,7 +212,7 @@ struct SessionOptions {
   std::optional<uint64_t> seed;             // exploration, noise, joint noise (default: explore's)
   double fps = 15.0;                        // video frames per simulated second
   bool window = false;
-  std::string detector_model;               // --detector-model jitter|onnx; empty = the scene's
+  std::string detector_model;               // --detector-model jitter|onnx|realistic; empty = the scene's
   std::filesystem::path out;
 };
 int run_session(const SessionOptions& o);

@@ -10,11 +10,14 @@ namespace activemap::hw::sim {
 
 const char* shape_name(Shape s) { return s == Shape::kCylinder ? "cylinder" : "cuboid"; }
 
-const char* detector_model_name(DetectorModel m) { return m == DetectorModel::kOnnx ? "onnx" : "jitter"; }
+const char* detector_model_name(DetectorModel m) {
+  return m == DetectorModel::kOnnx ? "onnx" : m == DetectorModel::kRealistic ? "realistic" : "jitter";
+}
 
 std::optional<DetectorModel> parse_detector_model(const std::string& s) {
   if (s == "jitter") return DetectorModel::kJitter;
   if (s == "onnx") return DetectorModel::kOnnx;
+  if (s == "realistic") return DetectorModel::kRealistic;
   return std::nullopt;
 }
 

@@ -189,8 +189,9 @@ void read_detector(const YAML::Node& n, const std::filesystem::path& file,
   std::string model;
   if (r.read_string("model", &model)) {
     if (const auto m = parse_detector_model(model)) d->model = *m;
-    else r.error("model", "detector.model: '" + model + "' is not jitter or onnx");
+    else r.error("model", "detector.model: '" + model + "' is not jitter, onnx or realistic");
   }
+  r.read_bool("masks", &d->masks);
   d->onnx = read_path(r, "onnx", dir, "detector network", false);
   r.read_double("score_threshold", &d->score_threshold, false, 0.0, 1.0);
   const YAML::Node classes = r.node("classes");
@@ -494,6 +495,21 @@ Scene load_scene_or_throw(const std::filesystem::path& file) {
   SceneLoadResult r = load_scene(file);
   if (!r.scene) throw SceneLoadFailure(std::move(r.errors));
   return std::move(*r.scene);
+}
+
+DetectorSpec load_detector_preset(const std::filesystem::path& file) {
+  std::vector<SceneError> errors;
+  DetectorSpec d;
+  try {
+    const YAML::Node top = YAML::LoadFile(file.string());
+    const YAML::Node n = top.IsMap() ? top["detector"] : YAML::Node();
+    if (!n) errors.push_back({file, 1, "no detector: section"});
+    else read_detector(n, file, file.parent_path(), &errors, &d);
+  } catch (const YAML::Exception& e) {
+    errors.push_back({file, e.mark.line + 1, std::string("YAML: ") + e.what()});
+  }
+  if (!errors.empty()) throw SceneLoadFailure(std::move(errors));
+  return d;
 }
 
 }  // namespace activemap::hw::sim

@@ -7,6 +7,8 @@
 #include "activemap/hw/arm/arm_model.hpp"
 
 #include "activemap/hw/replay/fastestdet_detector.hpp"
+#include "activemap/hw/asset_paths.hpp"
+#include "activemap/hw/sim/scene_loader.hpp"
 #include "activemap/hw/sim/sensor_noise.hpp"
 #include "activemap/hw/sim/sim_detector.hpp"
 #include "activemap/render/mesh_data.hpp"
@@ -35,6 +37,16 @@ struct SimCamera::ArmMeshes {
 
 SimCamera::SimCamera(const Scene& scene, SimCameraOptions options)
     : scene_(scene), options_(options), renderer_(std::make_unique<render::OffscreenRenderer>()) {
+  if (detector_model() == DetectorModel::kRealistic) {
+    // The preset's parameters; the scene's seed and switch stay (docs/simulator.md).
+    const DetectorSpec own = scene_.detector;
+    scene_.detector = load_detector_preset(asset_root() / "detector" / "realistic.yaml");
+    scene_.detector.seed = own.seed;
+    scene_.detector.enabled = own.enabled;
+    if (scene_.detector.confusions.empty()) scene_.detector.confusions = own.confusions;
+    scene_.detector.model = DetectorModel::kJitter;
+    options_.detector_model.reset();
+  }
   std::map<std::string, int> textures;
   std::vector<render::RenderItem> items;
 
@@ -204,7 +216,7 @@ SimFrame SimCamera::capture(const slam::Isometry3& T_world_camera, uint64_t inde
     return f;
   }
   SimDetectorOptions dopt;
-  dopt.with_masks = options_.masks;
+  dopt.with_masks = options_.masks && scene_.detector.masks;
   dopt.noise = options_.detector_noise && scene_.detector.enabled;
   f.detections = detect_from_ids(rf.ids, class_of_id_, scene_.detector, dopt,
                                  mix_seed(detector_seed, index));

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <set>
 #include <unordered_map>
@@ -21,6 +22,7 @@
 #include "activemap/slam/objects/isolation_forest.hpp"
 #include "activemap/slam/objects/mann_whitney.hpp"
 #include "activemap/slam/objects/motion_iou.hpp"
+#include "activemap/slam/objects/observation_consistency.hpp"
 #include "activemap/slam/objects/optimise_object.hpp"
 #include "activemap/slam/objects/projected_iou.hpp"
 #include "activemap/slam/objects/robust_faces.hpp"
@@ -68,6 +70,21 @@ Eigen::Vector3d mean_of(const std::vector<Eigen::Vector3d>& pts) {
   return pts.empty() ? c : Eigen::Vector3d(c / static_cast<double>(pts.size()));
 }
 
+// Distance (m) by which p lies outside the track's solid (<= 0 inside): a box in its own
+// frame, a cylinder about its axis.
+double outside_distance(const Track& t, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d q = t.box.R_world_object.transpose() * (p - t.box.centre);
+  const Eigen::Vector3d& h = t.box.half_extents;
+  if (t.shape == ObjectShape::cylinder) {
+    const double radial = q.head<2>().norm() - h.x(), axial = std::abs(q.z()) - h.z();
+    if (radial <= 0.0 && axial <= 0.0) return std::max(radial, axial);
+    return std::hypot(std::max(radial, 0.0), std::max(axial, 0.0));
+  }
+  const Eigen::Vector3d d = q.cwiseAbs() - h;
+  const Eigen::Vector3d out = d.cwiseMax(0.0);
+  return out.squaredNorm() > 0.0 ? out.norm() : d.maxCoeff();
+}
+
 eval::ObjectSolid solid_of(const Track& t) {
   eval::ObjectSolid s;
   s.name = t.class_name + "_" + std::to_string(t.id);
@@ -91,6 +108,46 @@ struct ObjectMapper::Impl {
   uint64_t keyframe_count = 0;
 
   void add_points(Track& t, const std::vector<Eigen::Vector3d>& pts) const { t.voxels.add(pts); }
+
+  // The mapped object of `class_name` inside whose solid (grown by owner_margin_m) lie more
+  // than half of `pts`; -1 when none.
+  int owner_of(const std::vector<Eigen::Vector3d>& pts, const std::string& class_name) const {
+    if (pts.empty()) return -1;
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      const Track& o = tracks[i];
+      if (o.class_name != class_name || !o.box_valid || o.moved || o.inside_of >= 0) continue;
+      size_t inside = 0;
+      for (const auto& p : pts) inside += outside_distance(o, p) <= options.owner_margin_m;
+      if (2 * inside > pts.size()) return static_cast<int>(i);
+    }
+    return -1;
+  }
+
+  // Beyond SPEC 2.2: a detection's points that another mapped object owns — inside its
+  // solid grown by owner_margin_m, and not inside the receiving track's own solid — are
+  // left to it (touching neighbours share a depth region when a box has no mask).
+  std::vector<Eigen::Vector3d> without_others_points(const Track* own, const std::vector<Eigen::Vector3d>& pts) const {
+    if (!(options.owner_margin_m >= 0.0)) return pts;
+    std::vector<const Track*> others;
+    for (const Track& o : tracks)
+      if (&o != own && o.box_valid && !o.moved && o.inside_of < 0 && o.observations.size() >= 2) others.push_back(&o);
+    if (others.empty()) return pts;
+    std::vector<Eigen::Vector3d> kept;
+    kept.reserve(pts.size());
+    for (const auto& p : pts) {
+      const double own_d = own && own->box_valid ? outside_distance(*own, p) : std::numeric_limits<double>::infinity();
+      bool taken = false;
+      for (const Track* o : others) {
+        const double d = outside_distance(*o, p);
+        if (d <= options.owner_margin_m && d < own_d) {
+          taken = true;
+          break;
+        }
+      }
+      if (!taken) kept.push_back(p);
+    }
+    return kept;
+  }
 
   // The track rigidly moved by T (world): points re-voxelised, solid and history moved.
   void transform_track(Track& t, const Isometry3& T) const {
@@ -179,7 +236,19 @@ struct ObjectMapper::Impl {
     return ok ? r.box : b;
   }
 
+  // Beyond SPEC 2.6: a refit replaces the solid only when it explains the object's stored
+  // detections (objects/observation_consistency.hpp) at least as well, up to the tolerance.
+  bool keeps_consistent(Track& t, const OrientedBox& candidate, ObjectShape previous_shape) const {
+    if (!options.consistent_refits || !t.box_valid || static_cast<int>(t.observations.size()) < 3) return true;
+    const double now = objects::observation_consistency(t.box, t.observations);
+    const double next = objects::observation_consistency(candidate, t.observations);
+    if (next >= now - options.consistency_tolerance) return true;
+    t.shape = previous_shape;  // the solid kept is of its shape
+    return false;
+  }
+
   void refit(Track& t, StageTimes* times = nullptr) {
+    const ObjectShape previous_shape = t.shape;
     StageTimes local;
     StageTimes& st = times ? *times : local;
     std::vector<Eigen::Vector3d> pts = t.points();
@@ -195,6 +264,7 @@ struct ObjectMapper::Impl {
     st.initial_pose_ms += ms_since(tic);
     if (!initial) return;
     if (t.shape == ObjectShape::cylinder) {
+      if (!keeps_consistent(t, *initial, previous_shape)) return;
       t.box = *initial;
       t.box_valid = true;
       return;
@@ -206,7 +276,7 @@ struct ObjectMapper::Impl {
     // points within 1 cm of it survive the background filter): objects stand on it.
     extend_to_table(b);
     if (options.robust_cuboid_faces) b = objects::robust_cuboid_faces(b, pts).box;
-    if (b.half_extents.minCoeff() > 0.0 && b.centre.allFinite()) {
+    if (b.half_extents.minCoeff() > 0.0 && b.centre.allFinite() && keeps_consistent(t, b, previous_shape)) {
       t.box = b;
       t.box_valid = true;
     }
@@ -338,6 +408,12 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
         best_iou = iou;
       }
     }
+    // Beyond SPEC 2.2: a detection whose points lie mostly inside one mapped object of its
+    // class is that object, whatever the association statistics said.
+    if (best < 0 && s.options.owner_margin_m >= 0.0) {
+      const int owner = s.owner_of(dp.points_world, det.class_name);
+      if (owner >= 0 && !used[static_cast<size_t>(owner)]) best = owner;
+    }
     const double W = frame.K.width, H = frame.K.height, m = s.options.border_px;
     if (best < 0) {
       if (det.x1 < m || det.y1 < m || det.x2 > W - 1 - m || det.y2 > H - 1 - m) {
@@ -346,11 +422,17 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
         s.leads.add(det.class_name, dp.points_world);
         continue;
       }
+      std::vector<Eigen::Vector3d> own = s.without_others_points(nullptr, dp.points_world);
+      if (static_cast<int>(own.size()) < s.options.min_points) {
+        ++rep.skipped;
+        rep.notes.push_back(det.class_name + ": its points belong to mapped objects");
+        continue;
+      }
       Track t;
       t.id = s.next_id++;
       t.class_name = det.class_name;
       t.voxels = ObjectVoxels(s.options.voxel_m, s.options.max_object_points, s.options.seed);
-      s.add_points(t, dp.points_world);
+      s.add_points(t, own);
       s.tracks.push_back(std::move(t));
       used.push_back(0);
       best = static_cast<int>(s.tracks.size()) - 1;
@@ -363,7 +445,7 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
       std::vector<Eigen::Vector3d> near;
       for (const auto& p : dp.points_world)
         if ((p - c).norm() <= r_max) near.push_back(p);
-      s.add_points(t, near);
+      s.add_points(t, s.without_others_points(&t, near));
       ++rep.associated;
     }
     used[static_cast<size_t>(best)] = 1;

@@ -205,6 +205,7 @@ double widest_band_radius(const std::vector<Eigen::Vector2d>& top_view, const st
     angles[static_cast<size_t>(k)].push_back(std::atan2(d.y(), d.x()));
   }
   double widest = std::numeric_limits<double>::quiet_NaN();
+  double below = 0.0;  // the last qualifying band's radius
   for (size_t k = 0; k < radii.size(); ++k) {
     if (static_cast<int>(radii[k].size()) < kMinBandPoints) continue;
     // The arc the band covers: 2 pi minus its largest angular gap.
@@ -214,6 +215,10 @@ double widest_band_radius(const std::vector<Eigen::Vector2d>& top_view, const st
     for (size_t j = 1; j < a.size(); ++j) gap = std::max(gap, a[j] - a[j - 1]);
     if (2.0 * std::numbers::pi - gap < kMinBandArc_rad) continue;
     const double r = quantile(radii[k], 0.5);
+    // A taper widens upwards: a band narrower than one below it by more than the margin
+    // means a bulge (a neighbour's points, a handle), not a taper.
+    if (r + kTaperMargin_m < below) return std::numeric_limits<double>::quiet_NaN();
+    below = std::max(below, r);
     if (!(r <= widest)) widest = r;
   }
   return widest;

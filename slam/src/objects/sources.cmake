@@ -19,6 +19,7 @@ target_sources(activemap_slam PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/slice_refinement.cpp
   ${CMAKE_CURRENT_LIST_DIR}/student_t.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tight_box.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/observation_consistency.cpp
   ${CMAKE_CURRENT_LIST_DIR}/top_view_outline.cpp
   ${CMAKE_CURRENT_LIST_DIR}/welch_t_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/yaw_line_score.cpp

@@ -115,14 +115,15 @@ TEST(ExploreCli, ABenchOfOneRunWritesItsTableAndTheRunsFolder) {
 
 // The default desk's milk carton stands in its far corner, where every init view cuts it
 // (no object from a box at the image border, SPEC 2.2). Without leads the object strategy
-// (SPEC 4, the default) never looks there; following its lead (--leads), the first NBV step takes it in whole and maps it.
+// (SPEC 4, --no-leads) never looks there; following its lead (the default since issue 17), the first NBV step takes
+// it in whole and maps it.
 TEST(ExploreCli, TheObjectStrategyFollowsALeadToTheMilkCartonTheInitViewsCut) {
   activemap::testing::TempDir dir;
   const auto with = dir.path() / "leads", without = dir.path() / "no_leads";
   const std::string common = "explore --scene assets/scenes/default.yaml --strategy object --steps 1 --seed 1 --out ";
-  const CommandResult a = run(common + with.string() + " --leads");
+  const CommandResult a = run(common + with.string());  // leads: the default
   ASSERT_EQ(a.status, 0) << a.output;
-  const CommandResult b = run(common + without.string());  // SPEC 4: no leads
+  const CommandResult b = run(common + without.string() + " --no-leads");  // SPEC 4
   ASSERT_EQ(b.status, 0) << b.output;
   const auto milk_matched = [](const std::filesystem::path& out) {
     const nlohmann::json metrics = read_json(out / "metrics.json");

@@ -172,7 +172,9 @@ TEST(ObjectMapper, BoxAndCupFromThreeViewsMatchTheirTrueSolids) {
     const RgbdFrame f = render(solids, kEyes[k], kTarget, &T, k);
     ASSERT_EQ(f.detections.size(), 2u);
     const auto rep = mapper.add_keyframe(f, T, {});
-    EXPECT_EQ(rep.skipped, 0);
+    std::string notes;
+    for (const auto& n : rep.notes) notes += n + "; ";
+    EXPECT_EQ(rep.skipped, 0) << "view " << k << ": " << notes;
   }
   const ObjectMap m = mapper.map();
   ASSERT_EQ(m.objects.size(), 2u);
@@ -203,8 +205,8 @@ TEST(ObjectMapper, ClassConfusionIsMergedIntoTheClassSeenMoreOften) {
 }
 
 // A view whose detection covers only one end of a flat book-like box (the rest hidden)
-// overlaps the object's projected box too little to be associated and starts a new
-// object; lying inside the first one, that fragment is merged into it (beyond SPEC 2.2).
+// overlaps the object's projected box too little to be associated; its points lying inside
+// the object mapped so far, they go to it instead of starting a new object (beyond SPEC 2.2).
 TEST(ObjectMapper, AFragmentInsideAnObjectOfItsClassIsMerged) {
   ObjectMapper mapper(shapes());
   mapper.set_table_plane(TablePlane{});
@@ -221,7 +223,7 @@ TEST(ObjectMapper, AFragmentInsideAnObjectOfItsClassIsMerged) {
     const auto rep = mapper.add_keyframe(f, T, {});
     created += rep.created;
   }
-  EXPECT_EQ(created, 2) << "the cut-off view starts an object of its own";
+  EXPECT_EQ(created, 1) << "the cut-off view's points are the mapped box's";
   const ObjectMap m = mapper.map();
   ASSERT_EQ(m.objects.size(), 1u);
   EXPECT_GT(eval::iou_3d(solid_of(m.objects[0]), solid_of(solids[0])), 0.7);

@@ -4,6 +4,7 @@
 
 #include "activemap/slam/objects/object_parameters.hpp"
 #include "activemap/slam/objects/optimise_object.hpp"
+#include "activemap/slam/objects/observation_consistency.hpp"
 #include "activemap/slam/objects/projected_iou.hpp"
 #include "synthetic.hpp"
 
@@ -142,4 +143,27 @@ TEST(OptimiseObject, OccludedSidesDoNotPullTheBoxIn) {
   EXPECT_GT((cut.box.centre - truth.centre).norm(), 0.003);
   EXPECT_NEAR(marked.box.half_extents.prod() / v_true, 1.0, 0.05);
   EXPECT_LT((marked.box.centre - truth.centre).norm(), 0.002);
+}
+
+// The solid whose projection is the detection scores 1 in that view; one moved sideways by
+// half its width scores the IoU of the shifted boxes; a view behind the camera scores 0.
+TEST(ObservationConsistency, MeanProjectedBoxIouOverTheViews) {
+  OrientedBox b;
+  b.centre = {0.0, 0.0, 1.0};
+  b.half_extents = {0.1, 0.1, 0.1};
+  ObjectObservation o;  // camera at the origin looking along +z
+  o.detection = *project_box_corners(b, o.T_world_camera, o.camera);
+  EXPECT_NEAR(observation_consistency(b, {o}), 1.0, 1e-12);
+  OrientedBox shifted = b;
+  const double w = o.detection.x2 - o.detection.x1;
+  shifted.centre.x() += 0.1;  // half a width at the front face: the projected box moves by ...
+  const ImageBox ps = *project_box_corners(shifted, o.T_world_camera, o.camera);
+  const double expected = box_iou(ps, o.detection);
+  EXPECT_LT(expected, 0.8);
+  EXPECT_GT(w, 0.0);
+  EXPECT_NEAR(observation_consistency(shifted, {o}), expected, 1e-12);
+  ObjectObservation behind = o;
+  behind.T_world_camera.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  EXPECT_NEAR(observation_consistency(b, {o, behind}), 0.5, 1e-12);
+  EXPECT_EQ(observation_consistency(b, {}), 0.0);
 }

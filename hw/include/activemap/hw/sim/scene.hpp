@@ -99,10 +99,13 @@ struct ArmSpec {
 
 // Where a frame's detections come from: the jitter model (boxes from the id image, with
 // the noise below) or the real FastestDet (COCO-80, OpenCV DNN) run on the colour image.
-enum class DetectorModel { kJitter, kOnnx };
+// kRealistic: the jitter model with the parameters of assets/detector/realistic.yaml
+// (FastestDet's detection statistics on the renders, boxes without masks; docs/simulator.md,
+// "The realistic detector"), the scene's seed and `enabled` kept.
+enum class DetectorModel { kJitter, kOnnx, kRealistic };
 
-const char* detector_model_name(DetectorModel m);  // "jitter", "onnx"
-// "jitter" / "onnx"; nullopt for anything else.
+const char* detector_model_name(DetectorModel m);  // "jitter", "onnx", "realistic"
+// "jitter" / "onnx" / "realistic"; nullopt for anything else.
 std::optional<DetectorModel> parse_detector_model(const std::string& s);
 
 struct DetectorSpec {
@@ -115,6 +118,7 @@ struct DetectorSpec {
   // whose name is not a key are dropped; empty: every COCO name is kept as it is.
   std::map<std::string, std::string> classes;
   bool enabled = true;
+  bool masks = true;            // jitter: each detection carries its object's id pixels (a real detector's boxes have none)
   double jitter_min_px = 2.0;   // each box side moves by a uniform magnitude in
   double jitter_max_px = 5.0;   //   [min, max] with a random sign (0, 0 = off)
   double miss_rate = 0.05;      // probability a visible object is not reported

@@ -37,4 +37,8 @@ class SceneLoadFailure : public std::runtime_error {
 };
 Scene load_scene_or_throw(const std::filesystem::path& file);
 
+// The `detector:` section of a preset file (assets/detector/realistic.yaml); throws
+// SceneLoadFailure with file:line on an unreadable file or a bad value.
+DetectorSpec load_detector_preset(const std::filesystem::path& file);
+
 }  // namespace activemap::hw::sim

@@ -65,6 +65,15 @@ struct ObjectMapperOptions {
   // refit once seen in two keyframes), and a tapered cylinder is as wide as its widest band
   // (fit_upright_cylinder's tapered_envelope).
   bool shape_from_evidence = true;
+  // Beyond SPEC 2.2: points inside another mapped object's solid grown by this (and not
+  // inside the receiving object's own) stay that object's (m; negative: off).
+  double owner_margin_m = 0.005;
+  // Beyond SPEC 2.6: once an object has 3 observations, a refit whose solid explains its
+  // detections worse (mean projected-box IoU, objects/observation_consistency.hpp) than the
+  // current one by more than the tolerance is refused: more views never make it worse than
+  // what the views so far support.
+  bool consistent_refits = true;
+  double consistency_tolerance = 0.01;
   bool cylinder_taper = true;
   // Beyond SPEC 2.6: box sides an occluder cuts (mapping/occluded_sides.hpp) give no
   // tightness residual, and such boxes no centre term.

@@ -59,7 +59,7 @@ enum class CylinderTop {
 // revolution) is bounded by its widest part: with the centre fixed, the median distance
 // of the points in each 1.5 cm height band that has at least 15 points over a 60 deg arc;
 // when the widest band lies more than 1 mm outside the circle (and within 1.4 x its
-// radius) the radius is that band's.
+// radius, the bands never narrowing upwards) the radius is that band's.
 CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
                                  const Eigen::Hyperplane<double, 3>* table = nullptr,
                                  CylinderTop top = CylinderTop::highest, bool wall_circle = false,
@@ -67,7 +67,8 @@ CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_worl
 
 // The widest height band of an upright solid about `centre` (top view, m): over bands of
 // 1.5 cm between z_low and z_high, those with at least 15 points over a 60 deg arc, the
-// largest median distance to the centre. NaN when no band qualifies.
+// largest median distance to the centre. NaN when no band qualifies, or when a band is
+// more than 1 mm narrower than one below it (no taper: a bulge, a handle, stray points).
 double widest_band_radius(const std::vector<Eigen::Vector2d>& top_view, const std::vector<double>& heights,
                           const Eigen::Vector2d& centre, double z_low, double z_high);
 
