@@ -94,7 +94,7 @@ TEST(DetectorModelScene, ExplicitOnnxPathResolves) {
 }
 
 TEST(DetectorModelScene, UnknownModelIsAnErrorOnItsLine) {
-  expect_error(replace(kScene, "model: onnx", "model: yolo"), "detector.model: 'yolo' is not jitter or onnx", 5);
+  expect_error(replace(kScene, "model: onnx", "model: yolo"), "detector.model: 'yolo' is not jitter, onnx or realistic", 5);
 }
 
 TEST(DetectorModelScene, MissingNetworkIsAnErrorOnItsLine) {
@@ -234,4 +234,42 @@ TEST(SimCameraOnnx, FastestDetFindsTheBigObjectsOfTheDefaultDesk) {
   }
   EXPECT_GT(detections, 0);
   EXPECT_GE(matched_big, 1);
+}
+
+// --- The realistic detector: the jitter model with the preset's parameters ----------------
+
+TEST(RealisticDetector, ThePresetReplacesTheScenesParametersAndKeepsItsSeed) {
+  const DetectorSpec preset = load_detector_preset(activemap::testing::source_dir() / "assets/detector/realistic.yaml");
+  EXPECT_FALSE(preset.masks);
+  EXPECT_NEAR(preset.miss_rate, 0.406, 1e-12);
+  EXPECT_GT(preset.false_positives_per_image, 0.0);
+  Scene scene = load_scene_or_throw(activemap::testing::source_dir() / "assets/scenes/default.yaml");
+  scene.detector.seed = 11;
+  SimCameraOptions o;
+  o.detector_model = DetectorModel::kRealistic;
+  SimCamera camera(scene, o);
+  EXPECT_EQ(camera.detector_model(), DetectorModel::kJitter);
+  EXPECT_EQ(camera.scene().detector.seed, 11u);
+  EXPECT_NEAR(camera.scene().detector.miss_rate, 0.406, 1e-12);
+  EXPECT_FALSE(camera.scene().detector.confusions.empty());  // the scene's look-alikes
+  SimCamera plain(scene);
+  const auto views = slam::nbv::init_views(scene.desk.min_corner(), scene.desk.max_corner(), scene.desk.height,
+                                           scene.arm.T_world_base.translation().head<2>());
+  int realistic = 0, jitter = 0;
+  for (size_t v = 0; v < views.size(); ++v) {
+    const SimFrame f = camera.capture(views[v], v);
+    for (const auto& d : f.detections) EXPECT_TRUE(d.mask.empty());
+    realistic += static_cast<int>(f.detections.size());
+    const SimFrame g = plain.capture(views[v], v);
+    for (const auto& d : g.detections) EXPECT_FALSE(d.mask.empty());
+    jitter += static_cast<int>(g.detections.size());
+  }
+  EXPECT_LT(realistic, jitter);  // it misses about 40 % of what the scene's own model finds
+}
+
+TEST(RealisticDetector, ABadPresetIsAnErrorWithItsFile) {
+  activemap::testing::TempDir dir;
+  EXPECT_THROW(load_detector_preset(dir.write("bad.yaml", "detector:\n  miss_rate: 2\n")), SceneLoadFailure);
+  EXPECT_THROW(load_detector_preset(dir.write("none.yaml", "other: 1\n")), SceneLoadFailure);
+  EXPECT_THROW(load_detector_preset(dir.path() / "missing.yaml"), SceneLoadFailure);
 }
