@@ -42,6 +42,7 @@ struct StageTimes {
   double isolation_ms = 0.0, initial_pose_ms = 0.0, optimise_ms = 0.0;
 };
 using objects::OrientedBox;
+constexpr double kInsideMargin_m = 0.005;  // a point this close outside a box counts as inside
 
 struct Track {
   int id = 0;
@@ -272,6 +273,14 @@ struct ObjectMapper::Impl {
     tic = Clock::now();
     OrientedBox b = optimised_cuboid(t, *initial, pts);
     st.optimise_ms += ms_since(tic);
+    // Beyond SPEC 2.6: the optimisation may not give up the object's own points. Its box
+    // terms follow the detection boxes; boxes a few pixels off each (a real detector's)
+    // can pull a cuboid smaller view after view, leaving points outside that the initial
+    // cuboid held: then the initial cuboid stays.
+    if (options.keep_points_inside >= 0.0 &&
+        objects::fraction_inside(b, pts, kInsideMargin_m) <
+            objects::fraction_inside(*initial, pts, kInsideMargin_m) - options.keep_points_inside)
+      b = *initial;
     // The refinement and the optimisation may lift the bottom face off the table (no
     // points within 1 cm of it survive the background filter): objects stand on it.
     extend_to_table(b);

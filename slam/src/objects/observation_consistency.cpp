@@ -23,4 +23,15 @@ double observation_consistency(const OrientedBox& box, const std::vector<ObjectO
   return sum / static_cast<double>(observations.size());
 }
 
+double fraction_inside(const OrientedBox& box, const std::vector<Eigen::Vector3d>& points, double margin_m) {
+  if (points.empty()) return 0.0;
+  const Eigen::Vector3d reach = box.half_extents.array() + margin_m;
+  size_t inside = 0;
+  for (const auto& p : points) {
+    const Eigen::Vector3d q = box.R_world_object.transpose() * (p - box.centre);
+    inside += (q.cwiseAbs().array() <= reach.array()).all();
+  }
+  return static_cast<double>(inside) / static_cast<double>(points.size());
+}
+
 }  // namespace activemap::slam::objects

@@ -167,3 +167,20 @@ TEST(ObservationConsistency, MeanProjectedBoxIouOverTheViews) {
   EXPECT_NEAR(observation_consistency(b, {o, behind}), 0.5, 1e-12);
   EXPECT_EQ(observation_consistency(b, {}), 0.0);
 }
+
+// Eight corners and the centre of a unit box: all inside it; a box half as wide in x keeps
+// the centre and none of the corners (they lie 0.25 m out), and with a 0.3 m margin all.
+TEST(ObservationConsistency, FractionOfThePointsInsideABox) {
+  OrientedBox b;
+  b.centre = {1.0, 2.0, 0.5};
+  b.half_extents = {0.5, 0.5, 0.5};
+  std::vector<Eigen::Vector3d> pts{b.centre};
+  for (int i = 0; i < 8; ++i)
+    pts.push_back(b.centre + Eigen::Vector3d(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5));
+  EXPECT_DOUBLE_EQ(fraction_inside(b, pts, 0.0), 1.0);
+  OrientedBox thin = b;
+  thin.half_extents.x() = 0.25;
+  EXPECT_DOUBLE_EQ(fraction_inside(thin, pts, 0.005), 1.0 / 9.0);
+  EXPECT_DOUBLE_EQ(fraction_inside(thin, pts, 0.3), 1.0);
+  EXPECT_EQ(fraction_inside(b, {}, 0.0), 0.0);
+}

@@ -73,6 +73,10 @@ struct ObjectMapperOptions {
   // current one by more than the tolerance is refused: more views never make it worse than
   // what the views so far support.
   bool consistent_refits = true;
+  // Beyond SPEC 2.6: an optimised cuboid that holds a smaller fraction of the object's
+  // points (within 5 mm) than the initial cuboid by more than this is refused for the
+  // initial one (negative: off).
+  double keep_points_inside = 0.01;
   double consistency_tolerance = 0.01;
   bool cylinder_taper = true;
   // Beyond SPEC 2.6: box sides an occluder cuts (mapping/occluded_sides.hpp) give no
