@@ -188,7 +188,8 @@ std::string write_bench_tables(const std::filesystem::path& out, const std::vect
                    " seeds, " + std::to_string(o.exploration.steps) +
                    " NBV steps after the four init views; tracked poses, sensor and detector noise on; detector " +
                    (o.detector_model.empty() ? std::string("each scene's model") : o.detector_model) +
-                   (o.exploration.follow_leads ? "; the object strategy follows leads (--leads)" : "") + ". "
+                   (o.exploration.follow_leads ? "; the object strategy follows leads (--leads)" : "") +
+                   (o.exploration.class_uncertainty ? "; it weighs class uncertainty (--class-uncertainty)" : "") + ". "
                    "Each cell: mean over the seeds.\n\n";
   const std::string head =
       "| scene | strategy | 3D IoU | 2D IoU | CDE (cm) | YAE (deg) | path (m) | views | wall (s) | runs |\n"

@@ -279,6 +279,10 @@ int run_cli(int argc, char** argv) {
                      "object: follow leads (the default; --no-leads: the paper's strategy), detections cut by the "
                      "image border that started no object: views around them, ranked first, and the stop rule "
                      "waits for them (beyond SPEC 4 and the paper)");
+  expl.exploration.class_uncertainty = true;
+  expl_cmd->add_flag("--class-uncertainty,!--no-class-uncertainty", expl.exploration.class_uncertainty,
+                     "object: an object whose detections disagree on its class, or are few, stays uncertain: its "
+                     "views gain the class entropy and the stop rule waits for it (the default; beyond the paper)");
   expl_cmd->add_option("--collision-margin", expl.exploration.collision_margin_m,
                        "The map's objects grow by this in the arm's collision scene, m")
       ->capture_default_str();
@@ -305,6 +309,9 @@ int run_cli(int argc, char** argv) {
   bench.exploration.follow_leads = true;
   bench_cmd->add_flag("--leads,!--no-leads", bench.exploration.follow_leads,
                       "object runs follow leads (the default; --no-leads: the paper's strategy; explore --leads)");
+  bench.exploration.class_uncertainty = true;
+  bench_cmd->add_flag("--class-uncertainty,!--no-class-uncertainty", bench.exploration.class_uncertainty,
+                      "object runs weigh class uncertainty (the default; explore --class-uncertainty)");
   bench_cmd->add_flag("--no-noise", [&bench](int64_t) { bench.noise = false; }, "Turn the sensor and detector noise off");
   bench_cmd->add_option("--out", bench.out, "Output folder (created)")->required();
   add_detector_model(bench_cmd, &bench.detector_model);

@@ -54,6 +54,8 @@ std::string views_json(const ExploreResult& r, const std::string& strategy) {
                       {"h_iou", o.h_iou},
                       {"p_v", o.p_v},
                       {"h_v", o.h_v},
+                      {"p_class", o.p_class},
+                      {"h_class", o.h_class},
                       {"s", o.s},
                       {"term", o.term}});
     views.push_back({{"step", v.step},

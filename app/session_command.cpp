@@ -123,6 +123,7 @@ int run_session(const SessionOptions& o) {
   eo.scene = o.scene;
   eo.exploration.strategy = "object";
   eo.exploration.follow_leads = true;
+  eo.exploration.class_uncertainty = true;
   eo.exploration.steps = o.steps;
   eo.detector_model = o.detector_model;
   if (o.seed) {  // as explore --seed: the sensor and detector noise too

@@ -22,6 +22,7 @@ void visit_fields(ExplorationOptions& o, Visitor& v) {
   v("min_candidates", o.min_candidates);
   v("travel_scale_m", o.travel_scale_m);
   v("follow_leads", o.follow_leads);
+  v("class_uncertainty", o.class_uncertainty);
   v("random_views", o.random_views);
   v("collision_margin_m", o.collision_margin_m);
   v("restart_after_lost", o.restart_after_lost);

@@ -154,6 +154,7 @@ struct ExplorationSession::Loop {
     so.max_steps = cfg.steps;
     so.seed = cfg.seed;
     so.utility.occlusion_penalty = cfg.occlusion_penalty;
+    so.utility.class_uncertainty = cfg.class_uncertainty;
     so.utility.max_steps = cfg.steps;
     so.desk_min = ws.min_corner();
     so.desk_max = ws.max_corner();
@@ -420,7 +421,9 @@ struct ExplorationSession::Loop {
     int uncertain = 0;
     for (const auto& o : map.objects) {
       const auto st = grids.stats(o.id);
-      if (st && slam::nbv::object_still_uncertain(*st, volumes) == 0) continue;
+      slam::nbv::UtilityOptions uo;
+      uo.class_uncertainty = cfg.class_uncertainty;
+      if (st && slam::nbv::object_still_uncertain(*st, volumes, &o, uo) == 0) continue;
       ++uncertain;
       add_cap(o.centre, 1000 * static_cast<uint64_t>(step) + static_cast<uint64_t>(o.id));
     }

@@ -45,6 +45,7 @@ std::string object_map_to_json(const ObjectMap& map) {
                {"half_extents", vec(o.half_extents)},
                {"size", vec(2.0 * o.half_extents)},
                {"observations", o.observations},
+               {"class_votes", o.class_votes},
                {"entropy", o.entropy},
                {"completeness", o.completeness}};
     if (o.shape == ObjectShape::cylinder) {
@@ -100,6 +101,7 @@ ObjectMap object_map_from_json(const std::string& text, const std::string& sourc
     o.half_extents = read_vec3(jo, "half_extents", where);
     if (o.half_extents.minCoeff() <= 0.0) throw MapFormatError(where + ": half_extents must be > 0");
     o.observations = jo.value("observations", 0);
+    o.class_votes = jo.value("class_votes", 0);
     o.entropy = jo.value("entropy", 0.0);
     o.completeness = jo.value("completeness", 0.0);
     if (jo.contains("covariance_row_major")) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <unordered_map>
@@ -47,7 +48,9 @@ constexpr double kInsideMargin_m = 0.005;  // a point this close outside a box c
 struct Track {
   int id = 0;
   std::string class_name;
+  std::map<std::string, int> class_votes;  // detections associated to it, by class
   ObjectShape shape = ObjectShape::unknown;
+  bool shape_stale = false;  // its class changed: the shape is resolved again at the next refit
   ObjectVoxels voxels;  // one point per voxel, the grid bounded by the points budget
   std::vector<Eigen::Vector3d> centroid_history;
   std::vector<objects::ObjectObservation> observations;
@@ -110,13 +113,13 @@ struct ObjectMapper::Impl {
 
   void add_points(Track& t, const std::vector<Eigen::Vector3d>& pts) const { t.voxels.add(pts); }
 
-  // The mapped object of `class_name` inside whose solid (grown by owner_margin_m) lie more
-  // than half of `pts`; -1 when none.
-  int owner_of(const std::vector<Eigen::Vector3d>& pts, const std::string& class_name) const {
+  // The mapped object of `class_name` (any class when null) inside whose solid (grown by
+  // owner_margin_m) lie more than half of `pts`; -1 when none.
+  int owner_of(const std::vector<Eigen::Vector3d>& pts, const std::string* class_name) const {
     if (pts.empty()) return -1;
     for (size_t i = 0; i < tracks.size(); ++i) {
       const Track& o = tracks[i];
-      if (o.class_name != class_name || !o.box_valid || o.moved || o.inside_of >= 0) continue;
+      if ((class_name && o.class_name != *class_name) || !o.box_valid || o.moved || o.inside_of >= 0) continue;
       size_t inside = 0;
       for (const auto& p : pts) inside += outside_distance(o, p) <= options.owner_margin_m;
       if (2 * inside > pts.size()) return static_cast<int>(i);
@@ -188,10 +191,12 @@ struct ObjectMapper::Impl {
   // resting on the table with slice refinement. nullopt when the points do not give one.
   std::optional<OrientedBox> initial_solid(Track& t, const std::vector<Eigen::Vector3d>& pts) const {
     if (static_cast<int>(pts.size()) < std::min(options.min_points, 10)) return std::nullopt;
-    if (t.shape == ObjectShape::unknown || (options.shape_from_evidence && t.keyframes.size() >= 2))
+    if (t.shape == ObjectShape::unknown || t.shape_stale || (options.shape_from_evidence && t.keyframes.size() >= 2)) {
+      t.shape_stale = false;
       t.shape = options.shape_from_evidence
                     ? objects::resolve_shape_with_evidence(shapes, t.class_name, pts, table.normal)
                     : objects::resolve_shape(shapes, t.class_name, pts, table.normal);
+    }
     if (t.shape == ObjectShape::unknown) t.shape = ObjectShape::cuboid;
     if (t.shape == ObjectShape::cylinder) {
       const Eigen::Hyperplane<double, 3> plane(table.normal, table.d);
@@ -239,8 +244,10 @@ struct ObjectMapper::Impl {
 
   // Beyond SPEC 2.6: a refit replaces the solid only when it explains the object's stored
   // detections (objects/observation_consistency.hpp) at least as well, up to the tolerance.
-  bool keeps_consistent(Track& t, const OrientedBox& candidate, ObjectShape previous_shape) const {
+  // A solid of the shape a new class gave (class_votes) is not held to the old one's.
+  bool keeps_consistent(Track& t, const OrientedBox& candidate, ObjectShape previous_shape, bool reshaped) const {
     if (!options.consistent_refits || !t.box_valid || static_cast<int>(t.observations.size()) < 3) return true;
+    if (reshaped && t.shape != previous_shape) return true;
     const double now = objects::observation_consistency(t.box, t.observations);
     const double next = objects::observation_consistency(candidate, t.observations);
     if (next >= now - options.consistency_tolerance) return true;
@@ -250,6 +257,7 @@ struct ObjectMapper::Impl {
 
   void refit(Track& t, StageTimes* times = nullptr) {
     const ObjectShape previous_shape = t.shape;
+    const bool reshaped = t.shape_stale;
     StageTimes local;
     StageTimes& st = times ? *times : local;
     std::vector<Eigen::Vector3d> pts = t.points();
@@ -263,9 +271,12 @@ struct ObjectMapper::Impl {
     tic = Clock::now();
     const std::optional<OrientedBox> initial = initial_solid(t, pts);
     st.initial_pose_ms += ms_since(tic);
-    if (!initial) return;
+    if (!initial) {
+      if (t.box_valid) t.shape = previous_shape;  // the solid kept is of its shape
+      return;
+    }
     if (t.shape == ObjectShape::cylinder) {
-      if (!keeps_consistent(t, *initial, previous_shape)) return;
+      if (!keeps_consistent(t, *initial, previous_shape, reshaped)) return;
       t.box = *initial;
       t.box_valid = true;
       return;
@@ -285,7 +296,7 @@ struct ObjectMapper::Impl {
     // points within 1 cm of it survive the background filter): objects stand on it.
     extend_to_table(b);
     if (options.robust_cuboid_faces) b = objects::robust_cuboid_faces(b, pts).box;
-    if (b.half_extents.minCoeff() > 0.0 && b.centre.allFinite() && keeps_consistent(t, b, previous_shape)) {
+    if (b.half_extents.minCoeff() > 0.0 && b.centre.allFinite() && keeps_consistent(t, b, previous_shape, reshaped)) {
       t.box = b;
       t.box_valid = true;
     }
@@ -309,6 +320,24 @@ struct ObjectMapper::Impl {
     mw.seed = objects::isolation_seed(options.seed + 2, static_cast<uint64_t>(t.id));
     if (objects::mann_whitney_test(pts, t.points(), mw).pass) return true;
     return objects::centroid_t_test(mean_of(pts), t.centroid_history).pass;
+  }
+
+  // class_votes: the track takes the class most of its detections gave (ties keep the
+  // current one); a new class resolves its shape again at the refit.
+  void vote_class(Track& t, std::vector<std::string>* notes) const {
+    const std::string* top = &t.class_name;
+    int most = 0;
+    if (const auto it = t.class_votes.find(t.class_name); it != t.class_votes.end()) most = it->second;
+    for (const auto& [cls, n] : t.class_votes)
+      if (n > most) {
+        most = n;
+        top = &cls;
+      }
+    if (*top == t.class_name) return;
+    if (notes) notes->push_back(t.class_name + "_" + std::to_string(t.id) + " is a " + *top + " (" + std::to_string(most) +
+                                " of " + std::to_string(t.centroid_history.size()) + " detections)");
+    t.class_name = *top;
+    t.shape_stale = true;
   }
 
   int merge_duplicates(std::vector<std::string>* notes) {
@@ -349,7 +378,15 @@ struct ObjectMapper::Impl {
         }
         notes->push_back("merged " + b.class_name + "_" + std::to_string(b.id) + " into " + a.class_name + "_" +
                          std::to_string(a.id) + (confused ? " (class confusion)" : " (duplicate)"));
-        if (confused && b.centroid_history.size() > a.centroid_history.size()) {
+        if (options.class_votes) {
+          for (const auto& [cls, n] : b.class_votes) a.class_votes[cls] += n;
+          const std::string before = a.class_name;
+          vote_class(a, notes);
+          if (a.class_name != before && a.class_name == b.class_name && b.shape != ObjectShape::unknown) {
+            a.shape = b.shape;
+            a.shape_stale = false;
+          }
+        } else if (confused && b.centroid_history.size() > a.centroid_history.size()) {
           a.class_name = b.class_name;
           a.shape = b.shape;
         }
@@ -420,7 +457,13 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
     // Beyond SPEC 2.2: a detection whose points lie mostly inside one mapped object of its
     // class is that object, whatever the association statistics said.
     if (best < 0 && s.options.owner_margin_m >= 0.0) {
-      const int owner = s.owner_of(dp.points_world, det.class_name);
+      const int owner = s.owner_of(dp.points_world, &det.class_name);
+      if (owner >= 0 && !used[static_cast<size_t>(owner)]) best = owner;
+    }
+    // Beyond SPEC 2.2 (class_votes): a detection of another class lying mostly inside one
+    // mapped object is that object too; its class is one vote (vote_class below).
+    if (best < 0 && s.options.class_votes && s.options.owner_margin_m >= 0.0) {
+      const int owner = s.owner_of(dp.points_world, nullptr);
       if (owner >= 0 && !used[static_cast<size_t>(owner)]) best = owner;
     }
     const double W = frame.K.width, H = frame.K.height, m = s.options.border_px;
@@ -459,6 +502,7 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
     }
     used[static_cast<size_t>(best)] = 1;
     Track& t = s.tracks[static_cast<size_t>(best)];
+    ++t.class_votes[det.class_name];
     t.centroid_history.push_back(mean_of(dp.points_world));
     objects::ObjectObservation ob{T_wc, frame.K, box};
     if (s.options.occlusion_aware_boxes) {
@@ -482,6 +526,7 @@ MapperFrameReport ObjectMapper::add_keyframe(const RgbdFrame& frame, const Isome
   rep.association_ms = ms_since(t_association);
   StageTimes times;
   for (size_t i : seen) {
+    if (s.options.class_votes) s.vote_class(s.tracks[i], &rep.notes);
     s.refit(s.tracks[i], &times);
     rep.object_points = std::max(rep.object_points, static_cast<int>(s.tracks[i].voxels.size()));
   }
@@ -550,6 +595,7 @@ ObjectMap ObjectMapper::map() const {
     o.half_extents = t.box.half_extents;
     if (o.shape == ObjectShape::cylinder) o.half_extents.y() = o.half_extents.x();
     o.observations = static_cast<int>(t.centroid_history.size());
+    if (const auto it = t.class_votes.find(t.class_name); it != t.class_votes.end()) o.class_votes = it->second;
     if (valid_object(o)) m.objects.push_back(o);
   }
   return m;

@@ -24,7 +24,7 @@ class ObjectStrategy final : public Strategy {
     if (o_.follow_leads)
       for (const ViewLead& l : ctx.leads)
         if (lead_claims_[l.id] < o_.lead_steps) leads.push_back(&l);
-    const bool certain = ctx.grids && ctx.map && ctx.volumes && exploration_done(*ctx.grids, *ctx.map, *ctx.volumes);
+    const bool certain = ctx.grids && ctx.map && ctx.volumes && exploration_done(*ctx.grids, *ctx.map, *ctx.volumes, o_.utility);
     const std::string why_certain =
         o_.follow_leads && !ctx.leads.empty()
             ? "every object is certain (s(x) = 0 for all) and no open lead is left to follow"

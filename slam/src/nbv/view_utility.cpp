@@ -23,18 +23,27 @@ completeness::ObjectCompleteness stats_or_unknown(const completeness::Completene
 
 }  // namespace
 
-int object_still_uncertain(const completeness::ObjectCompleteness& c, const VolumeHistory& volumes) {
-  const bool observed = c.normalised_entropy < 0.5 || c.occupied_ratio > 0.5;
-  const bool settled = volumes.count(c.object_id) >= 3 && volumes.p_v(c.object_id) > 0.8;
-  return observed && settled ? 0 : 1;
+double class_probability(const MapObject& o) {
+  if (o.class_votes <= 0 || o.observations <= 0) return 1.0;
+  return (o.class_votes + 1.0) / (o.observations + 2.0);
 }
 
-bool exploration_done(const completeness::CompletenessMap& grids, const ObjectMap& map, const VolumeHistory& volumes) {
+int object_still_uncertain(const completeness::ObjectCompleteness& c, const VolumeHistory& volumes,
+                           const MapObject* object, const UtilityOptions& options) {
+  const bool observed = c.normalised_entropy < 0.5 || c.occupied_ratio > 0.5;
+  const bool settled = volumes.count(c.object_id) >= 3 && volumes.p_v(c.object_id) > 0.8;
+  const bool class_settled =
+      !options.class_uncertainty || !object || class_probability(*object) >= options.class_settled_p;
+  return observed && settled && class_settled ? 0 : 1;
+}
+
+bool exploration_done(const completeness::CompletenessMap& grids, const ObjectMap& map, const VolumeHistory& volumes,
+                      const UtilityOptions& options) {
   bool any = false;
   for (const auto& o : map.objects) {
     if (!valid_object(o)) continue;
     any = true;
-    if (object_still_uncertain(stats_or_unknown(grids, o.id), volumes) != 0) return false;
+    if (object_still_uncertain(stats_or_unknown(grids, o.id), volumes, &o, options) != 0) return false;
   }
   return any;
 }
@@ -69,8 +78,14 @@ ViewScore score_view(const completeness::CompletenessMap& grids, const ObjectMap
     x.h_iou = plogp(x.r_iou / 2.0);
     x.p_v = volumes.p_v(pv.object_id);
     x.h_v = plogp(x.p_v);
-    x.s = object_still_uncertain(c, volumes);
-    double term = (1.0 - x.occupied_ratio) * x.visible_entropy + options.lambda * (x.h_iou + x.h_v);
+    const MapObject* object = map.find(pv.object_id);
+    if (options.class_uncertainty && object) {
+      x.p_class = class_probability(*object);
+      x.h_class = plogp(x.p_class) + plogp(1.0 - x.p_class);
+    }
+    x.s = object_still_uncertain(c, volumes, object, options);
+    double term =
+        (1.0 - x.occupied_ratio) * x.visible_entropy + options.lambda * (x.h_iou + x.h_v + x.h_class);
     if (options.occlusion_penalty) term *= 1.0 - x.r_iou;
     x.term = term * x.s;
     score.utility += x.term;

@@ -192,3 +192,50 @@ TEST(ViewUtility, DoneObjectsAndHiddenObjectsAddNothing) {
   EXPECT_TRUE(away.objects.empty());
   EXPECT_EQ(away.utility, 0.0);
 }
+
+// Beyond the paper (class_uncertainty): p_c = (k + 1) / (n + 2), H_c its binary entropy in the
+// lambda term, and s(x) = 1 while p_c < 0.8; off by default (the paper's utility).
+TEST(ViewUtility, AnObjectWhoseDetectionsDisagreeOnItsClassStaysUncertain) {
+  MapObject o = cube();
+  EXPECT_EQ(class_probability(o), 1.0);  // votes not counted
+  o.observations = 4;
+  o.class_votes = 3;  // one detection of another class
+  EXPECT_NEAR(class_probability(o), 4.0 / 6.0, 1e-12);
+  o.observations = 3;
+  o.class_votes = 3;
+  EXPECT_NEAR(class_probability(o), 0.8, 1e-12);  // three that agree: settled
+
+  // A cube whose geometry is done (seen from all sides, volume settled).
+  CompletenessMap grids;
+  VolumeHistory volumes;
+  ObjectMap m = map_of({cube()});
+  for (int i = 0; i < 3; ++i) volumes.add(m);
+  const std::vector<Isometry3> views = {kTop, look_at({0.9, 0.0, 0.05}, {0.4, 0.0, 0.05}),
+                                        look_at({-0.1, 0.0, 0.05}, {0.4, 0.0, 0.05}),
+                                        look_at({0.4, 0.5, 0.05}, {0.4, 0.0, 0.05}),
+                                        look_at({0.4, -0.5, 0.05}, {0.4, 0.0, 0.05})};
+  for (const auto& T : views)
+    for (int i = 0; i < 10; ++i) grids.update(m, render({solid_of(cube())}, T), T);
+  m.objects[0].observations = 4;
+  m.objects[0].class_votes = 3;
+  UtilityOptions with_class;
+  with_class.class_uncertainty = true;
+  EXPECT_TRUE(exploration_done(grids, m, volumes)) << "the paper's rule ignores the class";
+  EXPECT_FALSE(exploration_done(grids, m, volumes, with_class));
+  const Isometry3 side = look_at({0.85, 0.0, 0.2}, {0.4, 0.0, 0.05});
+  const ViewScore plain = score_view(grids, m, volumes, side, PinholeCamera{});
+  const ViewScore scored = score_view(grids, m, volumes, side, PinholeCamera{}, with_class);
+  ASSERT_EQ(scored.objects.size(), 1u);
+  EXPECT_EQ(plain.utility, 0.0);
+  const auto& x = scored.objects[0];
+  const double p = 4.0 / 6.0, h = -p * std::log(p) - (1 - p) * std::log(1 - p);
+  EXPECT_NEAR(x.p_class, p, 1e-12);
+  EXPECT_NEAR(x.h_class, h, 1e-12);
+  EXPECT_EQ(x.s, 1);
+  EXPECT_NEAR(x.term, (1.0 - x.occupied_ratio) * x.visible_entropy + 0.2 * (x.h_iou + x.h_v + x.h_class), 1e-9);
+  EXPECT_GT(scored.utility, 0.0);
+  // Seven of eight agree: settled again.
+  m.objects[0].observations = 8;
+  m.objects[0].class_votes = 7;
+  EXPECT_TRUE(exploration_done(grids, m, volumes, with_class));
+}

@@ -204,6 +204,41 @@ TEST(ObjectMapper, ClassConfusionIsMergedIntoTheClassSeenMoreOften) {
   EXPECT_EQ(m.objects[0].class_name, "box");
 }
 
+// The detector calls a cup a box in the first view and a cup in the next two (beyond SPEC
+// 2.2, class_votes): the later detections lie inside the object mapped from the first, so
+// they are it; the class most detections gave wins, and the shape follows the class. Without
+// the votes the first class stays.
+TEST(ObjectMapper, TheClassMostDetectionsGiveWinsAndTheShapeFollows) {
+  const std::vector<TrueSolid> solids = {{"cup", ObjectShape::cylinder, {0.45, 0.0, 0.05}, {0.04, 0.04, 0.05}}};
+  for (const bool votes : {true, false}) {
+    ObjectMapperOptions options;
+    options.class_votes = votes;
+    ObjectMapper mapper(shapes(), options);
+    mapper.set_table_plane(TablePlane{});
+    int created = 0;
+    for (size_t k = 0; k < kEyes.size(); ++k) {
+      Isometry3 T;
+      RgbdFrame f = render(solids, kEyes[k], kTarget, &T, k);
+      ASSERT_EQ(f.detections.size(), 1u);
+      if (k == 0) f.detections[0].class_name = "box";
+      created += mapper.add_keyframe(f, T, {}).created;
+    }
+    const ObjectMap m = mapper.map();
+    ASSERT_EQ(m.objects.size(), 1u) << "votes " << votes;
+    const MapObject& o = m.objects[0];
+    if (!votes) {
+      EXPECT_EQ(o.class_name, "box") << "without votes the first class stays";
+      continue;
+    }
+    EXPECT_EQ(created, 1);
+    EXPECT_EQ(o.class_name, "cup");
+    EXPECT_EQ(o.shape, ObjectShape::cylinder);
+    EXPECT_EQ(o.observations, 3);
+    EXPECT_EQ(o.class_votes, 2);
+    EXPECT_GT(eval::iou_3d(solid_of(o), solid_of(solids[0])), 0.7);
+  }
+}
+
 // A view whose detection covers only one end of a flat book-like box (the rest hidden)
 // overlaps the object's projected box too little to be associated; its points lying inside
 // the object mapped so far, they go to it instead of starting a new object (beyond SPEC 2.2).

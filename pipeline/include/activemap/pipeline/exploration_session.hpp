@@ -68,6 +68,10 @@ struct ExplorationOptions {
   // border that started no object (slam/mapping/border_leads.hpp) get candidate views around
   // them, and views that take them in whole come first (slam/nbv/strategy.hpp).
   bool follow_leads = false;
+  // object: an object's class is uncertain while its detections disagree or are few
+  // (beyond the paper; --class-uncertainty, slam/nbv/view_utility.hpp): views of it gain
+  // H_c and the stop rule waits for p_c >= 0.8.
+  bool class_uncertainty = false;
   // random: views kept per step (each around a uniform random point of the desk, from a
   // uniform cap position); the map is not consulted.
   int random_views = 8;

@@ -21,6 +21,7 @@ struct MapObject {
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();           // roll, pitch, yaw, rad
   Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // m; cylinder: (r, r, h/2)
   int observations = 0;
+  int class_votes = 0;        // of the observations, the detections of class_name (0: not counted)
   double entropy = 0.0;       // H_obj of the surface grid (nats), 0 when unknown
   double completeness = 0.0;  // occupied ratio R_o in [0, 1]
   std::optional<Eigen::Matrix<double, 9, 9>> covariance;  // of (t, rpy, s) when known

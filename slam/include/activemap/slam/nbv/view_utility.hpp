@@ -9,6 +9,11 @@
 // (1 - R_IoU). s(x) = 0 when (H_bar < 0.5 or R_o > 0.5) and p_V > 0.8 with at least 3
 // volume estimates, else 1. Exploration stops when s(x) = 0 for every object or after
 // 10 NBV steps.
+// Beyond the paper (switch class_uncertainty): the object's class is uncertain too. With k
+// of its n detections of its class (MapObject::class_votes, observations), p_c = (k + 1) /
+// (n + 2) (the Beta(1, 1) posterior mean that the class is right), H_c = -p_c ln p_c -
+// (1 - p_c) ln(1 - p_c) joins the lambda term: lambda (H_IoU + H_V + H_c); and s(x) = 1
+// while p_c < class_settled_p (0.8: three detections that agree, or seven of eight).
 #include <map>
 #include <vector>
 
@@ -19,6 +24,8 @@ namespace activemap::slam::nbv {
 struct UtilityOptions {
   double lambda = 0.2;
   bool occlusion_penalty = false;  // the (1 - R_IoU)-weighted variant
+  bool class_uncertainty = false;  // H_c in f and p_c in s(x) (beyond the paper)
+  double class_settled_p = 0.8;
   int max_steps = 10;
 };
 
@@ -40,6 +47,7 @@ struct ObjectViewFeatures {
   double normalised_entropy = 0.0;  // H_bar
   double r_iou = 0.0, h_iou = 0.0;
   double p_v = 0.0, h_v = 0.0;
+  double p_class = 1.0, h_class = 0.0;  // class_uncertainty: p_c and H_c (else 1 and 0)
   int s = 1;                      // s(x)
   double term = 0.0;              // this object's share of f
 };
@@ -52,10 +60,16 @@ struct ViewScore {
 ViewScore score_view(const completeness::CompletenessMap& grids, const ObjectMap& map, const VolumeHistory& volumes,
                      const Isometry3& T_world_camera, const PinholeCamera& K, const UtilityOptions& options = {});
 
-// s(x) of one object (its completeness stats and volume history).
-int object_still_uncertain(const completeness::ObjectCompleteness& c, const VolumeHistory& volumes);
+// s(x) of one object (its completeness stats and volume history; with class_uncertainty
+// and the object given, its class votes too).
+int object_still_uncertain(const completeness::ObjectCompleteness& c, const VolumeHistory& volumes,
+                           const MapObject* object = nullptr, const UtilityOptions& options = {});
+
+// p_c of an object: (class_votes + 1) / (observations + 2); 1 when its votes were not counted.
+double class_probability(const MapObject& object);
 
 // True when s(x) = 0 for every object of the map (an empty map is never "done").
-bool exploration_done(const completeness::CompletenessMap& grids, const ObjectMap& map, const VolumeHistory& volumes);
+bool exploration_done(const completeness::CompletenessMap& grids, const ObjectMap& map, const VolumeHistory& volumes,
+                      const UtilityOptions& options = {});
 
 }  // namespace activemap::slam::nbv
