@@ -13,6 +13,7 @@ add_library(activemap_render STATIC
   src/ar_compositor.cpp
   src/video_writer.cpp
   src/window_viewer.cpp
+  src/interactive_window.cpp
 )
 # AR (issue 7): glTF models (Debian's libtinygltf.so holds the implementation), video
 # files (OpenCV videoio with FFmpeg), the GLFW window viewer.

@@ -377,6 +377,16 @@ void World::drive_kinematic(BodyId id, const Eigen::Isometry3d& T_world_body_tar
   b.drive_target = T_world_body_target;
 }
 
+void World::push(BodyId id, const Eigen::Vector3d& delta_v_mps) {
+  Body& b = impl_->get(id);
+  if (b.kind != BodyKind::dynamic)
+    throw std::invalid_argument("physics::World::push: " + id_text(id) + " is not a dynamic body");
+  if (!delta_v_mps.allFinite()) throw std::invalid_argument("physics::World::push: the velocity change is not finite");
+  b.rigid->activate(true);
+  b.rigid->setLinearVelocity(b.rigid->getLinearVelocity() + btVector3(delta_v_mps.x(), delta_v_mps.y(), delta_v_mps.z()));
+  impl_->wake_all();
+}
+
 bool World::has_body(BodyId id) const { return impl_->bodies.count(id) > 0; }
 
 std::vector<BodyId> World::virtual_bodies() const {

@@ -10,6 +10,7 @@ activemap_add_test(physics_world_tests
     test_world_invalid.cpp
     test_world_up.cpp
     test_world_kinematic.cpp
+    test_world_push.cpp
   LIBS activemap_physics)
 # The mass-property tests reach the room's private helper.
 target_include_directories(physics_world_tests PRIVATE ${CMAKE_SOURCE_DIR}/physics/src ${CMAKE_CURRENT_SOURCE_DIR})

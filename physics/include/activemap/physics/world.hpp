@@ -102,6 +102,10 @@ class World {
   // id, std::invalid_argument for a body that is not kinematic (a dynamic one, the desk,
   // a map object) or a target that is not a finite rigid transform.
   void drive_kinematic(BodyId id, const Eigen::Isometry3d& T_world_body_target);
+  // A push: adds delta_v_mps to a dynamic body's velocity (the impulse mass x delta_v
+  // through its centre of mass) and wakes it. Throws std::out_of_range for an unknown id,
+  // std::invalid_argument for a body that is not dynamic or a non-finite delta_v.
+  void push(BodyId id, const Eigen::Vector3d& delta_v_mps);
   bool has_body(BodyId id) const;
   std::vector<BodyId> virtual_bodies() const;  // ascending
 

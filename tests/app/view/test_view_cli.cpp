@@ -1,0 +1,204 @@
+// activemap view end to end under xvfb-run (a virtual X server; skipped with a message only
+// when xvfb-run is not installed): a scripted session on the default desk (noise off, a
+// map with the red cup) pauses, drops the tank at a pixel that sees the desk, steps one
+// frame, runs on and takes a screenshot. The tank comes to rest within 1 cm of the surface
+// point under the clicked pixel (and that point is the desk point the test projected);
+// the screenshot's HUD panel and the cup's label hold text; the frame index holds while
+// paused and moves by one on a step. Without a display and with bad input: exit 2 and a
+// message.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "activemap/hw/sim/camera_path.hpp"
+#include "activemap/hw/sim/scene_loader.hpp"
+#include "activemap/slam/map/map_json.hpp"
+#include "common/run_activemap.hpp"
+#include "common/temp_dir.hpp"
+
+using activemap::testing::run_activemap;
+using activemap::testing::TempDir;
+namespace slam = activemap::slam;
+
+namespace {
+const std::string kTank = "assets/models/glb/tank/warfare_tank.glb";
+const std::string kScene = "assets/scenes/default.yaml";
+
+bool have_xvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
+
+std::filesystem::path write_cup_map(const TempDir& tmp) {
+  slam::ObjectMap map;
+  slam::MapObject cup;
+  cup.id = 1;
+  cup.class_name = "cup";
+  cup.shape = slam::ObjectShape::cylinder;
+  cup.centre = {0.33, 0.12, 0.05};
+  cup.half_extents = {0.04, 0.04, 0.05};
+  cup.observations = 4;
+  map.objects.push_back(cup);
+  const auto file = tmp.path() / "map.json";
+  slam::write_object_map(file, map);
+  return file;
+}
+
+nlohmann::json read_json(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  return nlohmann::json::parse(in);
+}
+
+// view_frames.csv: column `name` of every row, by drawn frame.
+std::vector<double> csv_column(const std::filesystem::path& f, const std::string& name) {
+  std::ifstream in(f);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> head;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) head.push_back(c);
+  const size_t k = static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  std::vector<double> out;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::string c;
+    for (size_t i = 0; i <= k && std::getline(ls, c, ','); ++i) {
+    }
+    out.push_back(std::stod(c));
+  }
+  return out;
+}
+
+// Pixels of `bgr` inside rect whose colour is `c` (the HUD's text).
+int pixels_of_colour(const cv::Mat& bgr, const cv::Rect& r, const cv::Vec3b& c) {
+  int n = 0;
+  const cv::Rect in = r & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  for (int y = in.y; y < in.y + in.height; ++y)
+    for (int x = in.x; x < in.x + in.width; ++x) n += bgr.at<cv::Vec3b>(y, x) == c;
+  return n;
+}
+}  // namespace
+
+TEST(ViewCommand, ScriptedSessionDropsAtTheClickedSurfaceShowsTheHudAndPauseHoldsTheFrame) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+  TempDir tmp;
+  const auto map = write_cup_map(tmp);
+  // The frame the script pauses on is the 5th (position 4): frames 0-4 are drawn in drawn
+  // frames 0-4, the key at drawn frame 5 pauses before the next one is read.
+  const auto scene = activemap::hw::sim::load_scene_or_throw(kScene);
+  activemap::hw::sim::CameraPathOptions po;
+  po.frames = 30;
+  const auto path = activemap::hw::sim::camera_path(scene, "orbit", po);
+  ASSERT_TRUE(path);
+  const Eigen::Vector3d desk_point(0.24, 0.03, 0.0);  // free desk between the cup, the book and the block
+  const auto uv = scene.camera.intrinsics.project((*path)[4].inverse() * desk_point);
+  ASSERT_TRUE(uv && scene.camera.intrinsics.inside(*uv));
+  const double u = std::round(uv->x()), v = std::round(uv->y());
+  std::ostringstream script;
+  script << "# the test's session\n"
+         << "frame 5 key space\n"
+         << "frame 8 click " << u << " " << v << "\n"
+         << "frame 10 key n\n"
+         << "frame 14 key space\n"
+         << "frame 130 key s\n"
+         << "frame 140 quit\n";
+  tmp.write("events.txt", script.str());
+  const auto out = tmp.path() / "out";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(ACTIVEMAP_BINARY) + " -q view --scene " +
+                          kScene + " --map " + map.string() + " --model " + kTank +
+                          " --no-noise --frames 30 --unpaced --window-size 800x480 --events " +
+                          (tmp.path() / "events.txt").string() + " --out " + out.string() + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string output;
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) output.append(buf, n);
+  const int status = pclose(p);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+
+  const nlohmann::json report = read_json(out / "view.json");
+  EXPECT_EQ(report.at("drawn_frames").get<long>(), 140);
+  ASSERT_EQ(report.at("bodies").size(), 1u) << report.dump(2);
+  const nlohmann::json& body = report.at("bodies")[0];
+  EXPECT_EQ(body.at("position").get<int>(), 4);
+  EXPECT_EQ(body.at("surface").get<std::string>(), "depth");
+  const Eigen::Vector3d surface(body.at("surface_m")[0].get<double>(), body.at("surface_m")[1].get<double>(),
+                                body.at("surface_m")[2].get<double>());
+  EXPECT_LT((surface - desk_point).norm(), 0.005) << surface.transpose();  // the pixel's centre is within 1/2 px
+  ASSERT_TRUE(body.contains("final_m")) << body.dump();
+  EXPECT_LT(body.at("final_distance_to_surface_m").get<double>(), 0.01) << body.dump();
+  EXPECT_LT(body.at("final_speed_mps").get<double>(), 0.02) << body.dump();
+
+  // Pause holds the frame; a step moves it by one; running again moves it every frame.
+  const auto position = csv_column(out / "view_frames.csv", "position");
+  const auto paused = csv_column(out / "view_frames.csv", "paused");
+  ASSERT_EQ(position.size(), 140u);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(position[i], i);
+  for (int i = 5; i < 10; ++i) {
+    EXPECT_EQ(position[i], 4) << i;
+    EXPECT_EQ(paused[i], 1) << i;
+  }
+  for (int i = 10; i < 14; ++i) EXPECT_EQ(position[i], 5) << i;
+  EXPECT_EQ(position[14], 6);
+  EXPECT_EQ(paused[14], 0);
+  EXPECT_EQ(position[40], 0);  // 30 frames: looped from memory (drawn 14 -> 6, so 38 -> 30 = 0, 40 -> 2)
+
+  // The screenshot: the window's size, the HUD panel and the cup's label hold their text.
+  ASSERT_EQ(report.at("screenshots").size(), 1u);
+  const nlohmann::json& shot = report.at("screenshots")[0];
+  const cv::Mat png = cv::imread(shot.at("file").get<std::string>());
+  ASSERT_FALSE(png.empty());
+  EXPECT_EQ(png.cols, 800);
+  EXPECT_EQ(png.rows, 480);
+  bool panel = false, label = false;
+  for (const auto& b : shot.at("hud")) {
+    const cv::Rect rect(b.at("x").get<int>(), b.at("y").get<int>(), b.at("width").get<int>(), b.at("height").get<int>());
+    if (b.at("kind") == "panel") {
+      panel = true;
+      EXPECT_GT(pixels_of_colour(png, rect, {255, 255, 255}), 400) << "HUD panel without text";
+      EXPECT_NE(b.at("text").get<std::string>().find("sim:default.yaml"), std::string::npos);
+    }
+    if (b.at("kind") == "label" && b.at("object_id") == 1) {
+      label = true;
+      EXPECT_EQ(b.at("text").get<std::string>(), "cup 8.0x8.0x10.0 cm");
+      EXPECT_GT(pixels_of_colour(png, rect, {120, 255, 255}), 60) << "cup label without text";
+    }
+  }
+  EXPECT_TRUE(panel);
+  EXPECT_TRUE(label);
+  // Outside the HUD and the image's letterbox (80 px bars at 800x480): black.
+  EXPECT_EQ(png.at<cv::Vec3b>(240, 10), cv::Vec3b(0, 0, 0));
+}
+
+TEST(ViewCommand, NoDisplayAndBadInputExitTwoWithAMessage) {
+  TempDir tmp;
+  const auto map = write_cup_map(tmp);
+  const std::string base = "view --scene " + kScene + " --map " + map.string() + " --model " + kTank;
+  {
+    const std::string cmd = "env -u DISPLAY " + std::string(ACTIVEMAP_BINARY) + " " + base + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string output;
+    char buf[4096];
+    for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) output.append(buf, n);
+    const int s = pclose(p);
+    EXPECT_EQ(WEXITSTATUS(s), 2) << output;
+    EXPECT_NE(output.find("activemap view: no display"), std::string::npos) << output;
+    EXPECT_NE(output.find("xvfb-run"), std::string::npos) << output;
+  }
+  tmp.write("bad.txt", "frame 3 click 10 20\nframe 4 key ctrl\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--events " + (tmp.path() / "bad.txt").string(), "bad.txt:2: unknown key \"ctrl\""},
+      {"--events " + (tmp.path() / "none.txt").string(), "cannot read the event script"},
+      {"--window-size 800", "--window-size \"800\""},
+      {"--occlusion sometimes", "--occlusion must be map, depth or none"},
+      {"--size 0", "--size must be in"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const auto r = run_activemap(base + " " + args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << args << "\n" << r.output;
+  }
+  const auto no_model = run_activemap("view --scene " + kScene);
+  EXPECT_EQ(no_model.status, 2) << no_model.output;
+}
