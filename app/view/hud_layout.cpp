@@ -22,7 +22,8 @@ std::vector<std::string> hud_panel_lines(const HudStats& s) {
   if (s.frames) frame += "/" + std::to_string(*s.frames);
   if (s.loop > 1) frame += " (loop " + std::to_string(s.loop) + ")";
   lines.push_back(s.source + "  " + frame + (s.paused ? "  PAUSED" : ""));
-  lines.push_back(format("%.1f fps  track %s  map %s  physics %.1f  composite %.1f  hud %.1f ms", s.fps,
+  lines.push_back(format("%.1f fps  camera %s  track %s  map %s  physics %.1f  composite %.1f  hud %.1f ms", s.fps,
+                         s.cached ? "-" : format("%.1f", s.camera_ms).c_str(),
                          s.cached ? "-" : format("%.1f", s.track_ms).c_str(),
                          s.cached ? "-" : format("%.1f", s.map_ms).c_str(), s.physics_ms, s.composite_ms, s.hud_ms));
   lines.push_back("pose " + (s.pose_state.empty() ? std::string("none") : s.pose_state) + "  occlusion " + s.occlusion +

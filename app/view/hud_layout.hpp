@@ -19,7 +19,7 @@ namespace activemap::app::view {
 struct HudStats {
   std::string source;            // "sim:default.yaml orbit", "tum:DIR", ...
   double fps = 0.0;              // drawn frames per second (the last second)
-  double track_ms = 0.0, map_ms = 0.0, physics_ms = 0.0, composite_ms = 0.0, hud_ms = 0.0;  // last frame
+  double camera_ms = 0.0, track_ms = 0.0, map_ms = 0.0, physics_ms = 0.0, composite_ms = 0.0, hud_ms = 0.0;  // last frame
   bool cached = false;           // the frame came from the cache (no tracking or mapping)
   long frame_index = 0;          // the source frame shown
   std::optional<size_t> frames;  // the source's length, when known

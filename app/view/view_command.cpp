@@ -170,7 +170,7 @@ int run_view(const ViewCommandOptions& o) {
   view::EventQueue events(std::move(script));
   std::vector<nlohmann::json> shots;
   std::deque<Clock::time_point> recent;  // draw times of the last second
-  std::string csv = "drawn_frame,elapsed_s,position,loop,paused,cached,fps,track_ms,map_ms,physics_ms,composite_ms,"
+  std::string csv = "drawn_frame,elapsed_s,position,loop,paused,cached,fps,camera_ms,track_ms,map_ms,physics_ms,composite_ms,"
                     "hud_ms,frame_ms\n";
   double sum_frame_ms = 0.0, sum_composite = 0.0, sum_physics = 0.0, sum_hud = 0.0;
   double last_hud_ms = 0.0;
@@ -334,7 +334,7 @@ int run_view(const ViewCommandOptions& o) {
       if (quit) break;
 
       // The next frame and the physics step.
-      double track_ms = 0.0, map_ms = 0.0, physics_ms = 0.0;
+      double camera_ms = 0.0, track_ms = 0.0, map_ms = 0.0, physics_ms = 0.0;
       double frame_dt = o.fps > 0.0 ? 1.0 / o.fps : 1.0 / 30.0;
       const bool advance = !have_frame || !paused || step_once;
       if (advance && !source_ended) {
@@ -346,6 +346,7 @@ int run_view(const ViewCommandOptions& o) {
           }
           current = std::move(next);
           have_frame = true;
+          camera_ms = current.camera_ms;
           track_ms = current.track_ms;
           map_ms = current.map_ms;
         } else {
@@ -406,6 +407,7 @@ int run_view(const ViewCommandOptions& o) {
         view::HudStats st;
         st.source = in->source_name;
         st.fps = fps;
+        st.camera_ms = current.camera_ms;
         st.track_ms = current.track_ms;
         st.map_ms = current.map_ms;
         st.physics_ms = physics_ms;
@@ -461,8 +463,8 @@ int run_view(const ViewCommandOptions& o) {
         ++cached_draws;
         cached_frame_ms += frame_ms;
       }
-      csv += fmt("%ld,%.4f,%zu,%d,%d,%d,%.2f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", drawn, elapsed_s, current.position,
-                 current.loop, paused ? 1 : 0, current.cached ? 1 : 0, fps, track_ms, map_ms, physics_ms,
+      csv += fmt("%ld,%.4f,%zu,%d,%d,%d,%.2f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", drawn, elapsed_s, current.position,
+                 current.loop, paused ? 1 : 0, current.cached ? 1 : 0, fps, camera_ms, track_ms, map_ms, physics_ms,
                  composite_ms, hud_ms, frame_ms);
       ++drawn;
       if (o.max_draws > 0 && drawn >= o.max_draws) break;

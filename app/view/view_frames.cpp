@@ -22,7 +22,9 @@ ViewFrames::ViewFrames(hw::FrameSource& source, pipeline::PoseSource& poses, hw:
 
 bool ViewFrames::next(ViewFrame* out) {
   while (!ended_) {
+    const auto t_read = Clock::now();
     hw::FrameRead r = source_.next();
+    const double camera_ms = ms_since(t_read);
     if (r.kind == hw::FrameRead::Kind::kEnd) {
       ended_ = true;
       spdlog::info("{}: {} ({} frames{})", source_.name(), r.why.empty() ? "ended" : r.why, position_,
@@ -37,6 +39,7 @@ bool ViewFrames::next(ViewFrame* out) {
     ViewFrame f;
     f.frame = std::move(r.frame);
     f.position = position_++;
+    f.camera_ms = camera_ms;
     const auto t0 = Clock::now();
     const pipeline::PoseEstimate pose = poses_.estimate(f.frame);
     f.track_ms = ms_since(t0);
@@ -76,7 +79,7 @@ bool ViewFrames::next(ViewFrame* out) {
   *out = cache_[cursor_++];
   out->cached = true;
   out->loop = loop_;
-  out->track_ms = out->map_ms = 0.0;
+  out->camera_ms = out->track_ms = out->map_ms = 0.0;
   out->mapped = false;
   return true;
 }

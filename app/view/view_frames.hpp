@@ -21,6 +21,7 @@ struct ViewFrame {
   slam::RgbdFrame frame;
   std::optional<slam::Isometry3> T_world_camera;  // nullopt: no usable pose
   std::string pose_state;                          // the pose source's state for the frame
+  double camera_ms = 0.0;                         // reading the frame (a simulator renders it)
   double track_ms = 0.0, map_ms = 0.0;             // 0 for a cached frame
   bool cached = false;
   bool mapped = false;  // the frame went into the map

@@ -127,7 +127,7 @@ std::optional<ViewInputs> open_view_inputs(const ViewCommandOptions& o, int* rc)
     so.path = o.path;
     so.frames = o.frames;
     so.noise = !o.no_noise;
-    so.prior = true;
+    so.prior = poses != "truth";  // the arm's FK prior (IK per frame) only where a pose source uses it
     so.seed = o.seed;
     auto sim = open_sim_sequence_for_command("view", *scene, so, rc);
     if (!sim) return std::nullopt;

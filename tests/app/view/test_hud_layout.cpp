@@ -39,7 +39,7 @@ TEST(HudLayout, PanelLinesSayTheFigures) {
   const auto lines = hud_panel_lines(s);
   ASSERT_EQ(lines.size(), 5u);
   EXPECT_EQ(lines[0], "sim:default.yaml orbit  frame 12/120  PAUSED");
-  EXPECT_EQ(lines[1], "31.2 fps  track 4.0  map 120.5  physics 0.5  composite 12.2  hud 0.0 ms");
+  EXPECT_EQ(lines[1], "31.2 fps  camera 0.0  track 4.0  map 120.5  physics 0.5  composite 12.2  hud 0.0 ms");
   EXPECT_EQ(lines[2], "pose truth  occlusion depth  map objects 5  bodies 4");
   EXPECT_EQ(lines[3], "model 2/3 warfare_tank");
   EXPECT_EQ(lines[4], "dropped");
@@ -50,7 +50,7 @@ TEST(HudLayout, PanelLinesSayTheFigures) {
   const auto cached = hud_panel_lines(s);
   EXPECT_EQ(cached.size(), 4u);
   EXPECT_EQ(cached[0], "sim:default.yaml orbit  frame 12/120 (loop 2)");
-  EXPECT_NE(cached[1].find("track -  map -"), std::string::npos) << cached[1];
+  EXPECT_NE(cached[1].find("camera -  track -  map -"), std::string::npos) << cached[1];
   EXPECT_NE(hud_help_line().find("space/p pause"), std::string::npos) << hud_help_line();
 }
 

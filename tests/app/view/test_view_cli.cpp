@@ -142,7 +142,14 @@ TEST(ViewCommand, ScriptedSessionDropsAtTheClickedSurfaceShowsTheHudAndPauseHold
   for (int i = 10; i < 14; ++i) EXPECT_EQ(position[i], 5) << i;
   EXPECT_EQ(position[14], 6);
   EXPECT_EQ(paused[14], 0);
-  EXPECT_EQ(position[40], 0);  // 30 frames: looped from memory (drawn 14 -> 6, so 38 -> 30 = 0, 40 -> 2)
+  // 30 frames, then looped from memory: drawn 14 shows frame 6, so drawn 37 frame 29 and drawn 38 frame 0 again.
+  const auto loop = csv_column(out / "view_frames.csv", "loop");
+  const auto cached = csv_column(out / "view_frames.csv", "cached");
+  EXPECT_EQ(position[37], 29);
+  EXPECT_EQ(loop[37], 1);
+  EXPECT_EQ(position[38], 0);
+  EXPECT_EQ(loop[38], 2);
+  EXPECT_EQ(cached[38], 1);
 
   // The screenshot: the window's size, the HUD panel and the cup's label hold their text.
   ASSERT_EQ(report.at("screenshots").size(), 1u);
