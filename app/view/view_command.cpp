@@ -177,6 +177,7 @@ int run_view(const ViewCommandOptions& o) {
   long cached_draws = 0;
   double cached_frame_ms = 0.0;
   const auto t_open = Clock::now();
+  Clock::time_point next_due = t_open;
   long drawn = 0;
   bool quit = false;
   int exit_code = kExitOk;
@@ -469,9 +470,11 @@ int run_view(const ViewCommandOptions& o) {
       ++drawn;
       if (o.max_draws > 0 && drawn >= o.max_draws) break;
       // The source's rate (paused: 30 Hz).
-      if (!o.unpaced) {
+      if (!o.unpaced) {  // on a fixed schedule, restarted when a slow frame put it behind
         const double period = paused ? 1.0 / 30.0 : frame_dt;
-        std::this_thread::sleep_until(t_tick + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period)));
+        next_due += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
+        if (next_due < Clock::now()) next_due = Clock::now();
+        std::this_thread::sleep_until(next_due);
       }
     }
   } catch (const std::exception& e) {

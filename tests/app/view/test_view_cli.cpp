@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -128,6 +129,10 @@ TEST(ViewCommand, ScriptedSessionDropsAtTheClickedSurfaceShowsTheHudAndPauseHold
   EXPECT_LT((surface - desk_point).norm(), 0.005) << surface.transpose();  // the pixel's centre is within 1/2 px
   ASSERT_TRUE(body.contains("final_m")) << body.dump();
   EXPECT_LT(body.at("final_distance_to_surface_m").get<double>(), 0.01) << body.dump();
+  std::printf("the tank rests %.4f m from the clicked surface point, %.4f m from the desk point\n",
+              body.at("final_distance_to_surface_m").get<double>(),
+              (Eigen::Vector3d(body.at("final_m")[0].get<double>(), body.at("final_m")[1].get<double>(),
+                               body.at("final_m")[2].get<double>()) - desk_point).norm());
   EXPECT_LT(body.at("final_speed_mps").get<double>(), 0.02) << body.dump();
 
   // Pause holds the frame; a step moves it by one; running again moves it every frame.
