@@ -112,7 +112,10 @@ int run_view(const ViewCommandOptions& o) {
   }
   {
     std::string why;
-    if (!render::window_display_available(&why)) return bad_input(why);
+    if (!render::window_display_available(&why)) {
+      if (const size_t k = why.find(", or drop --window"); k != std::string::npos) why.erase(k, 18);
+      return bad_input(why + "; e.g. xvfb-run -a activemap view ... --events FILE");
+    }
   }
   std::vector<ModelSlot> models;
   for (const auto& file : o.models) {

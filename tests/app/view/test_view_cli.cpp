@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -213,4 +214,69 @@ TEST(ViewCommand, NoDisplayAndBadInputExitTwoWithAMessage) {
   }
   const auto no_model = run_activemap("view --scene " + kScene);
   EXPECT_EQ(no_model.status, 2) << no_model.output;
+}
+
+TEST(ViewCommand, RightClickPushesTheNearestModelAndMCyclesTheModels) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+  TempDir tmp;
+  const auto map = write_cup_map(tmp);
+  const auto scene = activemap::hw::sim::load_scene_or_throw(kScene);
+  activemap::hw::sim::CameraPathOptions po;
+  po.frames = 30;
+  const auto path = activemap::hw::sim::camera_path(scene, "orbit", po);
+  ASSERT_TRUE(path);
+  const auto& K = scene.camera.intrinsics;
+  auto pixel = [&](size_t frame, const Eigen::Vector3d& p) {
+    const auto uv = K.project((*path)[frame].inverse() * p);
+    EXPECT_TRUE(uv && K.inside(*uv)) << p.transpose() << " not in view of frame " << frame;
+    return uv ? Eigen::Vector2d(std::round(uv->x()), std::round(uv->y())) : Eigen::Vector2d(0, 0);
+  };
+  // Paused at frame 2 (drawn 3): the tank at P1, then (m) the railgun tank at P2, 15 cm
+  // away; run; paused again at drawn 60 (frame 54 - 30 = 24): a right click on P1 pushes
+  // the tank there, the railgun stays.
+  // P2: a free desk point in view of frame 2 (40 px inside the image), at least 15 cm from
+  // P1 and clear of every object (its half diagonal + 9 cm).
+  const Eigen::Vector3d p1(0.24, 0.03, 0.0);
+  std::optional<Eigen::Vector3d> found;
+  for (double x = 0.10; x <= 0.60 && !found; x += 0.02)
+    for (double y = -0.30; y <= 0.30 && !found; y += 0.02) {
+      const Eigen::Vector3d q(x, y, 0.0);
+      const auto uv = K.project((*path)[2].inverse() * q);
+      if (!uv || uv->x() < 40 || uv->y() < 40 || uv->x() > K.width - 40 || uv->y() > K.height - 40) continue;
+      if ((q - p1).norm() < 0.15) continue;
+      bool clear = true;
+      for (const auto& o : scene.objects)
+        clear = clear && (q.head<2>() - o.position).norm() > 0.5 * o.size.head<2>().norm() + 0.09;
+      if (clear) found = q;
+    }
+  ASSERT_TRUE(found) << "no free desk point in view";
+  const Eigen::Vector3d p2 = *found;
+  const Eigen::Vector2d a = pixel(2, p1), b = pixel(2, p2), push = pixel(24, p1);
+  std::ostringstream script;
+  script << "frame 3 key space\nframe 5 click " << a.x() << " " << a.y() << "\nframe 6 key m\nframe 7 click " << b.x()
+         << " " << b.y() << "\nframe 8 key space\nframe 60 key space\nframe 62 right-click " << push.x() << " "
+         << push.y() << "\nframe 63 key space\nframe 160 quit\n";
+  tmp.write("events.txt", script.str());
+  const auto out = tmp.path() / "out";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(ACTIVEMAP_BINARY) +
+                          " -q view --scene " + kScene + " --map " + map.string() + " --model " + kTank +
+                          " --model assets/models/glb/tank/railgun_tank.glb --no-noise --frames 30 --unpaced --events " +
+                          (tmp.path() / "events.txt").string() + " --out " + out.string() + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string output;
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) output.append(buf, n);
+  const int status = pclose(p);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  const nlohmann::json bodies = read_json(out / "view.json").at("bodies");
+  ASSERT_EQ(bodies.size(), 2u) << bodies.dump(2);
+  EXPECT_EQ(bodies[0].at("model"), "warfare_tank");
+  EXPECT_EQ(bodies[1].at("model"), "railgun_tank");
+  const double pushed = bodies[0].at("final_distance_to_surface_m").get<double>();
+  const double still = bodies[1].at("final_distance_to_surface_m").get<double>();
+  std::printf("pushed tank: %.4f m from its drop point; the other: %.4f m\n", pushed, still);
+  EXPECT_GT(pushed, 0.01) << bodies.dump(2);
+  EXPECT_LT(still, 0.01) << bodies.dump(2);
+  EXPECT_LT(bodies[0].at("final_speed_mps").get<double>(), 0.02);  // at rest again
 }
