@@ -38,8 +38,7 @@ std::string hud_help_line() {
   for (const KeyBinding& b : key_bindings()) {
     std::string keys;
     for (const std::string& k : b.keys) keys += (keys.empty() ? "" : "/") + (k == "escape" ? std::string("esc") : k);
-    std::string what = b.what.substr(0, b.what.find(' '));
-    out += "  " + keys + " " + what;
+    out += "  " + keys + " " + b.hint;
   }
   return out;
 }
@@ -89,7 +88,20 @@ std::vector<HudBox> layout_hud(const std::vector<std::string>& panel_lines, cons
     boxes.push_back(p);
   }
   if (opt.help && !help_line.empty()) {
-    HudBox h = text_box(HudBox::Kind::help, {help_line}, {0, window.height - kGlyphHeight - 2 * pad});
+    // Wrapped at its double spaces to the window's width (a part longer than that is cut).
+    std::vector<std::string> lines{""};
+    const int max_chars = std::max(1, (window.width - 2 * pad) / kGlyphWidth);
+    for (size_t at = 0; at < help_line.size();) {
+      const size_t next = help_line.find("  ", at);
+      const std::string part = help_line.substr(at, next == std::string::npos ? std::string::npos : next - at);
+      at = next == std::string::npos ? help_line.size() : next + 2;
+      std::string& line = lines.back();
+      if (!line.empty() && static_cast<int>(line.size() + 2 + part.size()) > max_chars) lines.push_back("");
+      lines.back() += (lines.back().empty() ? "" : "  ") + part;
+      if (static_cast<int>(lines.back().size()) > max_chars) lines.back().resize(static_cast<size_t>(max_chars));
+    }
+    HudBox h = text_box(HudBox::Kind::help, lines,
+                        {0, window.height - static_cast<int>(lines.size()) * kGlyphHeight - 2 * pad});
     h.rect &= screen;
     boxes.push_back(h);
   }

@@ -70,7 +70,8 @@ struct HudLayoutOptions {
   bool panel = true, help = true, labels = true;
   int padding = 3;  // px around the text
 };
-// Boxes inside the window: the panel top-left, the help line bottom-left, each label
+// Boxes inside the window: the panel top-left, the help line bottom-left (wrapped at its
+// double spaces to the window's width), each label
 // centred above its anchor, moved down (then skipped) where it would cover the panel or
 // an earlier label.
 std::vector<HudBox> layout_hud(const std::vector<std::string>& panel_lines, const std::string& help_line,

@@ -4,16 +4,16 @@ namespace activemap::app::view {
 
 const std::vector<KeyBinding>& key_bindings() {
   static const std::vector<KeyBinding> bindings = {
-      {{"space", "p"}, ViewAction::toggle_pause, "pause / run"},
-      {{"n", "."}, ViewAction::step, "one frame (paused)"},
-      {{"r"}, ViewAction::reset, "remove the dropped models"},
-      {{"m"}, ViewAction::next_model, "next --model"},
-      {{"o"}, ViewAction::cycle_occlusion, "occlusion map / depth / none"},
-      {{"w"}, ViewAction::toggle_wireframe, "map wireframe"},
-      {{"l"}, ViewAction::toggle_labels, "object labels"},
-      {{"h"}, ViewAction::toggle_hud, "information panel"},
-      {{"s", "f12"}, ViewAction::screenshot, "screenshot (PNG)"},
-      {{"escape", "q"}, ViewAction::quit, "quit"},
+      {{"space", "p"}, ViewAction::toggle_pause, "pause / run", "pause"},
+      {{"n", "."}, ViewAction::step, "one frame (paused)", "step"},
+      {{"r"}, ViewAction::reset, "remove the dropped models", "reset"},
+      {{"m"}, ViewAction::next_model, "next --model", "model"},
+      {{"o"}, ViewAction::cycle_occlusion, "occlusion map / depth / none", "occlusion"},
+      {{"w"}, ViewAction::toggle_wireframe, "map wireframe", "wireframe"},
+      {{"l"}, ViewAction::toggle_labels, "object labels", "labels"},
+      {{"h"}, ViewAction::toggle_hud, "information panel", "hud"},
+      {{"s", "f12"}, ViewAction::screenshot, "screenshot (PNG)", "screenshot"},
+      {{"escape", "q"}, ViewAction::quit, "quit", "quit"},
   };
   return bindings;
 }

@@ -23,7 +23,8 @@ enum class ViewAction {
 struct KeyBinding {
   std::vector<std::string> keys;
   ViewAction action;
-  std::string what;  // for the help line and docs
+  std::string what;  // for docs and messages
+  std::string hint;  // one word for the HUD's key help
 };
 
 const std::vector<KeyBinding>& key_bindings();

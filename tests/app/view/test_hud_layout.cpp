@@ -103,6 +103,18 @@ TEST(HudLayout, BoxesStayInsideTheWindowAndDoNotOverlap) {
     labels += boxes[i].kind == HudBox::Kind::label;
   }
   EXPECT_GE(labels, 5);  // moved down past each other (at most 8 tries each)
+  // The key help wraps to the window's width at the bottom.
+  const auto narrow = layout_hud({}, hud_help_line(), {}, {320, 240});
+  ASSERT_EQ(narrow.size(), 1u);
+  EXPECT_EQ(narrow[0].kind, HudBox::Kind::help);
+  EXPECT_GT(narrow[0].texts.size(), 2u);
+  EXPECT_EQ(narrow[0].rect.y + narrow[0].rect.height, 240);
+  std::string joined;
+  for (const HudText& t : narrow[0].texts) {
+    EXPECT_LE(text_width(t.text), 320 - 6) << t.text;
+    joined += (joined.empty() ? "" : "  ") + t.text;
+  }
+  EXPECT_EQ(joined, hud_help_line());
   HudLayoutOptions off;
   off.labels = false;
   off.panel = false;
