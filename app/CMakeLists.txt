@@ -43,16 +43,16 @@ add_executable(activemap
   session_command.cpp
   detector_stats_command.cpp
   view/view_inputs.cpp
-  view/view_frames.cpp
   view/view_command.cpp
 )
 # activemap view's window-free parts (event scripts, keys, letterbox, surface picking, the
-# HUD's layout, text and drawing), also linked by tests/app/view.
+# HUD's layout, text and drawing, the frames' first pass and loop), also linked by tests/app/view.
 add_library(activemap_view_logic STATIC
   view/event_script.cpp view/view_keys.cpp view/letterbox.cpp view/surface_pick.cpp view/hud_layout.cpp
-  view/hud_draw.cpp)
+  view/hud_draw.cpp view/view_frames.cpp)
 target_include_directories(activemap_view_logic PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/view)
-target_link_libraries(activemap_view_logic PUBLIC activemap_slam opencv_core PRIVATE opencv_imgproc)
+target_link_libraries(activemap_view_logic PUBLIC activemap_pipeline activemap_hw activemap_slam opencv_core
+                                           PRIVATE opencv_imgproc spdlog::spdlog)
 activemap_target_defaults(activemap_view_logic)
 
 target_link_libraries(activemap PRIVATE activemap_view_logic activemap_pipeline activemap_hw activemap_render activemap_physics activemap_slam

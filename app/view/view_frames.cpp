@@ -18,7 +18,15 @@ ViewFrames::ViewFrames(hw::FrameSource& source, pipeline::PoseSource& poses, hw:
       detections_(detections),
       builder_(builder),
       map_(std::move(map)),
-      cache_limit_(cache_limit) {}
+      cache_limit_(cache_limit) {
+  // Only a recording of known length that fits is kept: a live camera (no length) would
+  // fill the memory before it ends.
+  const std::optional<size_t> n = source_.size();
+  cache_full_ = !n || *n > cache_limit_;
+  if (cache_full_)
+    spdlog::info("{}: {} frames: not kept for looping; its last frame is held when it ends", source_.name(),
+                 n ? std::to_string(*n) : std::string("live, no length"));
+}
 
 bool ViewFrames::next(ViewFrame* out) {
   while (!ended_) {

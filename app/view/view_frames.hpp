@@ -3,8 +3,9 @@
 // time is "track") and maps the pose source's keyframes (detections + MapBuilder: "map"),
 // keeping the frames and their poses in memory; when a finite source ends, the frames loop
 // from the cache with the poses they had and the map as built (nothing tracked or mapped
-// again). A source longer than the cache (a live camera) is not looped: its last frame is
-// held when it ends. With a map given, nothing is mapped.
+// again). A source without a known length (a live camera) or longer than the cache is
+// not kept nor looped: its last frame is held when it ends. With a map given, nothing is
+// mapped.
 #include <optional>
 #include <string>
 #include <vector>

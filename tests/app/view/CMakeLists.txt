@@ -4,7 +4,7 @@
 # (it rests within 1 cm of the surface point under it), a screenshot shows the HUD and the
 # labels, pause holds the frame; bad input exits 2.
 activemap_add_test(app_view_logic_tests
-  SOURCES test_event_script.cpp test_letterbox.cpp test_surface_pick.cpp test_hud_layout.cpp
+  SOURCES test_event_script.cpp test_letterbox.cpp test_surface_pick.cpp test_hud_layout.cpp test_view_frames.cpp
   LIBS activemap_view_logic activemap_slam opencv_core opencv_imgproc)
 target_include_directories(app_view_logic_tests PRIVATE ${CMAKE_SOURCE_DIR}/app/view)
 activemap_add_test(app_view_tests
