@@ -75,15 +75,17 @@ struct ObjectMapperOptions {
   bool consistent_refits = true;
   // Beyond SPEC 2.6: an optimised cuboid that holds a smaller fraction of the object's
   // points (within 5 mm) than the initial cuboid by more than this is refused for the
-  // initial one (negative: off).
-  double keep_points_inside = 0.01;
+  // initial one (negative: off; 0: any loss of points is refused).
+  double keep_points_inside = 0.0;
   // Beyond SPEC 2.2: an object's class is the one most of its detections gave (ties: the
   // earlier). A detection of another class whose points lie mostly inside the object's solid
   // (grown by owner_margin_m) is the object, one more vote; without this (false) the first
   // detection's class stays for good, and a detector that confuses look-alike classes 20 % of
   // the time leaves about one object in six of the wrong class.
   bool class_votes = true;
-  double consistency_tolerance = 0.01;
+  // consistent_refits: how much worse (mean projected-box IoU) a refit may explain the
+  // detections; 0: never worse (0.01 let a solid drift by 0.01 a refit, view after view).
+  double consistency_tolerance = 0.0;
   bool cylinder_taper = true;
   // Beyond SPEC 2.6: box sides an occluder cuts (mapping/occluded_sides.hpp) give no
   // tightness residual, and such boxes no centre term.
