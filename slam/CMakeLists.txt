@@ -4,6 +4,7 @@ add_library(activemap_slam STATIC
   src/geometry/footprint.cpp
   src/geometry/solid_mesh.cpp
   src/io/atomic_file.cpp
+  src/io/regular_file.cpp
   src/nbv/init_views.cpp
 )
 target_include_directories(activemap_slam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
