@@ -5,6 +5,7 @@ add_library(activemap_slam STATIC
   src/geometry/solid_mesh.cpp
   src/io/atomic_file.cpp
   src/io/regular_file.cpp
+  src/io/image_header.cpp
   src/nbv/init_views.cpp
 )
 target_include_directories(activemap_slam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

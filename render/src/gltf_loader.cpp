@@ -6,18 +6,24 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <set>
 #include <unordered_map>
 
 #include "activemap/render/gltf_model.hpp"
 #include "activemap/render/render_error.hpp"
+#include "activemap/slam/io/image_header.hpp"
+#include "activemap/slam/io/input_limits.hpp"
+#include "activemap/slam/io/regular_file.hpp"
 
 namespace activemap::render {
 
 namespace {
 
 constexpr int kModeTriangles = 4, kModeTriangleStrip = 5, kModeTriangleFan = 6;
+constexpr size_t kMaxNodeDepth = 256;   // levels of the node hierarchy
+constexpr int kMaxTextureSide = 16384;  // px
 
 class Reader {
  public:
@@ -40,12 +46,17 @@ class Reader {
     if (have != components)
       fail(what + ": accessor " + std::to_string(index) + " has " + std::to_string(have) +
            " components, expected " + std::to_string(components));
-    std::vector<float> out(a.count * static_cast<size_t>(components), 0.0f);
     if (a.sparse.isSparse) fail(what + ": sparse accessors are not supported");
-    if (a.bufferView < 0) return out;  // all zeros by the glTF rules
+    if (a.bufferView < 0) {  // all zeros by the glTF rules
+      if (a.count > slam::io::kMaxModelVertices)
+        fail(what + ": accessor " + std::to_string(index) + " claims " + std::to_string(a.count) +
+             " elements, more than the limit of " + std::to_string(slam::io::kMaxModelVertices));
+      return std::vector<float>(a.count * static_cast<size_t>(components), 0.0f);
+    }
     const uint8_t* base = nullptr;
     size_t stride = 0;
-    locate(a, index, what, &base, &stride);
+    locate(a, index, what, &base, &stride);  // the count fits the buffer: safe to allocate
+    std::vector<float> out(a.count * static_cast<size_t>(components), 0.0f);
     const int cs = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
     for (size_t i = 0; i < a.count; ++i) {
       const uint8_t* e = base + i * stride;
@@ -118,6 +129,16 @@ class Reader {
     if (cs <= 0 || nc <= 0) fail(what + ": accessor " + std::to_string(index) + " has a bad type");
     const size_t elem = static_cast<size_t>(cs) * static_cast<size_t>(nc);
     *stride = bv.byteStride ? bv.byteStride : elem;
+    // Every number below is bounded by the buffer's size (at most kMaxModelFileBytes) before
+    // it is multiplied, so a file that claims 1e9 elements is an error, not an overflow.
+    const size_t have = b.data.size();
+    if (*stride > 256 || *stride < elem)
+      fail(what + ": buffer view " + std::to_string(a.bufferView) + " has byteStride " + std::to_string(*stride) +
+           ", expected " + std::to_string(elem) + " to 252 bytes");
+    if (a.count > have || bv.byteOffset > have || a.byteOffset > have || bv.byteLength > have)
+      fail(what + ": accessor " + std::to_string(index) + " claims " + std::to_string(a.count) +
+           " elements at offset " + std::to_string(bv.byteOffset) + " + " + std::to_string(a.byteOffset) +
+           ", but buffer " + std::to_string(bv.buffer) + " holds " + std::to_string(have) + " bytes");
     const size_t start = bv.byteOffset + a.byteOffset;
     const size_t need = a.count == 0 ? 0 : (a.count - 1) * *stride + elem;
     if (a.byteOffset + need > bv.byteLength || start + need > b.data.size())
@@ -229,21 +250,78 @@ std::vector<Eigen::Vector3f> GltfModel::positions() const {
   return out;
 }
 
+namespace {
+
+// tinygltf's file access for the buffers and images a .gltf names: regular files only,
+// each within the model size limit, no shell expansion of the name.
+bool gltf_file_exists(const std::string& file, void*) {
+  return !slam::io::regular_file_problem(file, slam::io::kMaxModelFileBytes).has_value();
+}
+std::string gltf_expand_path(const std::string& file, void*) { return file; }
+bool gltf_read_file(std::vector<unsigned char>* out, std::string* err, const std::string& file, void*) {
+  try {
+    const std::string bytes = slam::io::read_regular_file(file, slam::io::kMaxModelFileBytes, "a glTF buffer or image");
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+  } catch (const slam::io::FileInputError& e) {
+    if (err) *err += std::string(e.what()) + "\n";
+    return false;
+  }
+}
+bool gltf_write_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "the glTF loader writes no files\n";
+  return false;
+}
+// Images: the header's size is checked before stb_image allocates for it.
+bool gltf_load_image(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int req_width,
+                     int req_height, const unsigned char* bytes, int size, void*) {
+  const std::string_view data(reinterpret_cast<const char*>(bytes), size > 0 ? static_cast<size_t>(size) : 0);
+  if (auto problem = slam::io::image_size_problem(data, "image " + std::to_string(index), kMaxTextureSide)) {
+    if (err) *err += *problem + "\n";
+    return false;
+  }
+  return tinygltf::LoadImageData(image, index, err, warn, req_width, req_height, bytes, size, nullptr);
+}
+
+}  // namespace
+
 GltfModel load_gltf(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw RenderError(file + ": no such file");
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model m;
-  std::string err, warn;
+  if (!std::filesystem::exists(path, ec)) throw RenderError(file + ": no such file");
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".glb" && ext != ".gltf") throw RenderError(file + ": not a glTF file (expected .gltf or .glb)");
+  std::string bytes;
+  try {
+    bytes = slam::io::read_regular_file(path, slam::io::kMaxModelFileBytes, "a glTF model");
+  } catch (const slam::io::FileInputError& e) {
+    throw RenderError(e.what());
+  }
+  GltfModel model = load_gltf_from_memory(bytes, file, ext == ".glb", path.parent_path());
+  model.file = path;
+  return model;
+}
+
+GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& file, bool binary,
+                                const std::filesystem::path& base_dir) {
+  tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks({&gltf_file_exists, &gltf_expand_path, &gltf_read_file, &gltf_write_file, nullptr});
+  loader.SetImageLoader(&gltf_load_image, nullptr);
+  tinygltf::Model m;
+  std::string err, warn;
   bool ok = false;
-  if (ext == ".glb") ok = loader.LoadBinaryFromFile(&m, &err, &warn, file);
-  else if (ext == ".gltf") ok = loader.LoadASCIIFromFile(&m, &err, &warn, file);
-  else throw RenderError(file + ": not a glTF file (expected .gltf or .glb)");
+  if (bytes.size() > std::numeric_limits<unsigned int>::max())
+    throw RenderError(file + ": " + std::to_string(bytes.size()) + " bytes, too large for a glTF model");
+  const std::string dir = base_dir.empty() ? std::string(".") : base_dir.string();
+  if (binary)
+    ok = loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                     static_cast<unsigned int>(bytes.size()), dir);
+  else
+    ok = loader.LoadASCIIFromString(&m, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), dir);
   if (!ok || !err.empty()) {
     while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
+    std::replace(err.begin(), err.end(), '\n', ';');
     throw RenderError(file + ": " + (err.empty() ? std::string("tinygltf could not read the file") : err));
   }
   const auto& supported = supported_gltf_extensions();
@@ -257,7 +335,7 @@ GltfModel load_gltf(const std::filesystem::path& path) {
 
   Reader rd(m, file);
   GltfModel model;
-  model.file = path;
+  size_t vertices = 0;  // all primitives, counted against kMaxModelVertices
   std::unordered_map<int, int> texture_of_image;  // glTF image -> model.textures index
 
   auto add_primitive = [&](const tinygltf::Mesh& mesh, size_t pi, const Eigen::Matrix4d& M) {
@@ -270,9 +348,16 @@ GltfModel load_gltf(const std::filesystem::path& path) {
     GltfPrimitive out;
     out.name = what;
     MeshData& md = out.mesh;
+    if (model.primitives.size() >= slam::io::kMaxModelPrimitives)
+      rd.fail("more than " + std::to_string(slam::io::kMaxModelPrimitives) +
+              " primitives in the default scene (the limit)");
     const std::vector<float> pos = rd.floats(pos_it->second, 3, what + " POSITION");
     const size_t nv = pos.size() / 3;
     if (nv == 0) return;
+    vertices += nv;
+    if (vertices > slam::io::kMaxModelVertices)
+      rd.fail("more than " + std::to_string(slam::io::kMaxModelVertices) +
+              " vertices in the default scene (the limit; node instances count each time)");
     const Eigen::Matrix3d L = M.topLeftCorner<3, 3>();
     const Eigen::Matrix3d N = L.inverse().transpose();
     for (size_t i = 0; i < nv; ++i) {
@@ -362,10 +447,16 @@ GltfModel load_gltf(const std::filesystem::path& path) {
   };
 
   std::set<int> on_path;  // cycle guard
+  size_t visits = 0;      // node instances: a DAG of shared children can multiply them
   std::function<void(int, const Eigen::Matrix4d&)> visit = [&](int ni, const Eigen::Matrix4d& parent) {
     if (ni < 0 || ni >= static_cast<int>(m.nodes.size()))
       rd.fail("node " + std::to_string(ni) + " does not exist (the file has " + std::to_string(m.nodes.size()) + ")");
     if (!on_path.insert(ni).second) rd.fail("node " + std::to_string(ni) + " is its own ancestor");
+    if (on_path.size() > kMaxNodeDepth)
+      rd.fail("the node hierarchy is deeper than " + std::to_string(kMaxNodeDepth) + " levels (the limit)");
+    if (++visits > slam::io::kMaxModelPrimitives)
+      rd.fail("more than " + std::to_string(slam::io::kMaxModelPrimitives) +
+              " node instances in the default scene (the limit)");
     const tinygltf::Node& n = m.nodes[static_cast<size_t>(ni)];
     const Eigen::Matrix4d M = parent * node_matrix(n);
     if (n.mesh >= 0) {

@@ -1,5 +1,8 @@
 #include "activemap/hw/arm/stl_mesh.hpp"
 
+#include "activemap/slam/io/input_limits.hpp"
+#include "activemap/slam/io/regular_file.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -42,9 +45,12 @@ void add_triangle(const std::array<Eigen::Vector3d, 3>& v, VertexMerger* merger,
 }  // namespace
 
 TriangleMesh load_stl(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ArmError("cannot open STL mesh " + file.string());
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes;
+  try {
+    bytes = slam::io::read_regular_file(file, slam::io::kMaxModelFileBytes, "an STL mesh");
+  } catch (const slam::io::FileInputError& e) {
+    throw ArmError(std::string("cannot open STL mesh ") + e.what());
+  }
   TriangleMesh mesh;
   VertexMerger merger(&mesh);
 

@@ -1,5 +1,8 @@
 #include "activemap/hw/arm/urdf_chain_builder.hpp"
 
+#include "activemap/slam/io/input_limits.hpp"
+#include "activemap/slam/io/regular_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <console_bridge/console.h>
@@ -154,14 +157,24 @@ ArmDescription build_arm_description(const fs::path& urdf_file, const std::strin
                                      const std::string& tip_link) {
   std::error_code ec;
   if (urdf_file.empty()) throw ArmError("no URDF file given");
-  if (!fs::is_regular_file(urdf_file, ec))
-    throw ArmError("URDF file not found: " + urdf_file.string());
+  if (!fs::exists(urdf_file, ec)) throw ArmError("URDF file not found: " + urdf_file.string());
+  std::string xml;
+  try {
+    xml = slam::io::read_regular_file(urdf_file, slam::io::kMaxTextFileBytes, "a URDF file");
+  } catch (const slam::io::FileInputError& e) {
+    throw ArmError(std::string("URDF ") + e.what());
+  }
 
   urdf::ModelInterfaceSharedPtr model;
   {
     CapturingOutput capture;
     console_bridge::useOutputHandler(&capture);
-    model = urdf::parseURDFFile(urdf_file.string());
+    try {
+      model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {  // urdfdom throws on some malformed numbers
+      console_bridge::restorePreviousOutputHandler();
+      throw ArmError("cannot parse URDF " + urdf_file.string() + ": " + e.what());
+    }
     console_bridge::restorePreviousOutputHandler();
     if (!model)
       throw ArmError("cannot parse URDF " + urdf_file.string() +

@@ -6,23 +6,50 @@
 #include <fstream>
 #include <sstream>
 
+#include "activemap/slam/io/input_limits.hpp"
+#include "activemap/slam/io/regular_file.hpp"
+
 namespace activemap::hw::replay {
 
 DetectionFileResult read_detection_file(const std::filesystem::path& file, int width, int height) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return {};
+  std::string text;
+  try {
+    text = slam::io::read_regular_file(file, slam::io::kMaxTextFileBytes, "a detection file");
+  } catch (const slam::io::FileInputError& e) {
+    DetectionFileResult r;
+    r.warnings.push_back(e.what());
+    return r;
+  }
+  return parse_detection_text(text, file.string(), width, height);
+}
+
+DetectionFileResult parse_detection_text(const std::string& text, const std::string& source, int width,
+                                         int height) {
   DetectionFileResult r;
-  std::ifstream in(file);
-  if (!in) return r;
   r.found = true;
   int line_no = 0;
+  size_t dropped_warnings = 0;
+  auto warn = [&](const std::string& w) {
+    if (r.warnings.size() < slam::io::kMaxWarningsPerFile) r.warnings.push_back(w);
+    else ++dropped_warnings;
+  };
+  std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
     ++line_no;
-    const auto where = file.string() + ":" + std::to_string(line_no) + ": ";
+    const auto where = source + ":" + std::to_string(line_no) + ": ";
+    if (r.detections.size() >= slam::io::kMaxDetectionsPerFile) {
+      warn(where + "more than " + std::to_string(slam::io::kMaxDetectionsPerFile) +
+           " detections in one file: the rest is ignored");
+      break;
+    }
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
     std::istringstream s(line);
     std::vector<std::string> tok;
     for (std::string t; s >> t;) tok.push_back(t);
     if (tok.size() < 6) {
-      r.warnings.push_back(where + "expected 'class score x1 y1 x2 y2', got " + std::to_string(tok.size()) + " fields");
+      warn(where + "expected 'class score x1 y1 x2 y2', got " + std::to_string(tok.size()) + " fields");
       continue;
     }
     double v[5];
@@ -34,7 +61,7 @@ DetectionFileResult read_detection_file(const std::filesystem::path& file, int w
       if (end == t.c_str() || *end != '\0' || !std::isfinite(v[k])) ok = false;
     }
     if (!ok) {
-      r.warnings.push_back(where + "score and box must be finite numbers");
+      warn(where + "score and box must be finite numbers");
       continue;
     }
     slam::Detection d;
@@ -46,7 +73,7 @@ DetectionFileResult read_detection_file(const std::filesystem::path& file, int w
     d.y2 = v[4];
     if (width > 0 && height > 0) {
       if (d.x2 < 0 || d.y2 < 0 || d.x1 > width - 1 || d.y1 > height - 1) {
-        r.warnings.push_back(where + "box lies outside the " + std::to_string(width) + "x" + std::to_string(height) +
+        warn(where + "box lies outside the " + std::to_string(width) + "x" + std::to_string(height) +
                              " image, dropped");
         continue;
       }
@@ -57,11 +84,13 @@ DetectionFileResult read_detection_file(const std::filesystem::path& file, int w
       d.y2 = std::clamp(d.y2, 0.0, height - 1.0);
     }
     if (d.x2 <= d.x1 || d.y2 <= d.y1) {
-      r.warnings.push_back(where + "empty box (x2 <= x1 or y2 <= y1), dropped");
+      warn(where + "empty box (x2 <= x1 or y2 <= y1), dropped");
       continue;
     }
     r.detections.push_back(std::move(d));
   }
+  if (dropped_warnings > 0)
+    r.warnings.push_back(source + ": " + std::to_string(dropped_warnings) + " more warnings not shown");
   return r;
 }
 

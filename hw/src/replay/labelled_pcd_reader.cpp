@@ -10,6 +10,9 @@
 #include <map>
 #include <sstream>
 
+#include "activemap/slam/io/input_limits.hpp"
+#include "activemap/slam/io/regular_file.hpp"
+
 namespace activemap::hw::replay {
 
 namespace {
@@ -126,23 +129,14 @@ bool lzf_decompress(const uint8_t* in, size_t in_size, uint8_t* out, size_t out_
 
 std::optional<LabelledCloud> read_labelled_pcd(const std::filesystem::path& file, std::string* error) {
   const std::string name = file.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    fail(error, name, std::filesystem::exists(file, ec) ? "not a regular file" : "no such file");
+  std::string bytes;
+  try {
+    bytes = slam::io::read_regular_file(file, slam::io::kMaxPointCloudFileBytes, "a PCD cloud");
+  } catch (const slam::io::FileInputError& e) {
+    if (error) *error = e.what();
     return std::nullopt;
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    fail(error, name, "cannot open");
-    return std::nullopt;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
-    fail(error, name, "read error");
-    return std::nullopt;
-  }
-  auto cloud = parse_labelled_pcd(ss.str(), name, error);
+  auto cloud = parse_labelled_pcd(bytes, name, error);
   if (cloud) cloud->file = file;
   return cloud;
 }
@@ -261,6 +255,12 @@ std::optional<LabelledCloud> parse_labelled_pcd(const std::string& bytes, const 
     fail(error, name, "header has no WIDTH");
     return std::nullopt;
   }
+  constexpr long long kMaxPoints = 50'000'000;
+  if (width > kMaxPoints || height > kMaxPoints || points > kMaxPoints) {
+    fail(error, name, "too many points (WIDTH " + std::to_string(width) + ", HEIGHT " + std::to_string(height) +
+                          ", POINTS " + std::to_string(points) + "; the limit is " + std::to_string(kMaxPoints) + ")");
+    return std::nullopt;
+  }
   if (points < 0) points = width * height;
   if (width * height != points) {
     fail(error, name, "WIDTH * HEIGHT (" + std::to_string(width) + " x " + std::to_string(height) +
@@ -271,7 +271,6 @@ std::optional<LabelledCloud> parse_labelled_pcd(const std::string& bytes, const 
     fail(error, name, "no points");
     return std::nullopt;
   }
-  constexpr long long kMaxPoints = 50'000'000;
   if (points > kMaxPoints) {
     fail(error, name, "too many points (" + std::to_string(points) + ")");
     return std::nullopt;

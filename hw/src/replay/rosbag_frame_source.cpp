@@ -9,6 +9,7 @@
 #include <map>
 
 #include "activemap/hw/replay/timestamp_association.hpp"
+#include "activemap/slam/io/regular_file.hpp"
 #include "ros_message_traits.hpp"
 
 namespace activemap::hw::replay {
@@ -83,7 +84,7 @@ Result<RosbagFrameSource> RosbagFrameSource::open(const fs::path& file,
   auto bad = [&](const std::string& why) { return Status::bad_input(where + ": " + why); };
   std::error_code ec;
   if (!fs::exists(file, ec)) return bad("no such file");
-  if (!fs::is_regular_file(file, ec)) return bad("not a file");
+  if (auto problem = slam::io::regular_file_problem(file, UINT64_MAX, "a bag")) return Status::bad_input(*problem);
   if (!(o.max_dt_s > 0.0)) return bad("the pairing tolerance must be positive");
   if (o.intrinsics && !(o.intrinsics->fx > 0.0 && o.intrinsics->fy > 0.0 &&
                         std::isfinite(o.intrinsics->cx) && std::isfinite(o.intrinsics->cy)))

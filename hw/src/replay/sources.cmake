@@ -10,6 +10,7 @@ target_sources(activemap_hw PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/rosbag_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sim_sequence.cpp
   ${CMAKE_CURRENT_LIST_DIR}/labelled_pcd_reader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/image_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detection_source.cpp
   ${CMAKE_CURRENT_LIST_DIR}/../sim/camera_path.cpp
 )

@@ -11,7 +11,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "activemap/hw/replay/image_file.hpp"
 #include "activemap/hw/replay/timestamp_association.hpp"
+#include "activemap/slam/io/input_limits.hpp"
+#include "activemap/slam/io/regular_file.hpp"
 
 namespace activemap::hw::replay {
 
@@ -53,12 +56,14 @@ std::optional<TumIntrinsics> intrinsics_from_option(const std::string& text, std
 
 std::optional<TumIntrinsics> load_intrinsics_yaml(const fs::path& file, std::string* error) {
   auto fail = [&](const std::string& m, int line) -> std::optional<TumIntrinsics> {
-    if (error) *error = file.string() + ":" + std::to_string(line) + ": " + m;
+    if (error) *error = line > 0 ? file.string() + ":" + std::to_string(line) + ": " + m : m;
     return std::nullopt;
   };
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
+    root = YAML::Load(slam::io::read_regular_file(file, slam::io::kMaxTextFileBytes, "an intrinsics file"));
+  } catch (const slam::io::FileInputError& e) {
+    return fail(e.what(), 0);
   } catch (const YAML::Exception& e) {
     return fail(e.msg, e.mark.line + 1);
   }
@@ -93,24 +98,51 @@ std::optional<TumIntrinsics> load_intrinsics_yaml(const fs::path& file, std::str
   }
   if (!(in.K.fx > 0 && in.K.fy > 0) || in.K.width <= 0 || in.K.height <= 0 || !(in.depth_factor > 0))
     return fail("fx, fy, width, height and depth_factor must be positive", 1);
+  bool finite = std::isfinite(in.K.fx) && std::isfinite(in.K.fy) && std::isfinite(in.K.cx) &&
+                std::isfinite(in.K.cy) && std::isfinite(in.depth_factor);
+  for (double d : in.distortion) finite = finite && std::isfinite(d);
+  if (!finite) return fail("fx, fy, cx, cy, depth_factor and distortion must be finite numbers", 1);
+  if (in.K.width > slam::io::kMaxImageSide || in.K.height > slam::io::kMaxImageSide)
+    return fail("width and height must be at most " + std::to_string(slam::io::kMaxImageSide) + " px, found " +
+                    std::to_string(in.K.width) + " x " + std::to_string(in.K.height),
+                1);
   return in;
 }
 
 namespace {
 // Calls `line_fn(line_number, fields)` for every line of a TUM text file that is neither
-// empty nor a '#' comment. False when the file cannot be opened.
-bool for_each_data_line(const fs::path& p, const std::function<void(int, std::istringstream&)>& line_fn) {
-  std::ifstream in(p);
-  if (!in) return false;
+// empty nor a '#' comment, at most kMaxSequenceFrames data lines. False when the file
+// cannot be read (missing, not a regular file, over the size limit; *problem says which).
+bool for_each_data_line(const fs::path& p, const std::function<void(int, std::istringstream&)>& line_fn,
+                        std::string* problem = nullptr) {
+  std::string text;
+  try {
+    text = slam::io::read_regular_file(p, slam::io::kMaxTextFileBytes, "a TUM list");
+  } catch (const slam::io::FileInputError& e) {
+    if (problem) *problem = e.what();
+    return false;
+  }
+  std::istringstream in(text);
   std::string line;
   int n = 0;
+  size_t data_lines = 0;
   while (std::getline(in, line)) {
     ++n;
     if (line.empty() || line[0] == '#') continue;
+    if (++data_lines > slam::io::kMaxSequenceFrames) {
+      if (problem) *problem = p.string() + ": more than " + std::to_string(slam::io::kMaxSequenceFrames) + " lines";
+      return false;
+    }
     std::istringstream is(line);
     line_fn(n, is);
   }
   return true;
+}
+
+// Keeps at most kMaxWarningsPerFile warnings of one kind; the rest are counted in the last.
+void add_warning(std::vector<std::string>* warnings, size_t* count, const std::string& w) {
+  ++*count;
+  if (*count <= slam::io::kMaxWarningsPerFile) warnings->push_back(w);
 }
 
 struct Stamped {
@@ -119,15 +151,24 @@ struct Stamped {
 };
 
 // "timestamp file" lines; '#' comments. Returns false when the file cannot be opened.
-bool read_list(const fs::path& p, std::vector<Stamped>* out, std::vector<std::string>* warnings) {
-  return for_each_data_line(p, [&](int n, std::istringstream& is) {
-    Stamped s;
-    if (!(is >> s.t >> s.file) || !std::isfinite(s.t)) {
-      warnings->push_back(p.filename().string() + ":" + std::to_string(n) + ": skipped unreadable line");
-      return;
-    }
-    out->push_back(s);
-  });
+bool read_list(const fs::path& p, std::vector<Stamped>* out, std::vector<std::string>* warnings,
+               std::string* problem) {
+  size_t bad = 0;
+  const bool ok = for_each_data_line(
+      p,
+      [&](int n, std::istringstream& is) {
+        Stamped s;
+        if (!(is >> s.t >> s.file) || !std::isfinite(s.t)) {
+          add_warning(warnings, &bad, p.filename().string() + ":" + std::to_string(n) + ": skipped unreadable line");
+          return;
+        }
+        out->push_back(s);
+      },
+      problem);
+  if (bad > slam::io::kMaxWarningsPerFile)
+    warnings->push_back(p.filename().string() + ": " + std::to_string(bad - slam::io::kMaxWarningsPerFile) +
+                        " more unreadable lines skipped");
+  return ok;
 }
 
 std::optional<TumIntrinsics> guess_intrinsics(const fs::path& dir) {
@@ -185,11 +226,15 @@ std::optional<TumFolderReader> TumFolderReader::open(const fs::path& dir, const 
     r.warnings_.push_back("associations.txt ignored: RGB and depth associated by timestamp from rgb.txt and "
                           "depth.txt");
   if (!lists && fs::exists(assoc, ec)) {
-    for_each_data_line(assoc, [&](int n, std::istringstream& is) {
+    size_t bad = 0;
+    std::string problem;
+    const bool read = for_each_data_line(
+        assoc,
+        [&](int n, std::istringstream& is) {
       TumEntry e;
       std::string a, b;
-      if (!(is >> e.t_rgb >> a >> e.t_depth >> b)) {
-        r.warnings_.push_back("associations.txt:" + std::to_string(n) + ": skipped unreadable line");
+      if (!(is >> e.t_rgb >> a >> e.t_depth >> b) || !std::isfinite(e.t_rgb) || !std::isfinite(e.t_depth)) {
+        add_warning(&r.warnings_, &bad, "associations.txt:" + std::to_string(n) + ": skipped unreadable line");
         return;
       }
       // Lines are either "t rgb t depth" or (associate.py on depth first) "t depth t rgb".
@@ -200,12 +245,15 @@ std::optional<TumFolderReader> TumFolderReader::open(const fs::path& dir, const 
       e.rgb = dir / a;
       e.depth = dir / b;
       all.push_back(e);
-    });
+        },
+        &problem);
+    if (!read) return fail(problem);
   } else {
     std::vector<Stamped> rgb, depth;
-    read_list(dir / "rgb.txt", &rgb, &r.warnings_);
-    if (!read_list(dir / "depth.txt", &depth, &r.warnings_))
-      return fail(dir.string() + ": no depth.txt (nor associations.txt)");
+    std::string problem;
+    if (!read_list(dir / "rgb.txt", &rgb, &r.warnings_, &problem)) return fail(problem);
+    if (!fs::exists(dir / "depth.txt", ec)) return fail(dir.string() + ": no depth.txt (nor associations.txt)");
+    if (!read_list(dir / "depth.txt", &depth, &r.warnings_, &problem)) return fail(problem);
     std::vector<double> t_rgb, t_depth;
     for (const auto& e : rgb) t_rgb.push_back(e.t);
     for (const auto& e : depth) t_depth.push_back(e.t);
@@ -214,15 +262,18 @@ std::optional<TumFolderReader> TumFolderReader::open(const fs::path& dir, const 
   }
   // Time must increase: a frame out of order is skipped (logged).
   std::vector<TumEntry> ordered;
+  size_t skipped = 0;
   for (const auto& e : all) {
     if (std::abs(e.t_rgb - e.t_depth) > o.max_dt_s)
-      r.warnings_.push_back("skipped " + e.rgb.filename().string() + ": depth is " +
+      add_warning(&r.warnings_, &skipped, "skipped " + e.rgb.filename().string() + ": depth is " +
                             std::to_string(std::abs(e.t_rgb - e.t_depth) * 1e3) + " ms away");
     else if (!ordered.empty() && e.t_rgb <= ordered.back().t_rgb)
-      r.warnings_.push_back("skipped " + e.rgb.filename().string() + ": timestamp out of order");
+      add_warning(&r.warnings_, &skipped, "skipped " + e.rgb.filename().string() + ": timestamp out of order");
     else
       ordered.push_back(e);
   }
+  if (skipped > slam::io::kMaxWarningsPerFile)
+    r.warnings_.push_back("skipped " + std::to_string(skipped - slam::io::kMaxWarningsPerFile) + " more frames");
   const int stride = std::max(1, o.stride);
   for (size_t i = 0; i < ordered.size(); i += static_cast<size_t>(stride)) {
     if (o.max_frames > 0 && static_cast<int>(r.entries_.size()) >= o.max_frames) break;
@@ -245,15 +296,11 @@ std::optional<slam::RgbdFrame> TumFolderReader::read(size_t i, std::string* why)
   };
   if (i >= entries_.size()) return fail("no frame " + std::to_string(i));
   const TumEntry& e = entries_[i];
-  cv::Mat bgr, raw;
-  try {
-    bgr = cv::imread(e.rgb.string(), cv::IMREAD_COLOR);
-    raw = cv::imread(e.depth.string(), cv::IMREAD_ANYDEPTH);
-  } catch (const cv::Exception& ex) {
-    return fail(std::string("OpenCV could not read an image: ") + ex.what());
-  }
-  if (bgr.empty()) return fail(e.rgb.string() + ": missing or unreadable colour image");
-  if (raw.empty()) return fail(e.depth.string() + ": missing or unreadable depth image");
+  std::string problem;
+  const cv::Mat bgr = read_image_file(e.rgb, cv::IMREAD_COLOR, &problem);
+  if (bgr.empty()) return fail(problem + " (colour image)");
+  const cv::Mat raw = read_image_file(e.depth, cv::IMREAD_ANYDEPTH, &problem);
+  if (raw.empty()) return fail(problem + " (depth image)");
   if (raw.type() != CV_16U) return fail(e.depth.string() + ": depth is not a 16-bit single-channel PNG");
   if (raw.size() != bgr.size()) return fail(e.depth.string() + ": depth and colour sizes differ");
   slam::RgbdFrame f;
@@ -278,7 +325,9 @@ std::vector<slam::eval::StampedPose> read_tum_trajectory(const fs::path& file, i
     int n = 0;
     while (n < 8 && is >> v[n]) ++n;
     const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
-    if (n != 8 || !std::isfinite(v[0]) || q.norm() < 0.5) {
+    bool finite = true;
+    for (double x : v) finite = finite && std::isfinite(x);
+    if (n != 8 || !finite || !(q.norm() >= 0.5)) {
       ++bad;
       return;
     }

@@ -5,6 +5,9 @@
 #include <map>
 #include <tuple>
 
+#include "activemap/slam/io/input_limits.hpp"
+#include "activemap/slam/io/regular_file.hpp"
+
 namespace activemap::hw::sim {
 
 ObjMesh load_obj_mesh(const std::filesystem::path& file) {
@@ -12,6 +15,8 @@ ObjMesh load_obj_mesh(const std::filesystem::path& file) {
   config.triangulate = true;
   config.mtl_search_path = file.parent_path().string();
   tinyobj::ObjReader reader;
+  if (auto problem = slam::io::regular_file_problem(file, slam::io::kMaxModelFileBytes, "a mesh"))
+    throw ObjLoadError("cannot load mesh " + *problem);
   if (!reader.ParseFromFile(file.string(), config)) {
     throw ObjLoadError("cannot load mesh " + file.string() + ": " +
                        (reader.Error().empty() ? "unreadable" : reader.Error()));

@@ -10,6 +10,8 @@
 #include "activemap/hw/asset_paths.hpp"
 #include "activemap/hw/sim/obj_mesh_loader.hpp"
 #include "activemap/slam/geometry/footprint.hpp"
+#include "activemap/slam/io/input_limits.hpp"
+#include "activemap/slam/io/regular_file.hpp"
 #include "yaml_field_reader.hpp"
 
 namespace activemap::hw::sim {
@@ -18,6 +20,19 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kOverlapTolerance = 1e-3;  // m of footprint penetration tolerated
+
+// A value the file gave outside [-limit, limit] (metres) is an error naming the field: a
+// desk of 1e30 m is a typo, not a scene.
+template <typename Vector>
+void check_magnitude(YamlFieldReader& r, const std::string& key, const Vector& v, double limit_m,
+                     const char* what) {
+  if (!(v.cwiseAbs().maxCoeff() <= limit_m)) {
+    std::ostringstream m;
+    m << r.where() << "." << key << ": " << what << " must be at most " << limit_m << " m, found "
+      << v.cwiseAbs().maxCoeff() << " m";
+    r.error(key, m.str());
+  }
+}
 
 // A pose "[x, y, z, roll, pitch, yaw]" in metres and degrees.
 bool read_pose(YamlFieldReader& r, const std::string& key, slam::Isometry3* T) {
@@ -46,8 +61,10 @@ void read_desk(const YAML::Node& n, const std::filesystem::path& file,
   if (!r.ok()) return;
   r.read_vec2("size", &desk->size);
   if (desk->size.minCoeff() <= 0.0) r.error("size", "desk.size: both extents must be > 0");
+  check_magnitude(r, "size", desk->size, slam::io::kMaxDeskSize_m, "each extent");
   r.read_vec2("centre", &desk->centre);
-  r.read_double("height", &desk->height);
+  check_magnitude(r, "centre", desk->centre, slam::io::kMaxWorldCoordinate_m, "each coordinate");
+  r.read_double("height", &desk->height, false, -slam::io::kMaxWorldCoordinate_m, slam::io::kMaxWorldCoordinate_m);
   r.read_double("thickness", &desk->thickness, false, 0.001, 1.0);
   r.read_double("texture_tile", &desk->texture_tile_m, false, 0.0, 100.0);
   desk->texture = read_path(r, "texture", dir, "texture", false);
@@ -173,6 +190,8 @@ void read_observer(const YAML::Node& n, const std::filesystem::path& file, std::
   o.target = fallback.target;
   const bool has_eye = r.read_vec3("eye", &o.eye);
   const bool has_target = r.read_vec3("target", &o.target);
+  if (has_eye) check_magnitude(r, "eye", o.eye, slam::io::kMaxWorldCoordinate_m, "each coordinate");
+  if (has_target) check_magnitude(r, "target", o.target, slam::io::kMaxWorldCoordinate_m, "each coordinate");
   if ((o.target - o.eye).norm() < 1e-3) {
     const std::string key = has_eye ? "eye" : has_target ? "target" : "";
     r.error(key.empty() ? r.line() : r.line_of(key),
@@ -349,6 +368,7 @@ void read_object(const YAML::Node& n, size_t index, const std::filesystem::path&
     else rr.error("shape", where + ".shape: '" + shape + "' is not cuboid or cylinder");
   }
   rr.read_vec2("position", &o->position, true);
+  check_magnitude(rr, "position", o->position, slam::io::kMaxWorldCoordinate_m, "each coordinate");
   double yaw_deg = 0.0;
   rr.read_double("yaw", &yaw_deg, false, -3600.0, 3600.0);
   rr.read_double("mass", &o->mass, false, 1e-4, 100.0);
@@ -373,6 +393,7 @@ void read_object(const YAML::Node& n, size_t index, const std::filesystem::path&
                                  "give a 'mesh'");
     rr.read_vec3("size", &o->size, true);
     if (o->size.minCoeff() <= 0.0) rr.error("size", where + ".size: all extents must be > 0");
+    check_magnitude(rr, "size", o->size, slam::io::kMaxObjectSize_m, "each extent");
     if (o->shape == Shape::kCylinder && std::abs(o->size.x() - o->size.y()) > 1e-9)
       rr.error("size", where + ".size: a cylinder needs [d, d, h] (equal x and y), got [" +
                            std::to_string(o->size.x()) + ", " + std::to_string(o->size.y()) +
@@ -427,13 +448,19 @@ SceneLoadResult load_scene(const std::filesystem::path& file) {
   SceneLoadResult result;
   auto& errors = result.errors;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    errors.push_back({file, 0, "scene file not found or not a regular file"});
+  if (!std::filesystem::exists(file, ec)) {
+    errors.push_back({file, 0, "scene file not found"});
     return result;
   }
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
+    root = YAML::Load(slam::io::read_regular_file(file, slam::io::kMaxTextFileBytes, "a scene file"));
+  } catch (const slam::io::FileInputError& e) {
+    // The message names the file already; SceneError::str() puts it in front again.
+    const std::string m = e.what();
+    const std::string prefix = file.string() + ": ";
+    errors.push_back({file, 0, m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m});
+    return result;
   } catch (const YAML::ParserException& e) {
     errors.push_back({file, e.mark.line + 1, "YAML syntax error: " + e.msg});
     return result;
@@ -465,6 +492,9 @@ SceneLoadResult load_scene(const std::filesystem::path& file) {
     top.error(top.line(), "missing required key 'objects' (a list, may be empty: objects: [])");
   } else if (!objects.IsSequence()) {
     top.error("objects", "objects: expected a list of objects");
+  } else if (objects.size() > slam::io::kMaxSceneObjects) {
+    top.error("objects", "objects: " + std::to_string(objects.size()) + " objects, more than the limit of " +
+                             std::to_string(slam::io::kMaxSceneObjects));
   } else {
     std::set<std::string> names;
     for (size_t i = 0; i < objects.size(); ++i) {
@@ -478,7 +508,6 @@ SceneLoadResult load_scene(const std::filesystem::path& file) {
   }
   top.report_unknown_keys();
   check_layout(scene, &errors);  // over the objects that loaded
-  if (scene.objects.size() > 65000) errors.push_back({file, 0, "too many objects (max 65000)"});
   if (errors.empty()) result.scene = std::move(scene);
   return result;
 }
@@ -501,10 +530,13 @@ DetectorSpec load_detector_preset(const std::filesystem::path& file) {
   std::vector<SceneError> errors;
   DetectorSpec d;
   try {
-    const YAML::Node top = YAML::LoadFile(file.string());
+    const YAML::Node top =
+        YAML::Load(slam::io::read_regular_file(file, slam::io::kMaxTextFileBytes, "a detector preset"));
     const YAML::Node n = top.IsMap() ? top["detector"] : YAML::Node();
     if (!n) errors.push_back({file, 1, "no detector: section"});
     else read_detector(n, file, file.parent_path(), &errors, &d);
+  } catch (const slam::io::FileInputError& e) {
+    errors.push_back({file, 0, e.what()});
   } catch (const YAML::Exception& e) {
     errors.push_back({file, e.mark.line + 1, std::string("YAML: ") + e.what()});
   }

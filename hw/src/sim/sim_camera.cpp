@@ -7,6 +7,7 @@
 #include "activemap/hw/arm/arm_model.hpp"
 
 #include "activemap/hw/replay/fastestdet_detector.hpp"
+#include "activemap/hw/replay/image_file.hpp"
 #include "activemap/hw/asset_paths.hpp"
 #include "activemap/hw/sim/scene_loader.hpp"
 #include "activemap/hw/sim/sensor_noise.hpp"
@@ -20,8 +21,9 @@ int load_texture(render::OffscreenRenderer& r, const std::filesystem::path& p,
                  std::map<std::string, int>* cache) {
   if (p.empty()) return -1;
   if (auto it = cache->find(p.string()); it != cache->end()) return it->second;
-  const cv::Mat img = cv::imread(p.string(), cv::IMREAD_COLOR);
-  if (img.empty()) throw std::runtime_error("cannot read texture " + p.string());
+  std::string why;
+  const cv::Mat img = replay::read_image_file(p, cv::IMREAD_COLOR, &why);
+  if (img.empty()) throw std::runtime_error("cannot read texture " + why);
   const int id = r.add_texture(img);
   cache->emplace(p.string(), id);
   return id;

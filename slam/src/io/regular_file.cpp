@@ -23,7 +23,7 @@ std::string kind_of_mode(mode_t mode) {
 
 std::optional<std::string> stat_problem(const std::filesystem::path& file, const struct stat& st, uint64_t max_bytes,
                                         const std::string& what) {
-  if (!S_ISREG(st.st_mode)) return file.string() + ": expected a regular file, found " + kind_of_mode(st.st_mode);
+  if (!S_ISREG(st.st_mode)) return file.string() + ": not a regular file: expected a file, found " + kind_of_mode(st.st_mode);
   const auto size = static_cast<uint64_t>(st.st_size);
   if (size > max_bytes)
     return file.string() + ": " + std::to_string(size) + " bytes, more than the limit of " +

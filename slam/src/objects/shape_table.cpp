@@ -3,8 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+
+#include "activemap/slam/io/input_limits.hpp"
+#include "activemap/slam/io/regular_file.hpp"
 
 namespace activemap::slam::objects {
 
@@ -15,14 +16,14 @@ std::string where(const std::string& source, const YAML::Mark& mark) {
 }  // namespace
 
 std::optional<ShapeTable> ShapeTable::load(const std::string& path, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    if (error) *error = path + ":0: error: cannot read the file";
+  std::string text;
+  try {
+    text = io::read_regular_file(path, io::kMaxTextFileBytes, "a shape table");
+  } catch (const io::FileInputError& e) {
+    if (error) *error = path + ":0: error: " + e.what();
     return std::nullopt;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path, error);
+  return parse(text, path, error);
 }
 
 std::optional<ShapeTable> ShapeTable::parse(const std::string& text, const std::string& source,
@@ -34,7 +35,7 @@ std::optional<ShapeTable> ShapeTable::parse(const std::string& text, const std::
   YAML::Node root;
   try {
     root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
+  } catch (const YAML::Exception& e) {
     return fail(e.mark, e.msg);
   }
   if (!root.IsMap()) return fail(root.Mark(), "expected a map with the key 'classes'");

@@ -38,6 +38,13 @@ const std::vector<std::string>& supported_gltf_extensions();
 // Throws RenderError naming the file and the problem: unreadable or malformed file, a
 // missing buffer or image, an accessor or index out of range, a required extension that
 // is not supported, no triangles at all.
+// The file must be a regular file of at most 512 MiB, and so must every buffer and image it
+// names; a model is limited to 20 million vertices and 100,000 primitives (node instances
+// counted each time) and 256 levels of nodes (docs/formats.md "Limits").
 GltfModel load_gltf(const std::filesystem::path& file);
+// The same on the file's bytes: `binary` for .glb; `file` names it in errors; external
+// buffers and images are looked up in base_dir.
+GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& file, bool binary,
+                                const std::filesystem::path& base_dir);
 
 }  // namespace activemap::render

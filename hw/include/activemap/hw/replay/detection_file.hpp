@@ -19,7 +19,13 @@ struct DetectionFileResult {
 
 // Boxes are clipped to the image when width/height > 0; boxes entirely outside it, with
 // x2 <= x1 or y2 <= y1, or with non-finite values are dropped with a warning.
+// A missing file gives found = false and no warning; a path that is not a regular file
+// (a FIFO, a device, a folder) or is larger than 64 MiB gives found = false and the reason
+// as a warning. At most 10,000 detections and 100 warnings are kept per file.
 DetectionFileResult read_detection_file(const std::filesystem::path& file, int width = 0, int height = 0);
+// The same on the file's text; `source` names the file in warnings.
+DetectionFileResult parse_detection_text(const std::string& text, const std::string& source, int width = 0,
+                                         int height = 0);
 
 std::string format_detections(const std::vector<slam::Detection>& detections);
 

@@ -22,7 +22,7 @@ class FileInputError : public std::runtime_error {
 std::string file_kind(const std::filesystem::path& file);
 
 // nullopt when `file` (symbolic links followed) is a regular file of at most max_bytes;
-// otherwise "<file>: expected a regular file, found a FIFO (named pipe)" or
+// otherwise "<file>: not a regular file: expected a file, found a FIFO (named pipe)" or
 // "<file>: 3000000000 bytes, more than the limit of 268435456 bytes for <what>".
 std::optional<std::string> regular_file_problem(const std::filesystem::path& file, uint64_t max_bytes,
                                                 const std::string& what = "this file");
