@@ -21,6 +21,13 @@ endif()
 option(ACTIVEMAP_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(ACTIVEMAP_BUILD_TESTS "Build the test suite" ON)
 option(ACTIVEMAP_BUILD_BENCH "Build the benchmarks" ON)
+# libFuzzer build (`make fuzz`, clang only, its own build folder): the libraries with ASan,
+# UBSan and fuzzer coverage, the fuzz targets of tests/fuzz, no test suite.
+option(ACTIVEMAP_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(ACTIVEMAP_FUZZ)
+  set(ACTIVEMAP_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+  set(ACTIVEMAP_BUILD_BENCH OFF CACHE BOOL "" FORCE)
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -28,6 +35,15 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # Warnings as errors for our own code (applied per target by activemap_target_defaults).
 function(activemap_target_defaults target)
+  if(ACTIVEMAP_FUZZ)
+    # clang's warnings differ from the gcc build's (which keeps -Werror).
+    target_compile_options(${target} PRIVATE -Wall -Wextra -g -fno-omit-frame-pointer
+                                             -fsanitize=fuzzer-no-link,address,undefined
+                                             -fno-sanitize-recover=undefined)
+    target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    return()
+  endif()
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
   # GCC 12 at -O3 reports false -Wrestrict positives inside libstdc++ for
   # `"literal" + std::string` (GCC bug 105329); keep the warning on for other compilers.
@@ -75,4 +91,6 @@ add_subdirectory(examples)
 
 if(ACTIVEMAP_BUILD_TESTS)
   add_subdirectory(tests)
+elseif(ACTIVEMAP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,12 +1,15 @@
 # activemap — the two commands a newcomer types: `make demo` and `make test`.
 BUILD      ?= build
 BUILD_ASAN ?= build-asan
+BUILD_FUZZ ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?= map_json scene_yaml detections tum_lists image pcd gltf urdf shape_table bag
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 DEMO_OUT   ?= runs/demo
 SCENE      ?= assets/scenes/default.yaml
 
-.PHONY: all deps configure build demo ar-demo test bench test-asan format clean
+.PHONY: all deps configure build demo ar-demo test bench test-asan fuzz format clean
 
 all: build
 
@@ -37,8 +40,16 @@ test-asan: deps
 	@cd $(BUILD_ASAN) && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 		ctest --output-on-failure -j $(JOBS) --timeout 1800
 
+# libFuzzer on every parser of user files (docs/reliability.md): clang-14, ASan + UBSan, in
+# $(BUILD_FUZZ); each target runs FUZZ_SECONDS (new inputs go to $(BUILD_FUZZ)/corpus/<target>,
+# crashes, leaks and timeouts to $(BUILD_FUZZ)/findings/<target>/).
+fuzz: deps
+	@CC=clang-14 CXX=clang++-14 cmake -S . -B $(BUILD_FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACTIVEMAP_FUZZ=ON $(CMAKE_ARGS) > /dev/null
+	@cmake --build $(BUILD_FUZZ) -j $(JOBS) --target fuzz_all
+	@./scripts/fuzz.sh $(BUILD_FUZZ) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
 format:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
 
 clean:
-	@rm -rf $(BUILD) $(BUILD_ASAN)
+	@rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ)

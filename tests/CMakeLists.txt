@@ -20,6 +20,7 @@ add_subdirectory(slam)
 add_subdirectory(render)
 add_subdirectory(hw)
 add_subdirectory(integration)
+add_subdirectory(fuzz)
 # Module test folders (tests/<room>/<module>/CMakeLists.txt), e.g. tests/hw/arm.
 file(GLOB ACTIVEMAP_TEST_MODULES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*/CMakeLists.txt)
 foreach(module ${ACTIVEMAP_TEST_MODULES})

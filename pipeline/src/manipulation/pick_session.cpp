@@ -135,6 +135,11 @@ Result<PickSession> PickSession::create(const hw::arm::ArmModel& model, const sl
                                         hw::Manipulator& manipulator, PickSessionOptions options) {
   std::string why;
   if (!options.validate(&why)) return Status::bad_input("pick session options: " + why);
+  if (map.objects.size() > kMaxPickObjects)
+    return Status::bad_input("pick session: the map has " + std::to_string(map.objects.size()) +
+                             " objects, more than the limit of " + std::to_string(kMaxPickObjects) +
+                             " (every pick plans its grasp against every other object and runs in the "
+                             "physics world: a larger map would run for hours)");
   try {
     return PickSession(std::make_unique<State>(model, map, manipulator, std::move(options)));
   } catch (const hw::arm::ArmError& e) {

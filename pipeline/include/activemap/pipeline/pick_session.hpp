@@ -54,10 +54,16 @@ struct PickRun {
   slam::ObjectMap map_after;          // picked objects removed
 };
 
+// The most map objects one pick session takes on (docs/formats.md "Limits"): each pick
+// plans against every other object and is simulated, so the work grows with the square of
+// the map; a 1,000-object map would run for hours.
+inline constexpr size_t kMaxPickObjects = 100;
+
 class PickSession {
  public:
-  // `model` and `manipulator` must outlive the session. Bad input: invalid options, or an
-  // arm model without the gripper's links (the message names it).
+  // `model` and `manipulator` must outlive the session. Bad input: invalid options, a map
+  // of more than kMaxPickObjects objects, or an arm model without the gripper's links (the
+  // message names it).
   static Result<PickSession> create(const hw::arm::ArmModel& model, const slam::ObjectMap& map,
                                     hw::Manipulator& manipulator, PickSessionOptions options = {});
   PickSession(PickSession&&) noexcept;

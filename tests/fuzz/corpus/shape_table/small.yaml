@@ -1,0 +1,4 @@
+classes:
+  cup: cylinder
+  book: cuboid
+  "cell phone": cuboid
