@@ -7,6 +7,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <set>
 #include <unordered_map>
@@ -272,15 +273,56 @@ bool gltf_write_file(std::string* err, const std::string&, const std::vector<uns
   if (err) *err += "the glTF loader writes no files\n";
   return false;
 }
-// Images: the header's size is checked before stb_image allocates for it.
-bool gltf_load_image(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int req_width,
-                     int req_height, const unsigned char* bytes, int size, void*) {
-  const std::string_view data(reinterpret_cast<const char*>(bytes), size > 0 ? static_cast<size_t>(size) : 0);
-  if (auto problem = slam::io::image_size_problem(data, "image " + std::to_string(index), kMaxTextureSide)) {
-    if (err) *err += *problem + "\n";
+// Images: decoded by OpenCV (libpng, libjpeg), not by tinygltf's stb_image (the fuzzer
+// found a heap overflow in Debian's libstb on a corrupt PNG inside a GLB), after the
+// header's size is checked against the limit. The result is 8-bit RGBA, as tinygltf's own
+// loader gives.
+//
+// tinygltf 2.7 hands an image in a buffer view over as (buffer start + byteOffset,
+// byteLength) without checking them against the buffer (the fuzzer's heap overflow), so
+// `model` (the model being parsed, its buffers already read) is searched for the buffer
+// the bytes lie in, and the span is checked against that buffer's end.
+bool gltf_load_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                     const unsigned char* bytes, int size, void* model) {
+  const std::string name = "image " + std::to_string(index);
+  auto fail = [&](const std::string& why) {
+    if (err) *err += why + "\n";
     return false;
+  };
+  const std::less_equal<const unsigned char*> at_or_before;
+  for (const tinygltf::Buffer& b : static_cast<const tinygltf::Model*>(model)->buffers) {
+    const unsigned char* begin = b.data.data();
+    const unsigned char* end = begin + b.data.size();
+    if (b.data.empty() || !at_or_before(begin, bytes) || !at_or_before(bytes, end)) continue;
+    if (size < 0 || static_cast<size_t>(size) > static_cast<size_t>(end - bytes))
+      return fail(name + ": its buffer view (" + std::to_string(size) + " bytes at offset " +
+                  std::to_string(bytes - begin) + ") reaches past the end of its " + std::to_string(b.data.size()) +
+                  "-byte buffer");
+    break;
   }
-  return tinygltf::LoadImageData(image, index, err, warn, req_width, req_height, bytes, size, nullptr);
+  const std::string_view data(reinterpret_cast<const char*>(bytes), size > 0 ? static_cast<size_t>(size) : 0);
+  if (!slam::io::is_png_or_jpeg(data)) return fail(name + ": not a PNG or JPEG image (the formats glTF allows)");
+  if (auto problem = slam::io::image_size_problem(data, name, kMaxTextureSide)) return fail(*problem);
+  cv::Mat bgr;
+  try {
+    const cv::Mat buffer(1, static_cast<int>(data.size()), CV_8U, const_cast<char*>(data.data()));
+    bgr = data.empty() ? cv::Mat() : cv::imdecode(buffer, cv::IMREAD_COLOR);
+  } catch (const cv::Exception& e) {
+    return fail(name + ": cannot decode: " + e.what());
+  }
+  if (bgr.empty()) return fail(name + ": not a PNG or JPEG image that can be decoded");
+  if (bgr.cols > kMaxTextureSide || bgr.rows > kMaxTextureSide)
+    return fail(name + ": " + std::to_string(bgr.cols) + " x " + std::to_string(bgr.rows) +
+                " px, more than the limit of " + std::to_string(kMaxTextureSide) + " px per side");
+  cv::Mat rgba;
+  cv::cvtColor(bgr, rgba, cv::COLOR_BGR2RGBA);
+  image->width = rgba.cols;
+  image->height = rgba.rows;
+  image->component = 4;
+  image->bits = 8;
+  image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  image->image.assign(rgba.data, rgba.data + rgba.total() * rgba.elemSize());
+  return true;
 }
 
 }  // namespace
@@ -307,8 +349,8 @@ GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& fil
                                 const std::filesystem::path& base_dir) {
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({&gltf_file_exists, &gltf_expand_path, &gltf_read_file, &gltf_write_file, nullptr});
-  loader.SetImageLoader(&gltf_load_image, nullptr);
   tinygltf::Model m;
+  loader.SetImageLoader(&gltf_load_image, &m);
   std::string err, warn;
   bool ok = false;
   if (bytes.size() > std::numeric_limits<unsigned int>::max())

@@ -45,7 +45,7 @@ set(fuzz_tum_lists_DEPS yaml-cpp opencv_imgcodecs)
 set(fuzz_gltf_LIB activemap_render)
 set(fuzz_gltf_SRC ${S}/render/src/gltf_loader.cpp ${S}/render/src/mesh_data.cpp ${S}/slam/src/geometry/solid_mesh.cpp
     ${S}/slam/src/geometry/pose.cpp)
-set(fuzz_gltf_DEPS TinyGLTF::TinyGLTF opencv_imgproc)
+set(fuzz_gltf_DEPS TinyGLTF::TinyGLTF opencv_imgproc opencv_imgcodecs)
 
 set(fuzz_urdf_LIB activemap_hw)
 set(fuzz_urdf_SRC ${S}/hw/src/arm/urdf_chain_builder.cpp ${S}/hw/src/arm/stl_mesh.cpp ${S}/hw/src/asset_paths.cpp)
@@ -59,7 +59,7 @@ set(fuzz_scene_yaml_SRC ${S}/hw/src/sim/scene_loader.cpp ${S}/hw/src/sim/yaml_fi
 set(fuzz_scene_yaml_DEPS yaml-cpp tinyobjloader::tinyobjloader)
 
 set(fuzz_bag_LIB activemap_hw)
-set(fuzz_bag_SRC ${S}/hw/src/replay/rosbag_frame_source.cpp ${S}/hw/src/replay/ros_image_messages.cpp
+set(fuzz_bag_SRC ${S}/hw/src/replay/rosbag_frame_source.cpp ${S}/hw/src/replay/rosbag_record_check.cpp ${S}/hw/src/replay/ros_image_messages.cpp
     ${S}/hw/src/replay/timestamp_association.cpp)
 set(fuzz_bag_DEPS activemap_rosbag_storage opencv_imgproc)
 

@@ -14,6 +14,7 @@ cv::Mat decode_image_bytes(const std::string& bytes, const std::string& name, in
     return cv::Mat();
   };
   if (bytes.empty()) return fail(name + ": empty file, expected an image");
+  if (!slam::io::is_png_or_jpeg(bytes)) return fail(name + ": not a PNG or JPEG image");
   if (auto problem = slam::io::image_size_problem(bytes, name, slam::io::kMaxImageSide)) return fail(*problem);
   cv::Mat out;
   try {

@@ -11,6 +11,7 @@
 #include "activemap/hw/replay/timestamp_association.hpp"
 #include "activemap/slam/io/regular_file.hpp"
 #include "ros_message_traits.hpp"
+#include "rosbag_record_check.hpp"
 
 namespace activemap::hw::replay {
 
@@ -89,6 +90,9 @@ Result<RosbagFrameSource> RosbagFrameSource::open(const fs::path& file,
   if (o.intrinsics && !(o.intrinsics->fx > 0.0 && o.intrinsics->fy > 0.0 &&
                         std::isfinite(o.intrinsics->cx) && std::isfinite(o.intrinsics->cy)))
     return bad("the given intrinsics need positive fx, fy and finite cx, cy");
+  // rosbag allocates what a record claims: every record header is checked against the file
+  // first.
+  if (auto problem = rosbag_record_problem(file)) return bad("not a valid ROS 1 bag: " + *problem);
   RosbagFrameSource s;
   s.file_ = file;
   s.options_ = o;

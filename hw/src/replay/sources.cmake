@@ -7,6 +7,7 @@ target_sources(activemap_hw PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/tum_frame_source.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ros_image_messages.cpp
   ${CMAKE_CURRENT_LIST_DIR}/rosbag_frame_source.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/rosbag_record_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/rosbag_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sim_sequence.cpp
   ${CMAKE_CURRENT_LIST_DIR}/labelled_pcd_reader.cpp

@@ -13,6 +13,11 @@ uint32_t be32(std::string_view b, size_t at) {
 uint32_t be16(std::string_view b, size_t at) { return (uint32_t(uint8_t(b[at])) << 8) | uint32_t(uint8_t(b[at + 1])); }
 }  // namespace
 
+bool is_png_or_jpeg(std::string_view b) {
+  static constexpr std::string_view kPng("\x89PNG\r\n\x1a\n", 8);
+  return b.substr(0, 8) == kPng || (b.size() >= 3 && uint8_t(b[0]) == 0xFF && uint8_t(b[1]) == 0xD8 && uint8_t(b[2]) == 0xFF);
+}
+
 std::optional<ImageHeaderSize> image_header_size(std::string_view b) {
   static constexpr std::string_view kPng("\x89PNG\r\n\x1a\n", 8);
   if (b.size() >= 24 && b.substr(0, 8) == kPng && b.substr(12, 4) == "IHDR") {

@@ -1,6 +1,7 @@
 #pragma once
-// One image file of a user's (a TUM frame, a scene texture): a regular file of at most
-// 64 MiB whose header claims at most 16384 px per side, decoded by OpenCV. Never throws.
+// One image file of a user's (a TUM frame, a scene texture): a regular PNG or JPEG file of
+// at most 64 MiB whose header claims at most 16384 px per side, decoded by OpenCV. Never
+// throws.
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <string>

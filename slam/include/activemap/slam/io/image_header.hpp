@@ -11,6 +11,11 @@ struct ImageHeaderSize {
   int width = 0, height = 0;  // px
 };
 
+// True when the bytes start with the PNG or the JPEG signature: the only formats the
+// readers hand to a decoder (OpenCV would otherwise try every codec it has, DICOM included,
+// on any bytes: the fuzzer made its DICOM reader ask for 2.4 GB).
+bool is_png_or_jpeg(std::string_view bytes);
+
 // PNG (IHDR) or JPEG (the first SOFn marker); nullopt for other formats or a header too
 // short or corrupt to tell.
 std::optional<ImageHeaderSize> image_header_size(std::string_view bytes);
