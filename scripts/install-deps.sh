@@ -27,6 +27,8 @@ PACKAGES=(
   ccache
   # tests and benchmarks; xvfb + xauth for the window viewer under xvfb-run
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  # make fuzz: libFuzzer with clang 14
+  clang-14 libfuzzer-14-dev
 )
 
 missing=()

@@ -1,5 +1,6 @@
 #include "rosbag_record_check.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -46,6 +47,26 @@ std::optional<uint64_t> field_u64(const std::map<std::string, std::string_view>&
   return v;
 }
 
+// The records inside an uncompressed chunk: each header and data within the chunk, each
+// header's fields within the header (rosbag parses them from the chunk without checking).
+std::optional<std::string> chunk_records_problem(std::string_view c, uint64_t chunk_at) {
+  size_t at = 0;
+  while (at < c.size()) {
+    const std::string where = "chunk at byte " + std::to_string(chunk_at) + ", record at offset " + std::to_string(at);
+    if (c.size() - at < 4) return where + ": truncated header length";
+    const uint32_t header_len = u32(c, at);
+    if (header_len > c.size() - at - 4) return where + " claims a " + std::to_string(header_len) + "-byte header";
+    std::map<std::string, std::string_view> fields;
+    if (!header_fields(c.substr(at + 4, header_len), &fields)) return where + ": a header field does not fit";
+    const size_t data_at = at + 4 + header_len;
+    if (c.size() - data_at < 4) return where + ": truncated data length";
+    const uint32_t data_len = u32(c, data_at);
+    if (data_len > c.size() - data_at - 4) return where + " claims " + std::to_string(data_len) + " bytes of data";
+    at = data_at + 4 + data_len;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<std::string> rosbag_record_problem(const std::filesystem::path& file) {
@@ -63,7 +84,16 @@ std::optional<std::string> rosbag_record_problem(const std::filesystem::path& fi
     return out;
   };
   static constexpr std::string_view kMagic = "#ROSBAG V2.0\n";
-  if (file_size < kMagic.size() || read_at(0, kMagic.size()) != kMagic) return std::nullopt;  // rosbag says what it is
+  // rosbag reads any first line "#ROS<anything> V<major>.<minor>" as a bag (the fuzzer's
+  // "#ROSAG V2.0" went on to a heap overflow in ros::Header::parse): only 2.0 is read.
+  const std::string head = read_at(0, static_cast<size_t>(std::min<uint64_t>(file_size, 64)));
+  if (head.rfind("#ROS", 0) != 0) return std::nullopt;  // no bag at all: rosbag says so
+  if (head.rfind(kMagic, 0) != 0) {
+    std::string line = head.substr(0, head.find('\n'));
+    for (char& c : line)
+      if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+    return "the first line is '" + line + "', expected '#ROSBAG V2.0' (the only bag format read)";
+  }
   std::set<uint64_t> starts;
   std::optional<uint64_t> index_pos;
   std::vector<uint64_t> chunk_positions;
@@ -107,6 +137,8 @@ std::optional<std::string> rosbag_record_problem(const std::filesystem::path& fi
       if (compression->second == "none" && usize != data_len)
         return where + ": an uncompressed chunk of " + std::to_string(data_len) + " bytes claims " +
                std::to_string(usize);
+      if (compression->second == "none")
+        if (auto problem = chunk_records_problem(read_at(data_at + 4, data_len), at)) return problem;
     } else if (kind == kOpChunkInfo) {
       const auto pos = field_u64(fields, "chunk_pos");
       if (!pos) return where + ": a chunk info without chunk_pos";

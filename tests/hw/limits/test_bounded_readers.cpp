@@ -97,7 +97,7 @@ TEST(BoundedReaders, ImageFilesAreCheckedBeforeDecoding) {
   EXPECT_TRUE(replay::read_image_file(f, cv::IMREAD_COLOR, &why).empty());
   EXPECT_TRUE(contains(why, "huge.png: the image header claims 100000 x 100000 px")) << why;
   EXPECT_TRUE(replay::decode_image_bytes("not an image", "x.png", cv::IMREAD_COLOR, &why).empty());
-  EXPECT_TRUE(contains(why, "x.png: not an image")) << why;
+  EXPECT_TRUE(contains(why, "x.png: not a PNG or JPEG image")) << why;
 }
 
 TEST(BoundedReaders, PcdHeaderThatClaimsTooMuchIsAnError) {
@@ -128,6 +128,19 @@ TEST(BoundedReaders, UrdfMeshAndBagDevicesAreRefused) {
   const auto bag = replay::RosbagFrameSource::open("/dev/zero", {});
   ASSERT_FALSE(bag);
   EXPECT_TRUE(contains(bag.why(), "/dev/zero: not a regular file")) << bag.why();
+}
+
+TEST(BoundedReaders, ABagRecordClaimingGigabytesIsRefusedBeforeRosbagReadsIt) {
+  // The fuzzer's finding: a connection record whose header length claims 2.3 GB.
+  const auto r = replay::RosbagFrameSource::open("tests/fuzz/corpus/bag/connection_header_2gb.bag", {});
+  ASSERT_FALSE(r);
+  EXPECT_TRUE(contains(r.why(), "connection_header_2gb.bag: not a valid ROS 1 bag: ")) << r.why();
+  EXPECT_TRUE(contains(r.why(), "-byte header")) << r.why();
+  const auto magic = replay::RosbagFrameSource::open("tests/fuzz/corpus/bag/bad_magic_header_overflow.bag", {});
+  ASSERT_FALSE(magic);
+  EXPECT_TRUE(contains(magic.why(), "the first line is '#ROSAG V2.0', expected '#ROSBAG V2.0'")) << magic.why();
+  // The seed it came from opens.
+  EXPECT_TRUE(replay::RosbagFrameSource::open("tests/fuzz/corpus/bag/sensor_msgs.bag", {}));
 }
 
 }  // namespace

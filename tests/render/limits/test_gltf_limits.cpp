@@ -82,5 +82,14 @@ TEST(GltfLimits, AZeroFilledAccessorOverTheVertexLimitIsRefused) {
   EXPECT_NE(e.find("accessor 0 claims 4000000000 elements, more than the limit"), std::string::npos) << e;
 }
 
+TEST(GltfLimits, AnImageViewPastItsBufferIsRefused) {
+  // The fuzzer's finding: tinygltf hands the image decoder a span past the buffer's end.
+  const std::string e = load_error("tests/fuzz/corpus/gltf/image_view_past_buffer.glb");
+  EXPECT_NE(e.find("reaches past the end of its"), std::string::npos) << e;
+  const std::string dicom = load_error("tests/fuzz/corpus/gltf/image_not_png_dicom.glb");
+  EXPECT_NE(dicom.find("not a PNG or JPEG image"), std::string::npos) << dicom;
+  EXPECT_EQ(load_error("tests/fuzz/corpus/gltf/BoxTextured.glb"), "");
+}
+
 }  // namespace
 }  // namespace activemap::render
