@@ -139,7 +139,7 @@ Result<PickSession> PickSession::create(const hw::arm::ArmModel& model, const sl
     return Status::bad_input("pick session: the map has " + std::to_string(map.objects.size()) +
                              " objects, more than the limit of " + std::to_string(kMaxPickObjects) +
                              " (every pick plans its grasp against every other object and runs in the "
-                             "physics world: a larger map would run for hours)");
+                             "physics world: the time grows with the square of the map)");
   try {
     return PickSession(std::make_unique<State>(model, map, manipulator, std::move(options)));
   } catch (const hw::arm::ArmError& e) {

@@ -56,7 +56,7 @@ struct PickRun {
 
 // The most map objects one pick session takes on (docs/formats.md "Limits"): each pick
 // plans against every other object and is simulated, so the work grows with the square of
-// the map; a 1,000-object map would run for hours.
+// the map (100 tiny blocks: about 26 s; 1,000: most of an hour).
 inline constexpr size_t kMaxPickObjects = 100;
 
 class PickSession {
