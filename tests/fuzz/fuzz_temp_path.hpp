@@ -12,14 +12,23 @@
 
 namespace activemap::fuzz {
 
+// Created on first use, removed when the process exits normally.
 inline const std::filesystem::path& temp_folder() {
-  static const std::filesystem::path dir = [] {
-    const char* base = std::getenv("TMPDIR");
-    std::string tmpl = std::string(base && *base ? base : "/tmp") + "/activemap-fuzz-XXXXXX";
-    if (!::mkdtemp(tmpl.data())) std::abort();
-    return std::filesystem::path(tmpl);
-  }();
-  return dir;
+  struct Folder {
+    std::filesystem::path path;
+    Folder() {
+      const char* base = std::getenv("TMPDIR");
+      std::string tmpl = std::string(base && *base ? base : "/tmp") + "/activemap-fuzz-XXXXXX";
+      if (!::mkdtemp(tmpl.data())) std::abort();
+      path = tmpl;
+    }
+    ~Folder() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Folder folder;
+  return folder.path;
 }
 
 inline std::filesystem::path write_temp(const std::string& name, const uint8_t* data, size_t size) {
