@@ -15,6 +15,8 @@ add_executable(activemap
   number_list.cpp
   run_info.cpp
   scene_input.cpp
+  output_folder.cpp
+  cli_checks.cpp
   map_command.cpp
   map_outputs.cpp
   fit_clouds_command.cpp

@@ -39,6 +39,7 @@
 #include "run_info.hpp"
 #include "scene_input.hpp"
 #include "tum_input.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 
@@ -315,7 +316,7 @@ int run_ar(const ArCommandOptions& o) {
   }
   spdlog::info("ar: {} ({} triangles, {:.3f} x {:.3f} x {:.3f} m), {} bodies, {} map objects, {} frames, video {} ({})",
                o.model.string(), model->gltf.triangle_count(), model->size_m.x(), model->size_m.y(), model->size_m.z(),
-               bodies.size(), map.objects.size(), o.frames, video->path().string(), video->codec());
+               bodies.size(), map.objects.size(), o.frames, shown_path(video->path()).string(), video->codec());
 
   render::ArOptions aopt;
   aopt.occlusion = occlusion;
@@ -400,7 +401,7 @@ int run_ar(const ArCommandOptions& o) {
                     {"mean_frame_composite", composite_s / o.frames}};
   // run.json beside the video, unless that folder is another command's run folder.
   bool other_run = false;
-  if (std::ifstream in(dir / "run.json"); in) {
+  if (std::ifstream in(shown_path(dir) / "run.json"); in) {
     try {
       other_run = nlohmann::json::parse(in).value("command", "") != "ar";
     } catch (const std::exception&) {
@@ -408,9 +409,9 @@ int run_ar(const ArCommandOptions& o) {
     }
   }
   if (!other_run) write_run_info(dir, info);
-  std::printf("wrote %s (%s, %d frames %dx%d at %.0f fps), %s%s\n", video->path().c_str(), video->codec().c_str(),
-              video->frames_written(), K.width, K.height, o.fps, sheet_file.c_str(),
-              other_run ? "" : (", " + (dir / "run.json").string()).c_str());
+  std::printf("wrote %s (%s, %d frames %dx%d at %.0f fps), %s%s\n", shown_path(video->path()).c_str(), video->codec().c_str(),
+              video->frames_written(), K.width, K.height, o.fps, shown_path(sheet_file).c_str(),
+              other_run ? "" : (", " + shown_path(dir / "run.json").string()).c_str());
   std::printf("mean per frame: composite %.1f ms, simulated camera %.1f ms, physics %.2f ms\n",
               1e3 * composite_s / o.frames, 1e3 * render_s / o.frames, 1e3 * physics_s / o.frames);
   return kExitOk;

@@ -33,6 +33,7 @@
 #include "map_outputs.hpp"
 #include "number_list.hpp"
 #include "run_info.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 
@@ -422,7 +423,7 @@ int run_ar_recorded(ArRecordedInput& in, const ArCommandOptions& o) {
       "({:.3f}, "
       "{:.3f}, {:.3f}), video {} ({}, {:.1f} fps)",
       frames.size(), in.frames->name(), posed, in.poses->name(), bad_frames, bodies.size(),
-      map.objects.size(), up.x(), up.y(), up.z(), video->path().string(), video->codec(),
+      map.objects.size(), up.x(), up.y(), up.z(), shown_path(video->path()).string(), video->codec(),
       video_fps);
 
   render::ArOptions aopt;
@@ -593,7 +594,7 @@ int run_ar_recorded(ArRecordedInput& in, const ArCommandOptions& o) {
                     {"mean_frame_composite", composite_s / n}};
   // run.json beside the video, unless that folder is another command's run folder.
   bool other_run = false;
-  if (std::ifstream f(dir / "run.json"); f) {
+  if (std::ifstream f(shown_path(dir) / "run.json"); f) {
     try {
       other_run = nlohmann::json::parse(f).value("command", "") != "ar";
     } catch (const std::exception&) {
@@ -601,11 +602,11 @@ int run_ar_recorded(ArRecordedInput& in, const ArCommandOptions& o) {
     }
   }
   if (!other_run) write_run_info(dir, info);
-  std::printf("wrote %s (%s, %d frames %dx%d at %.1f fps), %s, %s%s%s\n", video->path().c_str(),
+  std::printf("wrote %s (%s, %d frames %dx%d at %.1f fps), %s, %s%s%s\n", shown_path(video->path()).c_str(),
               video->codec().c_str(), video->frames_written(), K.width, K.height, video_fps,
-              sheet_file.c_str(), csv_file.c_str(),
+              shown_path(sheet_file).c_str(), shown_path(csv_file).c_str(),
               in.map ? "" : (", " + map_file.string()).c_str(),
-              other_run ? "" : (", " + (dir / "run.json").string()).c_str());
+              other_run ? "" : (", " + shown_path(dir / "run.json").string()).c_str());
   std::printf(
       "AR per frame: mean %.1f ms (%.1f ms after the first, which took %.1f ms), median %.1f ms, "
       "max %.1f ms (physics %.2f ms, composite %.1f ms mean); %s %.1f s\n",

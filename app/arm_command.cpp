@@ -123,12 +123,13 @@ int solve_view(const arm::ArmModel& model, const arm::ArmCollision& collision, a
   std::printf("view: camera %s\n", pose_str(T_world_camera).c_str());
   const arm::IkResult r = ik.reach_camera_pose(T_world_camera, model.home());
   if (!r.ok) {
-    std::printf("no joint solution: %s\n", r.why.c_str());
+    std::fprintf(stderr, "activemap arm: --view: no joint solution: %s\n", r.why.c_str());
     return kExitBadInput;
   }
   const arm::CollisionReport c = collision.check(r.q);
   if (c.collides) {
-    std::printf("no collision-free joint solution: the IK answer (deg) %s collides: %s\n", joints_deg(r.q).c_str(),
+    std::fprintf(stderr, "activemap arm: --view: no collision-free joint solution: the IK answer (deg) %s collides: %s\n",
+                 joints_deg(r.q).c_str(),
                 c.str().c_str());
     return kExitBadInput;
   }

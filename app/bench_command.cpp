@@ -25,6 +25,7 @@
 #include "bench_shard.hpp"
 #include "bench_table.hpp"
 #include "run_info.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 
@@ -73,8 +74,8 @@ pid_t spawn(const BenchOptions& o, const BenchRun& j) {
   std::filesystem::create_directories(j.dir);
   const ExploreOptions e = job_options(o, j);
   // The explore command that repeats the run: its run.json holds its whole config.
-  const std::vector<std::string> argv{"activemap", "-q",  "explore", "--config", (j.dir / "run.json").string(),
-                                      "--out",     j.dir.string()};
+  const std::vector<std::string> argv{"activemap", "-q",  "explore", "--config", shown_path(j.dir / "run.json").string(),
+                                      "--out",     shown_path(j.dir).string()};
   const std::string log = (j.dir / "log.txt").string();
   std::fflush(stdout);
   std::fflush(stderr);
@@ -198,7 +199,7 @@ int run_bench(const BenchOptions& o) {
   if (!o.shard.empty()) {
     std::printf("wrote %s/{%s, runs/}: shard %d/%d, %zu of %zu runs, %d failed, %.1f s; the tables: activemap "
                 "bench-merge --out DIR and the folders of all %d shards\n",
-                o.out.c_str(), shard_manifest_name(shard).c_str(), shard.k, shard.n, jobs.size(), all.size(), failed,
+                shown_path(o.out).c_str(), shard_manifest_name(shard).c_str(), shard.k, shard.n, jobs.size(), all.size(), failed,
                 seconds_since(t0), shard.n);
     return failed ? kExitFailure : kExitOk;
   }
@@ -217,7 +218,7 @@ int run_bench(const BenchOptions& o) {
   write_run_info(o.out, info);
   std::printf("%s", md.c_str());
   std::printf("wrote %s/{table.csv, table.md, table1.md, history_*.png, run.json, runs/}; %zu runs, %d failed, %.1f s\n",
-              o.out.c_str(), jobs.size(), failed, info.wall_s);
+              shown_path(o.out).c_str(), jobs.size(), failed, info.wall_s);
   return failed ? kExitFailure : kExitOk;
 }
 

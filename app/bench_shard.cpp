@@ -12,6 +12,7 @@
 
 #include "activemap/slam/io/atomic_file.hpp"
 #include "run_info.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 
@@ -247,7 +248,7 @@ int run_bench_merge(const BenchMergeOptions& o) {
 
   std::error_code ec;
   fs::create_directories(o.out, ec);
-  if (ec) return bad(o.out.string() + ": cannot create the folder: " + ec.message());
+  if (ec) return bad(shown_path(o.out).string() + ": cannot create the folder: " + ec.message());
   double cpu_total = 0.0;
   int failed = 0;
   for (const auto& r : runs) cpu_total += r.cpu_s, failed += r.status != 0;
@@ -266,7 +267,7 @@ int run_bench_merge(const BenchMergeOptions& o) {
   write_run_info(o.out, info);
   std::printf("%s", md.c_str());
   std::printf("wrote %s/{table.csv, table.md, table1.md, history_*.png, run.json} from %zu shards; %zu runs, %d failed\n",
-              o.out.c_str(), ms.size(), runs.size(), failed);
+              shown_path(o.out).c_str(), ms.size(), runs.size(), failed);
   return failed ? kExitFailure : kExitOk;
 }
 

@@ -1,9 +1,12 @@
-// The command line (the only translation unit that includes CLI11).
+// The command line (the only translation unit that includes CLI11, with cli_validators.hpp).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "cli_validators.hpp"
 #include "commands.hpp"
+#include "output_folder.hpp"
 #include "run_info.hpp"
 
 namespace activemap::app {
@@ -21,7 +24,8 @@ void add_config_option(CLI::App* cmd, Options& options, Status (*read)(const std
         const Status st = read(file, &options);
         if (!st.ok()) throw CLI::ValidationError("--config", st.why());
       },
-      help);
+      help)
+      ->check(checks::File());
 }
 // A command's --bag topics and --groundtruth, each needing --bag.
 void add_bag_options(CLI::App* cmd, CLI::Option* bag, BagOptions* o) {
@@ -31,12 +35,13 @@ void add_bag_options(CLI::App* cmd, CLI::Option* bag, BagOptions* o) {
   cmd->add_option("--info-topic", o->topics.info, "Bag: colour camera info topic")->capture_default_str()->needs(bag);
   cmd->add_option("--rolling-shutter", o->rolling_shutter_s,
                   "Bag: the colour camera's rolling-shutter readout, first to last row (s; a Kinect: 0.016)")
-      ->check(CLI::Range(0.0, 0.1))
+      ->check(checks::Real(0.0, 0.1, "s"))
       ->capture_default_str()
       ->needs(bag);
   cmd->add_option("--groundtruth", o->groundtruth,
                   "Bag: the colour camera's ground-truth trajectory (TUM format, \"t tx ty tz qx qy qz qw\"), for "
                   "--poses groundtruth and the errors")
+      ->check(checks::File())
       ->needs(bag);
 }
 // --detector-model jitter|onnx (docs/simulator.md, "Detector model"): overrides the scene's.
@@ -46,6 +51,33 @@ void add_detector_model(CLI::App* cmd, std::string* model) {
                   "(FastestDet on the rendered image) or realistic (the jitter model with FastestDet's statistics, "
                   "assets/detector/realistic.yaml); default: the scene's detector.model")
       ->check(CLI::IsMember({"jitter", "onnx", "realistic"}));
+}
+// A parse error as one line, `activemap <command>: <what>` (no "Run with --help" line): an
+// unknown or missing command lists the known ones. Returns 2.
+int print_parse_error(CLI::App& cli, const CLI::ParseError& e, int argc, char** argv) {
+  std::string command;
+  for (CLI::App* a = &cli;;) {
+    const auto subs = a->get_subcommands();
+    if (subs.empty()) break;
+    a = subs.front();
+    command += " " + a->get_name();
+  }
+  if (command.empty()) {
+    std::vector<std::string> known;
+    for (const CLI::App* sub : cli.get_subcommands({})) known.push_back(sub->get_name());
+    std::string given;
+    for (int i = 1; i < argc && given.empty(); ++i)
+      if (argv[i][0] != '-') given = argv[i];
+    if (given.empty() || std::find(known.begin(), known.end(), given) == known.end()) {
+      std::fprintf(stderr, "activemap: %s\n", unknown_command_message(given, known).c_str());
+      return kExitBadInput;
+    }
+  }
+  std::string what = e.what();
+  for (char& c : what)
+    if (c == '\n') c = ' ';
+  std::fprintf(stderr, "activemap%s: %s\n", command.c_str(), what.c_str());
+  return kExitBadInput;
 }
 }  // namespace
 
@@ -68,7 +100,7 @@ int run_cli(int argc, char** argv) {
   SceneCheckOptions check;
   auto* scene_check = scene->add_subcommand(
       "check", "Validate scene files; every problem is printed as file:line: message (exit 2)");
-  scene_check->add_option("files", check.files, "Scene YAML files")->required()->check(CLI::ExistingFile);
+  scene_check->add_option("files", check.files, "Scene YAML files")->required()->check(checks::File());
   scene_check->add_flag("--quiet", check.quiet, "Print nothing for valid files");
 
   // render
@@ -77,7 +109,7 @@ int run_cli(int argc, char** argv) {
       "render",
       "Render the simulated desk from a camera: rgb.png, depth.png (16-bit, factor 5000),\n"
       "ids.png, detections.txt, gt.json");
-  rend->add_option("--scene", render.scene, "Scene YAML file")->required()->check(CLI::ExistingFile);
+  rend->add_option("--scene", render.scene, "Scene YAML file")->required()->check(checks::File());
   auto* cam = rend->add_option("--camera", render.camera,
                                "Camera pose T_world_camera \"x y z roll pitch yaw\" (m, deg; "
                                "OpenCV axes, R = Rz(yaw) Ry(pitch) Rx(roll))");
@@ -91,13 +123,14 @@ int run_cli(int argc, char** argv) {
   look->excludes(views);
   rend->add_option("--out", render.out, "Output folder (created)")->required();
   rend->add_flag("--no-noise", render.no_noise, "Turn the sensor and detector noise off");
-  rend->add_option("--seed", render.seed, "Seed of the sensor and detector noise (default: the scene's)");
+  rend->add_option("--seed", render.seed, "Seed of the sensor and detector noise (default: the scene's)")
+      ->check(checks::Seed());
   add_detector_model(rend, &render.detector_model);
 
   // arm
   ArmOptions arm;
   auto* arm_cmd = cli.add_subcommand("arm", "The arm: kinematics report, or the joint solution of a camera view");
-  arm_cmd->add_option("--scene", arm.scene, "Scene YAML file")->required()->check(CLI::ExistingFile);
+  arm_cmd->add_option("--scene", arm.scene, "Scene YAML file")->required()->check(checks::File());
   auto* report = arm_cmd->add_flag("--report", arm.report,
                                    "Print links, joint limits and the reachable fraction of the desk");
   auto* view = arm_cmd->add_option("--view", arm.view,
@@ -114,7 +147,7 @@ int run_cli(int argc, char** argv) {
       "trajectory.tum, keyframes.tum, cloud.ply, tracking.txt and, with ground truth, ate.json and\n"
       "trajectory.png");
   auto* tum = track_cmd->add_option("--tum", track.tum, "TUM RGB-D folder (rgb.txt + depth.txt or associations.txt)")
-                  ->check(CLI::ExistingDirectory);
+                  ->check(checks::Folder());
   auto* tlive = track_cmd->add_option("--live", track.live_device,
                                       "A live OpenNI2 camera: the first (no value), the n-th of `activemap devices` "
                                       "(from 0) or a URI; Ctrl-C ends the run and its outputs are written")
@@ -126,20 +159,21 @@ int run_cli(int argc, char** argv) {
   auto* tbag = track_cmd->add_option("--bag", track.bag.file,
                                      "ROS 1 bag: sensor_msgs/Image colour and depth, sensor_msgs/CameraInfo "
                                      "(docs/formats.md)")
+                   ->check(checks::File())
                    ->excludes(tum);
   add_bag_options(track_cmd, tbag, &track.bag);
   auto* tstride = track_cmd->add_option("--stride", track.stride, "Use every n-th frame of the TUM folder or bag")
-                      ->check(CLI::PositiveNumber);
+                      ->check(checks::Int(1, 100000));
   track_cmd->add_option("--max-frames", track.max_frames, "Stop after this many frames (0 = all)")
-      ->check(CLI::NonNegativeNumber);
-  auto* tscene = track_cmd->add_option("--scene", track.scene, "Scene YAML file (simulator)")->check(CLI::ExistingFile);
+      ->check(checks::Int(0, 10000000));
+  auto* tscene = track_cmd->add_option("--scene", track.scene, "Scene YAML file (simulator)")->check(checks::File());
   auto* tpath = track_cmd->add_option("--path", track.path,
                                       "Scripted camera path: init (the four top views in turn), orbit (a circle "
                                       "looking at the desk centre) or ring (a circle around the objects, no arm)")
                     ->check(CLI::IsMember({"init", "orbit", "ring"}))
                     ->needs(tscene);
   track_cmd->add_option("--frames", track.frames, "Simulator frames (default: the path's own)")
-      ->check(CLI::PositiveNumber)->needs(tscene);
+      ->check(checks::Int(1, 100000))->needs(tscene);
   track_cmd->add_flag("--no-noise", track.no_noise, "Simulator: turn the sensor and detector noise off")->needs(tscene);
   track_cmd->add_flag("--no-prior", track.no_prior,
                       "Simulator: use the arm's FK prior for the first frame only (the world anchor)")->needs(tscene);
@@ -150,7 +184,7 @@ int run_cli(int argc, char** argv) {
                         "interpolated at the frame times) or arm (the simulated arm's FK alone: the odometry baseline)")
       ->check(CLI::IsMember({"tracked", "groundtruth", "truth", "arm"}))
       ->capture_default_str();
-  track_cmd->add_option("--seed", track.seed, "Seed of RANSAC and of the simulator's noise");
+  track_cmd->add_option("--seed", track.seed, "Seed of RANSAC and of the simulator's noise")->check(checks::Seed());
   track_cmd->add_option("--out", track.out, "Output folder (created)")->required();
   tum->excludes(tscene);
   tlive->excludes(tum)->excludes(tscene)->excludes(tbag);
@@ -167,11 +201,12 @@ int run_cli(int argc, char** argv) {
       "or arm (FK) poses. Writes map.json, map.glb, overlay.png, run.json and on the simulator (or with\n"
       "--truth) metrics.json and metrics.md");
   auto* map_scene = map_cmd->add_option("--scene", map.scene, "Scene YAML file (the simulated desk)")
-                        ->check(CLI::ExistingFile);
+                        ->check(checks::File());
   auto* map_tum = map_cmd->add_option("--tum", map.tum, "TUM RGB-D folder (rgb.txt, depth.txt, ...)")
-                      ->check(CLI::ExistingDirectory)
+                      ->check(checks::Folder())
                       ->excludes(map_scene);
   auto* map_bag = map_cmd->add_option("--bag", map.bag.file, "ROS 1 bag (sensor_msgs/Image colour, depth, CameraInfo)")
+                      ->check(checks::File())
                       ->excludes(map_scene)
                       ->excludes(map_tum);
   add_bag_options(map_cmd, map_bag, &map.bag);
@@ -198,13 +233,13 @@ int run_cli(int argc, char** argv) {
   map_cmd->add_option("--map-every", map.map_every,
                       "Map every n-th frame (default: init views the four views, orbit every 10th; TUM the pose "
                       "source's keyframes: the tracker's, else every 5 cm / 10 deg of motion)")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::Int(1, 100000));
   auto* map_det = map_cmd->add_option("--detector", map.detector,
                                       "TUM, bag or live: detect with FastestDet through OpenCV DNN: onnx = the shipped "
                                       "assets/detector/FastestDet.onnx, or a path to a model")
                       ->excludes(map_scene);
   map_cmd->add_option("--detections", map.detections, "TUM or bag: folder of detection files <rgb timestamp>.txt")
-      ->check(CLI::ExistingDirectory)
+      ->check(checks::Folder())
       ->excludes(map_scene)
       ->excludes(map_det);
   map_cmd->add_option("--intrinsics", map.intrinsics,
@@ -212,15 +247,18 @@ int run_cli(int argc, char** argv) {
                       "camera info; live the device's field of view)")
       ->excludes(map_scene);
   map_cmd->add_option("--stride", map.stride, "TUM or bag: use every n-th frame")
-      ->check(CLI::PositiveNumber)->excludes(map_scene);
+      ->check(checks::Int(1, 100000))->excludes(map_scene);
   map_cmd->add_option("--truth", map.truth,
                       "Recorded input: true objects (YAML, docs/formats.md) in the ground-truth trajectory's frame;\n"
                       "scores the map (metrics.json), tracked maps aligned to the ground truth first")
+      ->check(checks::File())
       ->excludes(map_scene);
   map_cmd->add_option("--max-frames", map.max_frames, "TUM, bag or live: at most this many frames (0 = all)")
+      ->check(checks::Int(0, 10000000))
       ->excludes(map_scene);
   map_cmd->add_flag("--no-noise", map.no_noise, "Simulator: turn the sensor and detector noise off");
-  map_cmd->add_option("--seed", map.seed, "Seed of the noise, the tracker and the mapper (default: the scene's)");
+  map_cmd->add_option("--seed", map.seed, "Seed of the noise, the tracker and the mapper (default: the scene's)")
+      ->check(checks::Seed());
   map_cmd->add_option("--out", map.out, "Output folder (created)")->required();
   add_detector_model(map_cmd, &map.detector_model);
 
@@ -236,11 +274,11 @@ int run_cli(int argc, char** argv) {
       "cuboid or cylinder from its points and the RANSAC table plane (shape chosen geometrically), and score\n"
       "it by 3D IoU with the tight upright box of its points: writes fit.json, fit.md, run.json");
   fitc_cmd->add_option("--pcd", fitc.pcd, "PCD files with fields label x y z [rgba] (ascii, binary or binary_compressed)")
-      ->required()->expected(1, -1);
+      ->required()->expected(1, -1)->check(checks::File());
   fitc_cmd->add_flag("--raw-labels", fitc.raw_labels,
                      "Every label > 0 is one object and the plane comes from every point (default: the mOSD "
                      "scheme: 0 invalid, 1-9 table, 10k..10k+9 parts of object k)");
-  fitc_cmd->add_option("--seed", fitc.seed, "Seed of the isolation forest (default 1)");
+  fitc_cmd->add_option("--seed", fitc.seed, "Seed of the isolation forest (default 1)")->check(checks::Seed());
   fitc_cmd->add_option("--out", fitc.out, "Output folder (created)")->required();
 
   // explore
@@ -254,25 +292,28 @@ int run_cli(int argc, char** argv) {
   add_config_option(expl_cmd, expl, read_explore_config,
                     "YAML file (or a run.json) with explore's config: scene, noise, noise_seed and exploration: "
                     "{strategy, seed, steps, ...} (docs/pipeline.md); flags given beside it win");
-  expl_cmd->add_option("--scene", expl.scene, "Scene YAML file (required unless --config names one)");
+  expl_cmd->add_option("--scene", expl.scene, "Scene YAML file (required unless --config names one)")->check(checks::File());
   expl_cmd->add_option("--strategy", expl.exploration.strategy,
                        "object (next-best view by observation completeness), random, coverage (lawn-mower "
                        "sweep) or init (the four init views only)")
       ->capture_default_str();
   auto* expl_seed = expl_cmd->add_option("--seed", expl.exploration.seed,
                                          "Seed of the strategy, tracker, mapper, encoders and sensor noise")
-                        ->check(CLI::NonNegativeNumber);
+                        ->check(checks::Seed());
   expl_cmd->add_option("--steps", expl.exploration.steps, "NBV step budget after the four init views")
+      ->check(checks::Int(0, 1000))
       ->capture_default_str();
   auto* expl_spacing =
       expl_cmd->add_option("--frame-spacing", expl.exploration.frame_spacing_m,
                            "A frame every this much camera travel, m (or 2 rad per m of it of camera turn)")
+          ->check(checks::RealAbove(0.0, 10.0, "m"))
           ->capture_default_str();
   expl_cmd->add_flag("--occlusion-penalty", expl.exploration.occlusion_penalty,
                      "object: the (1 - R_IoU)-weighted utility");
   expl_cmd->add_option("--travel-scale", expl.exploration.travel_scale_m,
                        "object: rank views by f exp(-travel / SCALE), travel the camera's straight-line move, m "
                        "(beyond the paper; 0: by f alone)")
+      ->check(checks::Real(0.0, 100.0, "m"))
       ->capture_default_str();
   expl.exploration.follow_leads = true;  // the object strategy's default since issue 17 (docs/explore.md)
   expl_cmd->add_flag("--leads,!--no-leads", expl.exploration.follow_leads,
@@ -281,6 +322,7 @@ int run_cli(int argc, char** argv) {
                      "waits for them (beyond SPEC 4 and the paper)");
   expl_cmd->add_option("--collision-margin", expl.exploration.collision_margin_m,
                        "The map's objects grow by this in the arm's collision scene, m")
+      ->check(checks::Real(0.0, 0.5, "m"))
       ->capture_default_str();
   expl_cmd->add_flag("--no-noise", [&expl](int64_t) { expl.noise = false; }, "Turn the sensor and detector noise off");
   expl_cmd->add_option("--out", expl.out, "Output folder (created)")->required();
@@ -297,11 +339,16 @@ int run_cli(int argc, char** argv) {
                     "and exploration: {steps, follow_leads, ...} (each run sets its strategy and seed); flags "
                     "beside it win");
   bench_cmd->add_option("--scenes", bench.scenes, "Folder of scene YAML files (or one file; required unless --config "
-                                                  "names them)");
+                                                  "names them)")
+      ->check(checks::FileOrFolder());
   bench_cmd->add_option("--strategies", bench.strategies, "Comma-separated strategies")->capture_default_str();
-  bench_cmd->add_option("--seeds", bench.seeds, "Seeds 1..N per scene and strategy")->capture_default_str();
-  bench_cmd->add_option("--jobs", bench.jobs, "Workers at once")->capture_default_str();
-  bench_cmd->add_option("--steps", bench.exploration.steps, "NBV step budget")->capture_default_str();
+  bench_cmd->add_option("--seeds", bench.seeds, "Seeds 1..N per scene and strategy")
+      ->check(checks::Int(1, 10000))
+      ->capture_default_str();
+  bench_cmd->add_option("--jobs", bench.jobs, "Workers at once")->check(checks::Int(1, 256))->capture_default_str();
+  bench_cmd->add_option("--steps", bench.exploration.steps, "NBV step budget")
+      ->check(checks::Int(0, 1000))
+      ->capture_default_str();
   bench.exploration.follow_leads = true;
   bench_cmd->add_flag("--leads,!--no-leads", bench.exploration.follow_leads,
                       "object runs follow leads (the default; --no-leads: the paper's strategy; explore --leads)");
@@ -318,11 +365,17 @@ int run_cli(int argc, char** argv) {
       "detector-stats",
       "FastestDet on the renders against the true boxes: stats.json, stats.md and the fitted jitter model\n"
       "(detector.yaml, a scene's detector: block)");
-  dstats_cmd->add_option("--scenes", dstats.scenes, "Scene YAML file or folder of them (repeatable)");
+  dstats_cmd->add_option("--scenes", dstats.scenes, "Scene YAML file or folder of them (repeatable)")
+      ->check(checks::FileOrFolder());
   dstats_cmd->add_option("--views", dstats.views, "init: the four init views; random: those and N random views")
+      ->check(CLI::IsMember({"init", "random"}))
       ->capture_default_str();
-  dstats_cmd->add_option("--views-per-scene", dstats.views_per_scene, "N random views per scene")->capture_default_str();
-  dstats_cmd->add_option("--seed", dstats.seed, "Seed of the random views and the sensor noise")->capture_default_str();
+  dstats_cmd->add_option("--views-per-scene", dstats.views_per_scene, "N random views per scene")
+      ->check(checks::Int(0, 10000))
+      ->capture_default_str();
+  dstats_cmd->add_option("--seed", dstats.seed, "Seed of the random views and the sensor noise")
+      ->check(checks::Seed())
+      ->capture_default_str();
   dstats_cmd->add_option("--classes", dstats.classes,
                          "Class map for every scene, \"detector name:scene class,...\" (e.g. \"cup:cup,book:box\"); "
                          "default: each scene's detector.classes");
@@ -336,7 +389,8 @@ int run_cli(int argc, char** argv) {
       "from the shards' manifests and run folders, as one bench would write them");
   bmerge_cmd->add_option("--out", bmerge.out, "Output folder (created)")->required();
   bmerge_cmd->add_option("shards", bmerge.shards, "The shards' --out folders (or their shard-K-of-N.json files)")
-      ->required();
+      ->required()
+      ->check(checks::FileOrFolder());
 
   // grasp
   GraspOptions grasp;
@@ -346,12 +400,20 @@ int run_cli(int argc, char** argv) {
       "side grasp, reachable and collision-free), run in a Bullet world of the scene's true objects with the\n"
       "gripper's fingers under a force limit (lift 10 cm, hold 2 s); the map updates after each pick. Writes\n"
       "grasp.json (success_rate, trials, per object successes / failures with reasons), grasp.md, run.json");
-  grasp_cmd->add_option("--scene", grasp.scene, "Scene YAML file (the truth the picks run against)")->required();
-  grasp_cmd->add_option("--map", grasp.map, "Object map (RUN/map.json of explore or map)");
+  grasp_cmd->add_option("--scene", grasp.scene, "Scene YAML file (the truth the picks run against)")
+      ->required()
+      ->check(checks::File());
+  grasp_cmd->add_option("--map", grasp.map, "Object map (RUN/map.json of explore or map)")->check(checks::File());
   grasp_cmd->add_option("--explore", grasp.explore, "Explore first for the map: object or init");
-  grasp_cmd->add_option("--trials", grasp.trials, "Pick rounds (each with its own joint noise)")->capture_default_str();
-  grasp_cmd->add_option("--seed", grasp.seed, "Seed of the joint noise (and the exploration)")->capture_default_str();
-  grasp_cmd->add_option("--force", grasp.force_n, "Finger force limit, N")->capture_default_str();
+  grasp_cmd->add_option("--trials", grasp.trials, "Pick rounds (each with its own joint noise)")
+      ->check(checks::Int(1, 1000))
+      ->capture_default_str();
+  grasp_cmd->add_option("--seed", grasp.seed, "Seed of the joint noise (and the exploration)")
+      ->check(checks::Seed())
+      ->capture_default_str();
+  grasp_cmd->add_option("--force", grasp.force_n, "Finger force limit, N")
+      ->check(checks::RealAbove(0.0, 1000.0, "N"))
+      ->capture_default_str();
   grasp_cmd->add_option("--out", grasp.out, "Output folder (created)")->required();
 
   // session
@@ -364,18 +426,29 @@ int run_cli(int argc, char** argv) {
       "the wrist camera re-observes each placed object. Writes wrist.mp4 and observer.mp4 (AR, arm drawn),\n"
       "wrist_sheet.png, observer_sheet.png, map_before.json/.glb, map_after.json/.glb, session.json,\n"
       "report.md and run.json. Exit 0 when the task succeeds");
-  session_cmd->add_option("--scene", session.scene, "Scene YAML file")->capture_default_str();
+  session_cmd->add_option("--scene", session.scene, "Scene YAML file")->check(checks::File())->capture_default_str();
   session_cmd->add_option("--task", session.task, "pick | blocks-into-cup | sort-cups | sort-bottles")
       ->capture_default_str();
-  session_cmd->add_option("--model", session.models, "glTF/glb model (repeatable: one virtual model each)")->required();
+  session_cmd->add_option("--model", session.models, "glTF/glb model (repeatable: one virtual model each)")
+      ->required()
+      ->check(checks::File());
   session_cmd->add_option("--drop", session.drop,
                           "\"x y z\" (m): where a model is dropped (repeatable; the first models; the rest are put on\n"
                           "the first task object, beside it, then on free desk spots)");
-  session_cmd->add_option("--size", session.size_m, "Each model's longest horizontal extent, m")->capture_default_str();
-  session_cmd->add_option("--density", session.density, "Virtual models' density, kg/m^3")->capture_default_str();
-  session_cmd->add_option("--steps", session.steps, "NBV step budget of the exploration")->capture_default_str();
-  session_cmd->add_option("--seed", session.seed, "Seed of the exploration, the sensor noise and the joint noise");
-  session_cmd->add_option("--fps", session.fps, "Video frames per simulated second")->capture_default_str();
+  session_cmd->add_option("--size", session.size_m, "Each model's longest horizontal extent, m")
+      ->check(checks::RealAbove(0.0, 2.0, "m"))
+      ->capture_default_str();
+  session_cmd->add_option("--density", session.density, "Virtual models' density, kg/m^3")
+      ->check(checks::RealAbove(0.0, 100000.0, "kg/m^3"))
+      ->capture_default_str();
+  session_cmd->add_option("--steps", session.steps, "NBV step budget of the exploration")
+      ->check(checks::Int(0, 1000))
+      ->capture_default_str();
+  session_cmd->add_option("--seed", session.seed, "Seed of the exploration, the sensor noise and the joint noise")
+      ->check(checks::Seed());
+  session_cmd->add_option("--fps", session.fps, "Video frames per simulated second")
+      ->check(checks::RealAbove(0.0, 240.0))
+      ->capture_default_str();
   session_cmd->add_flag("--window", session.window, "Show the observer view in a GLFW window (needs a display)");
   session_cmd->add_option("--out", session.out, "Output folder (created)")->required();
   add_detector_model(session_cmd, &session.detector_model);
@@ -388,13 +461,21 @@ int run_cli(int argc, char** argv) {
       "sort-bottles; goals from the map's classes and sizes, grasps and places checked with IK and collision,\n"
       "run in a Bullet world of the true objects (hollow cups), the goals checked there. Writes place.json\n"
       "(task, success, per goal), place.md, run.json and place.mp4 (or place.avi). Exit 0 on success");
-  place_cmd->add_option("--scene", place.scene, "Scene YAML file (the truth the task runs against)")->required();
+  place_cmd->add_option("--scene", place.scene, "Scene YAML file (the truth the task runs against)")
+      ->required()
+      ->check(checks::File());
   place_cmd->add_option("--task", place.task, "blocks-into-cup | sort-cups | sort-bottles")->required();
-  place_cmd->add_option("--map", place.map, "Object map (RUN/map.json of explore or map)");
+  place_cmd->add_option("--map", place.map, "Object map (RUN/map.json of explore or map)")->check(checks::File());
   place_cmd->add_option("--explore", place.explore, "Explore first for the map: object or init");
-  place_cmd->add_option("--seed", place.seed, "Seed of the joint noise (and the exploration)")->capture_default_str();
-  place_cmd->add_option("--force", place.force_n, "Finger force limit, N")->capture_default_str();
-  place_cmd->add_option("--fps", place.fps, "Video frames per simulated second")->capture_default_str();
+  place_cmd->add_option("--seed", place.seed, "Seed of the joint noise (and the exploration)")
+      ->check(checks::Seed())
+      ->capture_default_str();
+  place_cmd->add_option("--force", place.force_n, "Finger force limit, N")
+      ->check(checks::RealAbove(0.0, 1000.0, "N"))
+      ->capture_default_str();
+  place_cmd->add_option("--fps", place.fps, "Video frames per simulated second")
+      ->check(checks::RealAbove(0.0, 240.0))
+      ->capture_default_str();
   place_cmd->add_option("--out", place.out, "Output folder (created)")->required();
 
   // ar
@@ -405,18 +486,26 @@ int run_cli(int argc, char** argv) {
       "(--fixed), hidden by and colliding with the map's objects (Bullet), seen by the simulated camera on a\n"
       "new arc (or the run's trajectory). Writes the video (H.264 .mp4, else MJPG .avi), <stem>_sheet.png\n"
       "(8 frames) and run.json; --window also shows it in a GLFW window (needs DISPLAY, e.g. xvfb-run)");
-  ar_cmd->add_option("--run", arc.run, "Run folder of explore/map: map.json, run.json (its --scene)");
-  ar_cmd->add_option("--scene", arc.scene, "Scene YAML file (default: the run's)");
-  ar_cmd->add_option("--map", arc.map, "Object map JSON (default: RUN/map.json)");
-  ar_cmd->add_option("--model", arc.model, "glTF model (.glb or .gltf)")->required();
+  ar_cmd->add_option("--run", arc.run, "Run folder of explore/map: map.json, run.json (its --scene)")
+      ->check(checks::Folder());
+  ar_cmd->add_option("--scene", arc.scene, "Scene YAML file (default: the run's)")->check(checks::File());
+  ar_cmd->add_option("--map", arc.map, "Object map JSON (default: RUN/map.json)")->check(checks::File());
+  ar_cmd->add_option("--model", arc.model, "glTF model (.glb or .gltf)")->required()->check(checks::File());
   ar_cmd->add_option("--drop", arc.drop, "\"x y z\" (m): release a model there (repeatable)");
   ar_cmd->add_option("--place", arc.place, "\"x y\" (m): a model resting on the desk (repeatable)");
   ar_cmd->add_option("--fixed", arc.fixed, "\"x y z\" (m): a model fixed in space (repeatable)");
-  ar_cmd->add_option("--size", arc.size_m, "Longest horizontal extent of the model, m")->capture_default_str();
-  ar_cmd->add_option("--yaw", arc.yaw_deg, "Yaw of the models about world z, deg")->capture_default_str();
-  ar_cmd->add_option("--density", arc.density, "Density of the models, kg/m^3")->capture_default_str();
-  ar_cmd->add_option("--frames", arc.frames, "Frames to render")->capture_default_str();
+  ar_cmd->add_option("--size", arc.size_m, "Longest horizontal extent of the model, m")
+      ->check(checks::RealAbove(0.0, 2.0, "m"))
+      ->capture_default_str();
+  ar_cmd->add_option("--yaw", arc.yaw_deg, "Yaw of the models about world z, deg")
+      ->check(checks::Real(-360.0, 360.0, "deg"))
+      ->capture_default_str();
+  ar_cmd->add_option("--density", arc.density, "Density of the models, kg/m^3")
+      ->check(checks::RealAbove(0.0, 100000.0, "kg/m^3"))
+      ->capture_default_str();
+  ar_cmd->add_option("--frames", arc.frames, "Frames to render")->check(checks::Int(1, 10000))->capture_default_str();
   ar_cmd->add_option("--fps", arc.fps, "Frames per second (the physics step per frame is 1/fps)")
+      ->check(checks::RealAbove(0.0, 240.0))
       ->capture_default_str();
   ar_cmd->add_option("--path", arc.path, "Camera: orbit (a new arc around the models) or run (RUN/trajectory.tum)")
       ->capture_default_str();
@@ -426,12 +515,15 @@ int run_cli(int argc, char** argv) {
   ar_cmd->add_flag("--wireframe", arc.wireframe, "Draw the map's solids as lines");
   ar_cmd->add_flag("--window", arc.window, "Show the frames in a GLFW window as well");
   ar_cmd->add_flag("--no-noise", arc.no_noise, "Turn the camera's sensor noise off");
-  ar_cmd->add_option("--seed", arc.seed, "Seed of the sensor noise");
-  ar_cmd->add_option("--out", arc.out, "Video file (ar.mp4)")->required();
+  ar_cmd->add_option("--seed", arc.seed, "Seed of the sensor noise")->check(checks::Seed());
+  ar_cmd->add_option("--out", arc.out, "Video file (ar.mp4), or an existing folder for FOLDER/ar.mp4")->required();
   // ar over recorded frames (app/ar_recorded.hpp)
   auto* ar_tum = ar_cmd->add_option("--tum", arc.tum, "Recorded TUM RGB-D folder: AR over its frames, one output "
-                                                      "frame per input frame (mapped from them unless --map)");
-  auto* ar_bag = ar_cmd->add_option("--bag", arc.bag.file, "A ROS 1 bag instead (docs/formats.md)")->excludes(ar_tum);
+                                                      "frame per input frame (mapped from them unless --map)")
+                     ->check(checks::Folder());
+  auto* ar_bag = ar_cmd->add_option("--bag", arc.bag.file, "A ROS 1 bag instead (docs/formats.md)")
+                     ->check(checks::File())
+                     ->excludes(ar_tum);
   add_bag_options(ar_cmd, ar_bag, &arc.bag);
   auto* ar_live = ar_cmd->add_option("--live", arc.live_device,
                                      "A live OpenNI2 camera instead (until Ctrl-C; tracked poses): the first (no "
@@ -440,12 +532,13 @@ int run_cli(int argc, char** argv) {
                       ->excludes(ar_tum)
                       ->excludes(ar_bag);
   ar_cmd->add_option("--intrinsics", arc.intrinsics, "Recorded frames: fr1|fr2|fr3|fx,fy,cx,cy");
-  ar_cmd->add_option("--stride", arc.stride, "Recorded frames: use every n-th frame")->check(CLI::PositiveNumber);
-  ar_cmd->add_option("--max-frames", arc.max_frames, "Recorded frames: at most this many (0 = all)");
+  ar_cmd->add_option("--stride", arc.stride, "Recorded frames: use every n-th frame")->check(checks::Int(1, 100000));
+  ar_cmd->add_option("--max-frames", arc.max_frames, "Recorded frames: at most this many (0 = all)")
+      ->check(checks::Int(0, 10000000));
   ar_cmd->add_option("--detector", arc.detector, "Recorded frames: FastestDet for the map: onnx (default) or a model path")
       ;
   ar_cmd->add_option("--detections", arc.detections, "TUM or bag: folder of detection files instead of the detector")
-      ;
+      ->check(checks::Folder());
   ar_cmd->add_option("--poses", arc.poses, "Recorded frames: tracked (default) or groundtruth (a TUM folder's groundtruth.txt, a bag's --groundtruth)");
   ar_cmd->add_option("--place-on-table", arc.place_on_table,
                      "\"u v\": a model resting on the table at pixel (u, v) of the first frame (repeatable)")
@@ -457,8 +550,8 @@ int run_cli(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = cli.exit(e);
-    return code == 0 ? kExitOk : kExitBadInput;
+    if (e.get_exit_code() == 0) return cli.exit(e) == 0 ? kExitOk : kExitBadInput;  // --help, --version
+    return print_parse_error(cli, e, argc, argv);
   }
 
   auto logger = spdlog::stderr_color_mt("activemap");
@@ -472,7 +565,7 @@ int run_cli(int argc, char** argv) {
       std::fprintf(stderr, "activemap render: give one of --camera, --look-at or --views\n");
       return kExitBadInput;
     }
-    return run_render(render);
+    return run_with_output("render", &render.out, OutputKind::folder, [&] { return run_render(render); });
   }
   if (*arm_cmd) {
     if (!arm.report && arm.view.empty()) {
@@ -496,7 +589,7 @@ int run_cli(int argc, char** argv) {
       std::fprintf(stderr, "activemap track: --intrinsics needs --tum, --bag or --live\n");
       return kExitBadInput;
     }
-    return run_track(track);
+    return run_with_output("track", &track.out, OutputKind::folder, [&] { return run_track(track); });
   }
   if (*map_cmd) {
     map.live = map_live->count() > 0;
@@ -505,14 +598,15 @@ int run_cli(int argc, char** argv) {
       std::fprintf(stderr, "activemap map: --detector, --intrinsics and --max-frames need --tum, --bag or --live\n");
       return kExitBadInput;
     }
-    return run_map(map);
+    return run_with_output("map", &map.out, OutputKind::folder, [&] { return run_map(map); });
   }
   if (*devices_cmd) return run_devices();
-  if (*fitc_cmd) return run_fit_clouds(fitc);
+  if (*fitc_cmd)
+    return run_with_output("fit-clouds", &fitc.out, OutputKind::folder, [&] { return run_fit_clouds(fitc); });
   if (*expl_cmd) {
     if (expl_seed->count() > 0) expl.noise_seed = expl.exploration.seed;  // --seed seeds the sensor noise too
     if (expl_spacing->count() > 0) expl.exploration.frame_turn_rad = 2.0 * expl.exploration.frame_spacing_m;
-    return run_explore(expl);
+    return run_with_output("explore", &expl.out, OutputKind::folder, [&] { return run_explore(expl); });
   }
   if (*bench_cmd) {
     if (bench.scenes.empty()) {
@@ -523,16 +617,19 @@ int run_cli(int argc, char** argv) {
       std::fprintf(stderr, "activemap bench: --shard '': give K/N, shard K of N (e.g. --shard 1/4)\n");
       return kExitBadInput;
     }
-    return run_bench(bench);
+    return run_with_output("bench", &bench.out, OutputKind::folder, [&] { return run_bench(bench); });
   }
-  if (*bmerge_cmd) return run_bench_merge(bmerge);
-  if (*dstats_cmd) return run_detector_stats(dstats);
-  if (*grasp_cmd) return run_grasp(grasp);
-  if (*place_cmd) return run_place(place);
-  if (*session_cmd) return run_session(session);
+  if (*bmerge_cmd)
+    return run_with_output("bench-merge", &bmerge.out, OutputKind::folder, [&] { return run_bench_merge(bmerge); });
+  if (*dstats_cmd)
+    return run_with_output("detector-stats", &dstats.out, OutputKind::folder, [&] { return run_detector_stats(dstats); });
+  if (*grasp_cmd) return run_with_output("grasp", &grasp.out, OutputKind::folder, [&] { return run_grasp(grasp); });
+  if (*place_cmd) return run_with_output("place", &place.out, OutputKind::folder, [&] { return run_place(place); });
+  if (*session_cmd)
+    return run_with_output("session", &session.out, OutputKind::folder, [&] { return run_session(session); });
   if (*ar_cmd) {
     arc.live = ar_live->count() > 0;
-    return run_ar(arc);
+    return run_with_output("ar", &arc.out, OutputKind::file, [&] { return run_ar(arc); });
   }
   return kExitBadInput;
 }

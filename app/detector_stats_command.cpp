@@ -19,6 +19,7 @@
 #include "activemap/slam/nbv/init_views.hpp"
 #include "commands.hpp"
 #include "run_info.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 
@@ -202,7 +203,7 @@ int run_detector_stats(const DetectorStatsOptions& o) {
                     {"fastestdet_per_frame_1_thread", ms_one / 1000.0},
                     {"fastestdet_per_frame_default_threads", ms_default / 1000.0}};
   write_run_info(o.out, info);
-  std::printf("%d frames of %zu scenes -> %s%s%s", frames, files.size(), o.out.c_str(), timing,
+  std::printf("%d frames of %zu scenes -> %s%s%s", frames, files.size(), shown_path(o.out).c_str(), timing,
               hw::sim::detector_yaml(fitted).c_str());
   return kExitOk;
 }

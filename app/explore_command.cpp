@@ -20,6 +20,7 @@
 #include "run_info.hpp"
 #include "scene_exploration.hpp"
 #include "scene_input.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 
@@ -124,7 +125,7 @@ void write_explore_run(const std::filesystem::path& out, const hw::sim::Scene& s
                 r.arm_hits);
   std::printf("wrote %s/{map.json, map.glb, overlay.png, metrics.json, metrics.md, trajectory.tum, views.json, "
               "report.md, top_view.png, entropy.png, object_history.csv, object_history.png, run.json}\n",
-              out.c_str());
+              shown_path(out).c_str());
 }
 
 }  // namespace activemap::app

@@ -23,6 +23,7 @@
 #include "activemap/slam/plane/table_plane_fit.hpp"
 #include "commands.hpp"
 #include "run_info.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 
@@ -303,7 +304,7 @@ int run_fit_clouds(const FitCloudsOptions& o) {
     return kExitFailure;
   }
   std::printf("%d of %d objects fitted in %zu clouds: mean 3D IoU %.3f\n", iou_n, objects_total, clouds.size(), mean);
-  std::printf("wrote %s/{fit.json, fit.md, run.json}\n", o.out.c_str());
+  std::printf("wrote %s/{fit.json, fit.md, run.json}\n", shown_path(o.out).c_str());
   return iou_n > 0 ? kExitOk : kExitFailure;
 }
 

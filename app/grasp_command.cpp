@@ -18,6 +18,7 @@
 #include "activemap/pipeline/options_io.hpp"
 #include "run_info.hpp"
 #include "scene_input.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 namespace {
@@ -210,7 +211,7 @@ int run_grasp(const GraspOptions& o) {
   std::printf("grasp: %s: success %.1f %% (%d / %d), objects that fit the gripper %.1f %% (%d / %d), %d trial(s)\n",
               scene->file.filename().c_str(), 100.0 * rate, succ, total, 100.0 * rate_fit, succ_fit, total_fit,
               o.trials);
-  std::printf("wrote %s/{grasp.json, grasp.md, run.json}\n", o.out.c_str());
+  std::printf("wrote %s/{grasp.json, grasp.md, run.json}\n", shown_path(o.out).c_str());
   return kExitOk;
 }
 

@@ -36,6 +36,7 @@
 #include "scene_input.hpp"
 #include "truth_input.hpp"
 #include "tum_input.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 
@@ -261,7 +262,7 @@ int run_map(const MapOptions& o) {
   info.wall_s = seconds_since(t0);
   info.timings_s = result.timings_s;
   write_run_info(o.out, info);
-  std::printf("wrote %s/{%s, run.json}\n", o.out.c_str(), written.c_str());
+  std::printf("wrote %s/{%s, run.json}\n", shown_path(o.out).c_str(), written.c_str());
   return kExitOk;
 }
 

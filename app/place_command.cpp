@@ -22,6 +22,7 @@
 #include "activemap/pipeline/options_io.hpp"
 #include "run_info.hpp"
 #include "scene_input.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 namespace {
@@ -202,7 +203,7 @@ int run_place(const PlaceOptions& o) {
               check->success ? "success" : "failed", done, run->goals.size(),
               *task == hw::grasp::PlaceTask::kBlocksIntoCup ? "" : check->order_ok ? ", order right" : ", order wrong",
               info.wall_s);
-  std::printf("wrote %s/{place.json, place.md, run.json, %s, place_sheet.png}\n", o.out.c_str(),
+  std::printf("wrote %s/{place.json, place.md, run.json, %s, place_sheet.png}\n", shown_path(o.out).c_str(),
               video->writer().path().filename().c_str());
   return check->success ? kExitOk : kExitFailure;
 }

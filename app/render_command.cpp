@@ -15,6 +15,7 @@
 #include "scene_input.hpp"
 #include "number_list.hpp"
 #include "run_info.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 
@@ -71,7 +72,7 @@ int run_render(const RenderOptions& o) {
     const std::filesystem::path dir =
         poses.size() == 1 ? o.out : o.out / ("view_" + std::string(i < 10 ? "0" : "") + std::to_string(i));
     hw::sim::write_sim_frame(dir, scene, f);
-    spdlog::info("view {}/{}: {} detections -> {}", i + 1, poses.size(), f.detections.size(), dir.string());
+    spdlog::info("view {}/{}: {} detections -> {}", i + 1, poses.size(), f.detections.size(), shown_path(dir).string());
   }
   const auto t2 = std::chrono::steady_clock::now();
   RunInfo info;
@@ -81,7 +82,7 @@ int run_render(const RenderOptions& o) {
   info.timings_s = {{"setup", std::chrono::duration<double>(t1 - t0).count()},
                     {"render_and_write", std::chrono::duration<double>(t2 - t1).count()}};
   write_run_info(o.out, info);
-  std::printf("wrote %zu view%s to %s\n", poses.size(), poses.size() == 1 ? "" : "s", o.out.c_str());
+  std::printf("wrote %zu view%s to %s\n", poses.size(), poses.size() == 1 ? "" : "s", shown_path(o.out).c_str());
   return kExitOk;
 }
 

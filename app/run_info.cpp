@@ -20,6 +20,14 @@ void set_command_line(int argc, char** argv) {
 }
 void set_command_line(std::vector<std::string> argv) { args() = std::move(argv); }
 const std::vector<std::string>& command_line() { return args(); }
+std::string command_name() {
+  const auto& a = args();
+  for (size_t i = 1; i < a.size(); ++i) {
+    if (a[i].empty() || a[i][0] == '-') continue;
+    return a[i] == "scene" && i + 1 < a.size() ? "scene " + a[i + 1] : a[i];
+  }
+  return "";
+}
 
 void write_run_info(const std::filesystem::path& dir, const RunInfo& info) {
   nlohmann::json j;

@@ -22,6 +22,8 @@ struct RunInfo {
 void set_command_line(int argc, char** argv);
 void set_command_line(std::vector<std::string> argv);
 const std::vector<std::string>& command_line();
+// The subcommand of the command line ("render", "scene check"), for messages; "" when none.
+std::string command_name();
 void write_run_info(const std::filesystem::path& dir, const RunInfo& info);
 
 }  // namespace activemap::app

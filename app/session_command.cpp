@@ -42,6 +42,7 @@
 #include "scene_exploration.hpp"
 #include "scene_input.hpp"
 #include "session_placements.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 namespace {
@@ -502,7 +503,7 @@ int run_session(const SessionOptions& o) {
               map_before.objects.size(), map_after.objects.size(), vs.frames, info.wall_s);
   std::printf("wrote %s/{explore/, map_before.json, map_after.json, %s, %s, wrist_sheet.png, observer_sheet.png, "
               "session.json, report.md, run.json}\n",
-              o.out.c_str(), video->wrist().path().filename().c_str(), video->observer().path().filename().c_str());
+              shown_path(o.out).c_str(), video->wrist().path().filename().c_str(), video->observer().path().filename().c_str());
   return task_success ? kExitOk : kExitFailure;
 }
 

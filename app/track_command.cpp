@@ -22,6 +22,7 @@
 #include "scene_input.hpp"
 #include "track_outputs.hpp"
 #include "tum_input.hpp"
+#include "output_folder.hpp"
 
 namespace activemap::app {
 
@@ -164,7 +165,7 @@ int run_track(const TrackOptions& o) {
                     {"ba_ms_median", summary.ba_ms_median / 1e3}};
   write_run_info(o.out, info);
   std::printf("%d frames, %d with a pose (%s); wrote %s/{%s, run.json}\n", summary.frames, summary.tracked_frames,
-              poses->c_str(), o.out.c_str(), written.c_str());
+              poses->c_str(), shown_path(o.out).c_str(), written.c_str());
   return summary.tracked_frames > 0 ? kExitOk : kExitFailure;
 }
 

@@ -457,6 +457,8 @@ SceneLoadResult load_scene(const std::filesystem::path& file) {
   if (auto n = top.node("camera")) read_camera(n, file, &errors, &scene.camera);
   if (auto n = top.node("sensor_noise")) read_noise(n, file, &errors, &scene.noise);
   if (auto n = top.node("arm")) read_arm(n, file, dir, &errors, &scene.arm);
+  // No arm: or no arm.urdf: the documented default arm (docs/formats.md), the Kinova MICO.
+  if (scene.arm.urdf.empty()) scene.arm.urdf = resolve_asset("robot/kinova_mico/urdf/m1n6s200_standalone.urdf", dir);
   if (auto n = top.node("detector")) read_detector(n, file, dir, &errors, &scene.detector);
   if (auto n = top.node("observer")) read_observer(n, file, &errors, &scene);
   else scene.observer = default_observer(scene.desk, scene.arm.T_world_base.translation());
