@@ -75,20 +75,28 @@ std::string path_kind(const std::string& path) {
   return "neither a file nor a folder";
 }
 
+namespace {
+// "expected WHAT, found PATH: KIND" (KIND "no such ..." when missing).
+std::string path_problem(const std::string& what, const std::string& path, const std::string& missing) {
+  std::string kind = path_kind(path);
+  if (kind == "no such file or folder") kind = missing;
+  std::string p = path.size() > 200 ? path.substr(0, 200) + "..." : path;
+  return "expected " + what + ", found " + (p.empty() ? "an empty path" : p + ": " + kind);
+}
+}  // namespace
+
 std::string check_regular_file(const std::string& path) {
-  const std::string kind = path_kind(path);
-  return kind == "a file" ? "" : "expected an existing file, found " + kind + " (" + found(path) + ")";
+  return path_kind(path) == "a file" ? "" : path_problem("an existing file", path, "no such file");
 }
 
 std::string check_folder(const std::string& path) {
-  const std::string kind = path_kind(path);
-  return kind == "a folder" ? "" : "expected an existing folder, found " + kind + " (" + found(path) + ")";
+  return path_kind(path) == "a folder" ? "" : path_problem("an existing folder", path, "no such folder");
 }
 
 std::string check_file_or_folder(const std::string& path) {
   const std::string kind = path_kind(path);
   return kind == "a file" || kind == "a folder" ? ""
-                                                : "expected an existing file or folder, found " + kind + " (" + found(path) + ")";
+                                                : path_problem("an existing file or folder", path, "no such folder or file");
 }
 
 std::string unknown_command_message(const std::string& given, const std::vector<std::string>& known) {

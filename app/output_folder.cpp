@@ -16,7 +16,6 @@
 #include <optional>
 
 #include "cli_checks.hpp"
-#include "commands.hpp"
 #include "run_info.hpp"
 
 namespace activemap::app {
@@ -24,6 +23,8 @@ namespace activemap::app {
 namespace fs = std::filesystem;
 
 namespace {
+// The exit statuses of app/commands.hpp (not included: it pulls in every room's headers).
+constexpr int kExitOk = 0, kExitFailure = 1, kExitBadInput = 2;
 
 // --- the signal side: fixed buffers, async-signal-safe calls only --------------------------
 char g_stage_path[PATH_MAX];    // absolute
@@ -71,8 +72,12 @@ void on_signal(int sig) {
   if (g_stage_set.load() && getpid() == g_owner.load()) {
     g_stage_set = false;
     // Renamed first: the command's other threads cannot add files to it any more.
-    const char* victim = rename(g_stage_path, g_doomed_path) == 0 ? g_doomed_path : g_stage_path;
-    remove_tree_at(AT_FDCWD, victim, 0);
+    // Again if a thread still writing made the folder anew meanwhile.
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      const char* victim = rename(g_stage_path, g_doomed_path) == 0 ? g_doomed_path : g_stage_path;
+      remove_tree_at(AT_FDCWD, victim, 0);
+      if (access(g_stage_path, F_OK) != 0) break;
+    }
   }
   errno = saved;
   struct sigaction sa {};
@@ -279,7 +284,7 @@ Result<OutputStage> begin_output(const fs::path& out, OutputKind kind, const std
     bool holds_input = inside(cwd, s.final_dir);
     for (const fs::path& in : inputs) {
       const fs::path a = normal_absolute(in);
-      if (a != s.final_dir && inside(a, s.final_dir)) holds_input = true;
+      if (inside(a, s.final_dir)) holds_input = true;  // bench-merge --out DIR DIR: the shards are in it
     }
     s.swap = !holds_input && (empty_folder(s.final_dir) || run_command_of(s.final_dir) == command);
   }
@@ -360,6 +365,7 @@ std::vector<fs::path> existing_paths_on_command_line() {
   const auto& argv = command_line();
   for (size_t i = 1; i < argv.size(); ++i) {
     std::string a = argv[i];
+    if (argv[i - 1] == "--out" || a.rfind("--out=", 0) == 0) continue;  // the output, not an input
     if (a.rfind("--", 0) == 0) {
       const auto eq = a.find('=');
       if (eq == std::string::npos) continue;

@@ -58,7 +58,8 @@ int run_with_output(const std::string& command, std::filesystem::path* out, Outp
 // the final folder (for the messages and run.json lines that name outputs).
 std::filesystem::path shown_path(const std::filesystem::path& p);
 
-// The paths named on the command line (app/run_info.hpp) that exist: a command's inputs.
+// The paths named on the command line (app/run_info.hpp) that exist, but --out's: a
+// command's inputs.
 std::vector<std::filesystem::path> existing_paths_on_command_line();
 
 }  // namespace activemap::app

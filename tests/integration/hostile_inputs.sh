@@ -20,7 +20,8 @@ mkdir -p "$IN"
 # --- inputs -------------------------------------------------------------------------------
 SCENE=assets/scenes/default.yaml
 MODEL=assets/models/glb/kenney/vehicle-truck-red.glb
-TUM=../shared/data/rgbd/tum_fr1_desk_9f
+TUM_SHARED=../shared/data/rgbd/tum_fr1_xyz_37f
+TUM=$IN/tum3  # its first three frames, without associations.txt (no warning)
 K=(--intrinsics fr1)  # the folder name would say so too, with a warning
 PCD=../shared/data/pointclouds/mOSD/test0.pcd
 garbage() { yes '}{[:,"x\\ 3e999 nan' | head -c "$1"; }
@@ -30,6 +31,8 @@ sed 's/size: \[0.6, 0.8\]/size: [1e300, 0.8]/' "$SCENE" > "$IN/huge_desk.yaml"
 { sed '/^objects:/,$d' "$SCENE"; echo "objects:";
   for i in $(seq 1 3000); do echo "  - {name: o$i, class: box, shape: cuboid, position: [0.4, 0.0], size: [0.01, 0.01, 0.01]}"; done; } > "$IN/many_objects.yaml"
 mkfifo "$IN/fifo"
+mkdir -p "$TUM"; ln -s "$PWD/$TUM_SHARED/rgb" "$TUM/rgb"; ln -s "$PWD/$TUM_SHARED/depth" "$TUM/depth"
+grep -v '^#' "$TUM_SHARED/rgb.txt" | head -n 3 > "$TUM/rgb.txt"; grep -v '^#' "$TUM_SHARED/depth.txt" | head -n 3 > "$TUM/depth.txt"
 mkdir -p "$IN/dir"
 echo hello > "$IN/file"
 "$BIN" -q map --scene "$SCENE" --views init --no-noise --out "$IN/run" > /dev/null 2>&1 ||
@@ -46,7 +49,7 @@ mkdir -p "$IN/tum_empty" "$IN/tum_garbage" "$IN/tum_missing" "$IN/det_garbage" "
 garbage 500 > "$IN/tum_garbage/rgb.txt"; garbage 500 > "$IN/tum_garbage/depth.txt"
 printf '1.0 rgb/none.png\n2.0 rgb/none2.png\n' > "$IN/tum_missing/rgb.txt"
 printf '1.0 depth/none.png\n2.0 depth/none2.png\n' > "$IN/tum_missing/depth.txt"
-for f in "$TUM"/rgb/*.png; do garbage 300 > "$IN/det_garbage/$(basename "${f%.png}").txt"; done
+for f in $(awk '{print $2}' "$TUM/rgb.txt"); do garbage 300 > "$IN/det_garbage/$(basename "${f%.png}").txt"; done
 garbage 400 > "$IN/shards_garbage/shard-1-of-2.json"
 garbage 400 > "$IN/run_garbage/run.json"; cp "$IN/map.json" "$IN/run_garbage/map.json"
 printf 'exploration: {frame_spacing_m: .nan}\n' > "$IN/config_nan.yaml"
@@ -156,6 +159,8 @@ bad track "${S[@]}" --path bogus --out @O@
 bad track "${S[@]}" --path orbit --frames 0 --out @O@
 bad track "${S[@]}" --path orbit --frames 1e12 --out @O@
 bad track "${S[@]}" --path orbit --frames 99999999 --out @O@
+bad track --live --out @O@  # no OpenNI2 camera on a test machine
+bad track --live 7 --intrinsics "1,2" --out @O@
 bad track --bag "$IN/fifo" --out @O@
 bad parser track --bag "$IN/empty.bag" --out @O@
 bad parser track --bag "$IN/garbage.bag" --out @O@
@@ -173,6 +178,7 @@ bad map "${S[@]}" --map-every nan --out @O@
 bad map "${S[@]}" --seed -5 --out @O@
 bad map "${S[@]}" --poses bogus --out @O@
 bad map "${S[@]}" --out "$IN/file"
+bad map --live --detector onnx --out @O@
 bad map --tum "$TUM" "${K[@]}" --stride 0 --detections "$IN/det_garbage" --out @O@
 bad map --tum "$TUM" "${K[@]}" --max-frames -2 --detections "$IN/det_garbage" --out @O@
 bad map --tum "$TUM" "${K[@]}" --detections "$IN/fifo" --out @O@
@@ -313,7 +319,7 @@ bad ar "${A[@]}" --drop "0.35 0.15 0.2" --out /dev/null
 bad ar --tum /no/such --model "$MODEL" --drop-on-table "320 240 0.1" --out @O@/ar.mp4
 bad ar --tum "$TUM" "${K[@]}" --model "$MODEL" --stride 0 --drop-on-table "320 240 0.1" --out @O@/ar.mp4
 bad ar --tum "$TUM" "${K[@]}" --model "$MODEL" --drop-on-table "320 nan 0.1" --out @O@/ar.mp4
-bad ar --tum "$TUM" "${K[@]}" --model "$MODEL" --drop-on-table "99999 240 0.1" --detections "$IN/dir" --out @O@/ar.mp4
+bad ar --tum "$TUM" "${K[@]}" --model "$MODEL" --drop-on-table "99999 240 0.1" --map "$IN/map.json" --out @O@/ar.mp4
 
 wait
 failed=0; known=0; FAILS=""; KNOWN=""

@@ -41,12 +41,14 @@ TEST(CliChecks, PathsByKind) {
   const auto fifo = dir.path() / "fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_EQ(check_regular_file(file.string()), "");
-  EXPECT_NE(check_regular_file(dir.path().string()).find("found a folder"), std::string::npos);
-  EXPECT_NE(check_regular_file(fifo.string()).find("found a FIFO"), std::string::npos);
-  EXPECT_NE(check_regular_file("/dev/null").find("found a device"), std::string::npos);
-  EXPECT_NE(check_regular_file((dir.path() / "none").string()).find("no such file"), std::string::npos);
+  EXPECT_NE(check_regular_file(dir.path().string()).find(": a folder"), std::string::npos);
+  EXPECT_NE(check_regular_file(fifo.string()).find("fifo: a FIFO"), std::string::npos);
+  EXPECT_NE(check_regular_file("/dev/null").find("/dev/null: a device"), std::string::npos);
+  EXPECT_EQ(check_regular_file((dir.path() / "none").string()),
+            "expected an existing file, found " + (dir.path() / "none").string() + ": no such file");
+  EXPECT_NE(check_folder((dir.path() / "none").string()).find("none: no such folder"), std::string::npos);
   EXPECT_EQ(check_folder(dir.path().string()), "");
-  EXPECT_NE(check_folder(file.string()).find("found a file"), std::string::npos);
+  EXPECT_NE(check_folder(file.string()).find(": a file"), std::string::npos);
   EXPECT_EQ(check_file_or_folder(file.string()), "");
   EXPECT_EQ(check_file_or_folder(dir.path().string()), "");
   EXPECT_NE(check_file_or_folder(fifo.string()), "");

@@ -91,6 +91,12 @@ TEST(OutputFolder, AFolderOfOtherFilesOrOfTheInputsIsMergedInto) {
     EXPECT_TRUE(fs::exists(out / "explore" / "map.json"));
     EXPECT_TRUE(fs::exists(out / "gt.json"));
   }
+  {  // the folder itself is an input (bench-merge --out DIR DIR): merged
+    auto s = begin_output(out, OutputKind::folder, "render", {out});
+    ASSERT_TRUE(s) << s.why();
+    EXPECT_FALSE(s->swap);
+    abandon_output(*s);
+  }
 }
 
 TEST(OutputFolder, AnAbandonedRunLeavesTheOldSetAndNoStage) {
