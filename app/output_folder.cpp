@@ -288,28 +288,41 @@ Result<OutputStage> begin_output(const fs::path& out, OutputKind kind, const std
     }
     s.swap = !holds_input && (empty_folder(s.final_dir) || run_command_of(s.final_dir) == command);
   }
-  fs::remove_all(s.stage_dir, ec);
-  if (!fs::create_directory(s.stage_dir, ec) || ec)
-    return Status::bad_input(option + " " + out.string() + ": cannot create a folder in " + parent.string() + " (" +
-                             ec.message() + ")");
   s.staged_out = kind == OutputKind::folder ? s.stage_dir : s.stage_dir / s.final_path.filename();
+  // The handler knows the stage before it exists: a signal in between removes it all the same.
   set_active(s, shown_dir);
+  fs::remove_all(s.stage_dir, ec);
+  if (!fs::create_directory(s.stage_dir, ec) || ec) {
+    const std::string why = ec.message();
+    abandon_output(s);
+    return Status::bad_input(option + " " + out.string() + ": cannot create a folder in " + parent.string() + " (" +
+                             why + ")");
+  }
   return s;
 }
 
 Status commit_output(const OutputStage& s) {
-  clear_active();  // a signal from here on leaves the stage to the next run's clean-up
+  // The handler stays armed through the rename and the swap: a signal before either removes
+  // the new set (the old one stays), after it the old one (now at the stage path).
   std::error_code ec;
   if (!fs::exists(s.final_dir, ec)) {
-    if (::rename(s.stage_dir.c_str(), s.final_dir.c_str()) == 0) return Status();
-    if (!fs::exists(s.final_dir, ec))  // not a folder made meanwhile: a real failure
+    if (::rename(s.stage_dir.c_str(), s.final_dir.c_str()) == 0) {
+      clear_active();
+      return Status();
+    }
+    if (!fs::exists(s.final_dir, ec)) {  // not a folder made meanwhile: a real failure
+      const int e = errno;
+      clear_active();
       return Status::failure("cannot move " + s.stage_dir.string() + " to " + s.final_dir.string() + ": " +
-                             errno_text(errno));
+                             errno_text(e));
+    }
   }
   if (s.swap && exchange(s.stage_dir, s.final_dir)) {
     fs::remove_all(s.stage_dir, ec);  // now the old set
+    clear_active();
     return Status();
   }
+  clear_active();  // entry by entry: a signal from here on leaves the rest to the next run's clean-up
   return merge_into(s.stage_dir, s.final_dir);
 }
 

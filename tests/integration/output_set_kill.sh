@@ -3,7 +3,7 @@
 # into the same --out and killed at seeded moments, SIGTERM and SIGKILL in turn. After every
 # attempt the folder must be the old complete set (byte for byte) or the new complete set
 # (the same files, run.json naming the attempt's seed); a SIGTERMed run leaves no stage
-# folder; a SIGKILLed run's stage is removed by the next run.
+# folder of its own; a SIGKILLed run's stage is removed by the next run that gets that far.
 # Usage: tests/integration/output_set_kill.sh BINARY [SEED [ATTEMPTS]]   (from the source root)
 set -u
 BIN=${1:?usage: output_set_kill.sh ACTIVEMAP_BINARY [SEED [ATTEMPTS]]}
@@ -41,7 +41,7 @@ for i in $(seq 1 "$ATTEMPTS"); do
   elif [ "$(names)" = "$NAMES" ] && [ "$(seed_of_set)" = "$seed" ]; then state=new; news=$((news + 1)); old=$now
   else state=MIXED; fail=1
   fi
-  stages=$(cd "$T" && ls -d views.partial-* views.old-* 2>/dev/null | tr '\n' ' ')
+  stages=$(cd "$T" && ls -d "views.partial-$pid" "views.partial-$pid.removing" 2>/dev/null | tr '\n' ' ')
   if [ "$sig" = TERM ] && [ -n "$stages" ]; then state="$state, stage left after SIGTERM: $stages"; fail=1; fi
   echo "attempt $i: SIG$sig after $delay_ms ms (exit $rc): $state"
 done
