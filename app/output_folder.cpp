@@ -263,7 +263,12 @@ Result<OutputStage> begin_output(const fs::path& out, OutputKind kind, const std
   const bool dir_exists = fs::is_directory(s.final_dir, ec);
   if (kind == OutputKind::file && fs::exists(fs::status(s.final_dir, ec)) && !dir_exists)
     return Status::bad_input(option + " " + out.string() + ": " + s.final_dir.string() + " is a file, not a folder");
-  for (const fs::path& d : dir_exists ? std::vector<fs::path>{parent, s.final_dir} : std::vector<fs::path>{parent})
+  // Where the stage goes (beside the folder, or inside it for a file output) and, when it exists,
+  // the folder itself must be writable.
+  std::vector<fs::path> writable{parent};
+  if (dir_exists) writable = kind == OutputKind::file ? std::vector<fs::path>{s.final_dir}
+                                                      : std::vector<fs::path>{parent, s.final_dir};
+  for (const fs::path& d : writable)
     if (::access(d.c_str(), W_OK) != 0)
       return Status::bad_input(option + " " + out.string() + ": the folder " + d.string() + " is not writable (" +
                                errno_text(errno) + ")");
