@@ -32,7 +32,8 @@ bool all_digits(const std::string& s, size_t from) {
 }  // namespace
 
 std::string check_int(const std::string& text, long long lo, long long hi) {
-  const std::string expected = "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  const std::string expected =
+      "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   const size_t from = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
   if (!all_digits(text, from)) return expected + ", found " + found(text);
   errno = 0;
@@ -51,10 +52,13 @@ std::string check_unsigned(const std::string& text) {
   return "";
 }
 
-std::string check_real(const std::string& text, double lo, double hi, bool lo_open, const std::string& unit) {
-  const std::string expected = "expected a finite number in " + std::string(lo_open ? "(" : "[") + number(lo) + ", " +
-                               number(hi) + "]" + (unit.empty() ? "" : " " + unit);
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return expected + ", found " + found(text);
+std::string check_real(const std::string& text, double lo, double hi, bool lo_open,
+                       const std::string& unit) {
+  const std::string expected = "expected a finite number in " + std::string(lo_open ? "(" : "[") +
+                               number(lo) + ", " + number(hi) + "]" +
+                               (unit.empty() ? "" : " " + unit);
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])))
+    return expected + ", found " + found(text);
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(text.c_str(), &end);
@@ -66,7 +70,8 @@ std::string check_real(const std::string& text, double lo, double hi, bool lo_op
 
 std::string path_kind(const std::string& path) {
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) return errno == EACCES ? "a path that cannot be read" : "no such file or folder";
+  if (::stat(path.c_str(), &st) != 0)
+    return errno == EACCES ? "a path that cannot be read" : "no such file or folder";
   if (S_ISREG(st.st_mode)) return "a file";
   if (S_ISDIR(st.st_mode)) return "a folder";
   if (S_ISFIFO(st.st_mode)) return "a FIFO";
@@ -77,7 +82,8 @@ std::string path_kind(const std::string& path) {
 
 namespace {
 // "expected WHAT, found PATH: KIND" (KIND "no such ..." when missing).
-std::string path_problem(const std::string& what, const std::string& path, const std::string& missing) {
+std::string path_problem(const std::string& what, const std::string& path,
+                         const std::string& missing) {
   std::string kind = path_kind(path);
   if (kind == "no such file or folder") kind = missing;
   std::string p = path.size() > 200 ? path.substr(0, 200) + "..." : path;
@@ -90,19 +96,23 @@ std::string check_regular_file(const std::string& path) {
 }
 
 std::string check_folder(const std::string& path) {
-  return path_kind(path) == "a folder" ? "" : path_problem("an existing folder", path, "no such folder");
+  return path_kind(path) == "a folder" ? ""
+                                       : path_problem("an existing folder", path, "no such folder");
 }
 
 std::string check_file_or_folder(const std::string& path) {
   const std::string kind = path_kind(path);
-  return kind == "a file" || kind == "a folder" ? ""
-                                                : path_problem("an existing file or folder", path, "no such folder or file");
+  return kind == "a file" || kind == "a folder"
+             ? ""
+             : path_problem("an existing file or folder", path, "no such folder or file");
 }
 
-std::string unknown_command_message(const std::string& given, const std::vector<std::string>& known) {
+std::string unknown_command_message(const std::string& given,
+                                    const std::vector<std::string>& known) {
   std::string list;
   for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-  return (given.empty() ? std::string("give a command") : "unknown command " + found(given)) + " (known: " + list + ")";
+  return (given.empty() ? std::string("give a command") : "unknown command " + found(given)) +
+         " (known: " + list + ")";
 }
 
 }  // namespace activemap::app

@@ -14,7 +14,8 @@ std::string check_int(const std::string& text, long long lo, long long hi);
 // An unsigned 64-bit integer (a seed): digits only, no sign; at most 2^64 - 1.
 std::string check_unsigned(const std::string& text);
 // A finite number in [lo, hi] (or (lo, hi] with lo_open), unit (e.g. "m") named in the message.
-std::string check_real(const std::string& text, double lo, double hi, bool lo_open, const std::string& unit);
+std::string check_real(const std::string& text, double lo, double hi, bool lo_open,
+                       const std::string& unit);
 // An existing regular file (not a folder, FIFO, device or socket: those would hang or fail late).
 std::string check_regular_file(const std::string& path);
 // An existing folder.
@@ -25,6 +26,7 @@ std::string check_file_or_folder(const std::string& path);
 std::string path_kind(const std::string& path);
 
 // "unknown command 'x' (known: a, b, ...)" / "give a command (known: ...)".
-std::string unknown_command_message(const std::string& given, const std::vector<std::string>& known);
+std::string unknown_command_message(const std::string& given,
+                                    const std::vector<std::string>& known);
 
 }  // namespace activemap::app

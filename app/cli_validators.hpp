@@ -24,13 +24,15 @@ inline std::string range_text(double lo, double hi, bool lo_open, const std::str
   return t.str();
 }
 inline CLI::Validator Real(double lo, double hi, const std::string& unit = "") {
-  return CLI::Validator([lo, hi, unit](std::string& s) { return check_real(s, lo, hi, false, unit); },
-                        range_text(lo, hi, false, unit), "real");
+  return CLI::Validator(
+      [lo, hi, unit](std::string& s) { return check_real(s, lo, hi, false, unit); },
+      range_text(lo, hi, false, unit), "real");
 }
 // A finite number in (lo, hi].
 inline CLI::Validator RealAbove(double lo, double hi, const std::string& unit = "") {
-  return CLI::Validator([lo, hi, unit](std::string& s) { return check_real(s, lo, hi, true, unit); },
-                        range_text(lo, hi, true, unit), "real");
+  return CLI::Validator(
+      [lo, hi, unit](std::string& s) { return check_real(s, lo, hi, true, unit); },
+      range_text(lo, hi, true, unit), "real");
 }
 inline CLI::Validator File() {
   return CLI::Validator([](std::string& s) { return check_regular_file(s); }, "FILE", "file");

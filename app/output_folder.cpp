@@ -27,10 +27,11 @@ namespace {
 constexpr int kExitOk = 0, kExitFailure = 1, kExitBadInput = 2;
 
 // --- the signal side: fixed buffers, async-signal-safe calls only --------------------------
-char g_stage_path[PATH_MAX];    // absolute
-char g_doomed_path[PATH_MAX];   // <stage>.removing: the stage renamed away before removal
+char g_stage_path[PATH_MAX];   // absolute
+char g_doomed_path[PATH_MAX];  // <stage>.removing: the stage renamed away before removal
 std::atomic<bool> g_stage_set{false};
-std::atomic<pid_t> g_owner{0};  // forked workers (bench) inherit the handler: only the owner removes
+std::atomic<pid_t> g_owner{
+    0};  // forked workers (bench) inherit the handler: only the owner removes
 
 struct Dirent64 {  // the kernel's linux_dirent64
   uint64_t d_ino;
@@ -131,7 +132,9 @@ void clear_active() {
 
 std::string errno_text(int e) { return std::strerror(e); }
 
-bool process_alive(long pid) { return pid > 0 && (kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
+bool process_alive(long pid) {
+  return pid > 0 && (kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
 
 // Stages of dead processes in dir whose names start with prefix (then digits): removed.
 void remove_stale_stages(const fs::path& dir, const std::string& prefix) {
@@ -206,7 +209,8 @@ Status move_over(const fs::path& src, const fs::path& dst) {
   }
   if (dst_exists && (src_dir || fs::is_directory(dst, ec))) fs::remove_all(dst, ec);
   if (::rename(src.c_str(), dst.c_str()) != 0)
-    return Status::failure("cannot move " + src.string() + " to " + dst.string() + ": " + errno_text(errno));
+    return Status::failure("cannot move " + src.string() + " to " + dst.string() + ": " +
+                           errno_text(errno));
   return Status();
 }
 
@@ -216,7 +220,8 @@ Status merge_into(const fs::path& stage, const fs::path& dir) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(stage, ec)) entries.push_back(e.path());
   if (ec) return Status::failure("cannot read " + stage.string() + ": " + ec.message());
-  std::stable_partition(entries.begin(), entries.end(), [](const fs::path& p) { return p.filename() != "run.json"; });
+  std::stable_partition(entries.begin(), entries.end(),
+                        [](const fs::path& p) { return p.filename() != "run.json"; });
   for (const fs::path& p : entries)
     if (Status st = move_over(p, dir / p.filename()); !st.ok()) return st;
   fs::remove_all(stage, ec);
@@ -228,7 +233,8 @@ Status merge_into(const fs::path& stage, const fs::path& dir) {
 Result<OutputStage> begin_output(const fs::path& out, OutputKind kind, const std::string& command,
                                  const std::vector<fs::path>& inputs, const std::string& option) {
   if (out.empty())
-    return Status::bad_input(option + ": expected " + (kind == OutputKind::file ? "a file" : "a folder") +
+    return Status::bad_input(option + ": expected " +
+                             (kind == OutputKind::file ? "a file" : "a folder") +
                              ", found an empty path");
   std::error_code ec;
   const auto st = fs::status(out, ec);
@@ -237,7 +243,8 @@ Result<OutputStage> begin_output(const fs::path& out, OutputKind kind, const std
   fs::path shown_dir;
   if (kind == OutputKind::folder) {
     if (fs::exists(st) && !fs::is_directory(st))
-      return Status::bad_input(option + " " + out.string() + ": expected a folder, found " + path_kind(out.string()));
+      return Status::bad_input(option + " " + out.string() + ": expected a folder, found " +
+                               path_kind(out.string()));
     s.final_path = normal_absolute(out);
     s.final_dir = s.final_path;
     s.staged_out = s.final_path;
@@ -246,32 +253,36 @@ Result<OutputStage> begin_output(const fs::path& out, OutputKind kind, const std
     // An existing folder (or a path ending in /) is the folder; the file is <command>.mp4 in it.
     const bool is_folder = fs::is_directory(st) || out.filename().empty();
     if (fs::exists(st) && !is_folder && !fs::is_regular_file(st))
-      return Status::bad_input(option + " " + out.string() + ": expected a file or a folder, found " +
-                               path_kind(out.string()));
+      return Status::bad_input(option + " " + out.string() +
+                               ": expected a file or a folder, found " + path_kind(out.string()));
     const fs::path file = is_folder ? fs::path(command + ".mp4") : out.filename();
-    s.final_dir = normal_absolute(is_folder ? out : (out.has_parent_path() ? out.parent_path() : fs::path(".")));
+    s.final_dir = normal_absolute(
+        is_folder ? out : (out.has_parent_path() ? out.parent_path() : fs::path(".")));
     s.final_path = s.final_dir / file;
     shown_dir = is_folder ? out : out.parent_path();
   }
   if (s.final_dir == s.final_dir.root_path())
-    return Status::bad_input(option + " " + out.string() + ": expected a folder below /, found the root");
+    return Status::bad_input(option + " " + out.string() +
+                             ": expected a folder below /, found the root");
   const fs::path parent = s.final_dir.parent_path();
   fs::create_directories(parent, ec);
   if (ec || !fs::is_directory(parent))
-    return Status::bad_input(option + " " + out.string() + ": cannot create the folder " + parent.string() + ": " +
-                             (ec ? ec.message() : "a file is in the way"));
+    return Status::bad_input(option + " " + out.string() + ": cannot create the folder " +
+                             parent.string() + ": " + (ec ? ec.message() : "a file is in the way"));
   const bool dir_exists = fs::is_directory(s.final_dir, ec);
   if (kind == OutputKind::file && fs::exists(fs::status(s.final_dir, ec)) && !dir_exists)
-    return Status::bad_input(option + " " + out.string() + ": " + s.final_dir.string() + " is a file, not a folder");
+    return Status::bad_input(option + " " + out.string() + ": " + s.final_dir.string() +
+                             " is a file, not a folder");
   // Where the stage goes (beside the folder, or inside it for a file output) and, when it exists,
   // the folder itself must be writable.
   std::vector<fs::path> writable{parent};
-  if (dir_exists) writable = kind == OutputKind::file ? std::vector<fs::path>{s.final_dir}
-                                                      : std::vector<fs::path>{parent, s.final_dir};
+  if (dir_exists)
+    writable = kind == OutputKind::file ? std::vector<fs::path>{s.final_dir}
+                                        : std::vector<fs::path>{parent, s.final_dir};
   for (const fs::path& d : writable)
     if (::access(d.c_str(), W_OK) != 0)
-      return Status::bad_input(option + " " + out.string() + ": the folder " + d.string() + " is not writable (" +
-                               errno_text(errno) + ")");
+      return Status::bad_input(option + " " + out.string() + ": the folder " + d.string() +
+                               " is not writable (" + errno_text(errno) + ")");
   const std::string pid = std::to_string(getpid());
   if (dir_exists && kind == OutputKind::file) {
     const std::string prefix = "." + s.final_path.filename().string() + ".partial-";
@@ -289,7 +300,8 @@ Result<OutputStage> begin_output(const fs::path& out, OutputKind kind, const std
     bool holds_input = inside(cwd, s.final_dir);
     for (const fs::path& in : inputs) {
       const fs::path a = normal_absolute(in);
-      if (inside(a, s.final_dir)) holds_input = true;  // bench-merge --out DIR DIR: the shards are in it
+      if (inside(a, s.final_dir))
+        holds_input = true;  // bench-merge --out DIR DIR: the shards are in it
     }
     s.swap = !holds_input && (empty_folder(s.final_dir) || run_command_of(s.final_dir) == command);
   }
@@ -300,8 +312,8 @@ Result<OutputStage> begin_output(const fs::path& out, OutputKind kind, const std
   if (!fs::create_directory(s.stage_dir, ec) || ec) {
     const std::string why = ec.message();
     abandon_output(s);
-    return Status::bad_input(option + " " + out.string() + ": cannot create a folder in " + parent.string() + " (" +
-                             why + ")");
+    return Status::bad_input(option + " " + out.string() + ": cannot create a folder in " +
+                             parent.string() + " (" + why + ")");
   }
   return s;
 }
@@ -318,8 +330,8 @@ Status commit_output(const OutputStage& s) {
     if (!fs::exists(s.final_dir, ec)) {  // not a folder made meanwhile: a real failure
       const int e = errno;
       clear_active();
-      return Status::failure("cannot move " + s.stage_dir.string() + " to " + s.final_dir.string() + ": " +
-                             errno_text(e));
+      return Status::failure("cannot move " + s.stage_dir.string() + " to " + s.final_dir.string() +
+                             ": " + errno_text(e));
     }
   }
   if (s.swap && exchange(s.stage_dir, s.final_dir)) {
@@ -327,7 +339,8 @@ Status commit_output(const OutputStage& s) {
     clear_active();
     return Status();
   }
-  clear_active();  // entry by entry: a signal from here on leaves the rest to the next run's clean-up
+  clear_active();  // entry by entry: a signal from here on leaves the rest to the next run's
+                   // clean-up
   return merge_into(s.stage_dir, s.final_dir);
 }
 
@@ -337,7 +350,8 @@ void abandon_output(const OutputStage& s) {
   fs::remove_all(s.stage_dir, ec);
 }
 
-int run_with_output(const std::string& command, fs::path* out, OutputKind kind, const std::function<int()>& run) {
+int run_with_output(const std::string& command, fs::path* out, OutputKind kind,
+                    const std::function<int()>& run) {
   Result<OutputStage> stage = begin_output(*out, kind, command, existing_paths_on_command_line());
   if (!stage) {
     std::fprintf(stderr, "activemap %s: %s\n", command.c_str(), stage.why().c_str());
@@ -355,7 +369,8 @@ int run_with_output(const std::string& command, fs::path* out, OutputKind kind, 
   }
   *out = original;
   std::error_code ec;
-  const bool finished = rc == kExitOk || (rc == kExitFailure && fs::exists(stage.value().stage_dir / "run.json", ec));
+  const bool finished =
+      rc == kExitOk || (rc == kExitFailure && fs::exists(stage.value().stage_dir / "run.json", ec));
   if (!finished) {
     abandon_output(stage.value());
     return rc;

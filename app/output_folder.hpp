@@ -27,20 +27,24 @@ enum class OutputKind {
 
 // One staged output of this process.
 struct OutputStage {
-  std::filesystem::path final_path;  // the folder (kind folder) or the file (kind file) the user asked for
-  std::filesystem::path final_dir;   // the folder that receives the outputs
-  std::filesystem::path stage_dir;   // <final_dir>.partial-<pid> or <final_dir>/.<name>.partial-<pid>
+  std::filesystem::path
+      final_path;  // the folder (kind folder) or the file (kind file) the user asked for
+  std::filesystem::path final_dir;  // the folder that receives the outputs
+  std::filesystem::path
+      stage_dir;  // <final_dir>.partial-<pid> or <final_dir>/.<name>.partial-<pid>
   std::filesystem::path staged_out;  // what the command writes to instead of final_path
   OutputKind kind = OutputKind::folder;
-  bool swap = false;                 // commit swaps the whole folder (else moves the entries)
+  bool swap = false;  // commit swaps the whole folder (else moves the entries)
 };
 
 // Checks --out (option names the flag in messages), removes stale stages of dead processes,
 // creates the stage. Bad input: an --out that is a file (kind folder), an uncreatable or
 // unwritable folder. `inputs` are the paths the command reads: an existing --out that holds
 // one of them is never swapped away.
-Result<OutputStage> begin_output(const std::filesystem::path& out, OutputKind kind, const std::string& command,
-                                 const std::vector<std::filesystem::path>& inputs, const std::string& option = "--out");
+Result<OutputStage> begin_output(const std::filesystem::path& out, OutputKind kind,
+                                 const std::string& command,
+                                 const std::vector<std::filesystem::path>& inputs,
+                                 const std::string& option = "--out");
 // Moves the staged outputs into place (signals blocked meanwhile) and forgets the stage.
 Status commit_output(const OutputStage& stage);
 // Removes the stage and forgets it.

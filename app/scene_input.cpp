@@ -14,9 +14,11 @@ std::optional<hw::sim::Scene> load_scene_for_command(const std::filesystem::path
     const std::string command = command_name();
     std::string more;
     if (r.errors.size() > 1)
-      more = " (and " + std::to_string(r.errors.size() - 1) + " more: activemap scene check " + file.string() + ")";
+      more = " (and " + std::to_string(r.errors.size() - 1) + " more: activemap scene check " +
+             file.string() + ")";
     std::fprintf(stderr, "activemap %s: %s%s\n", command.c_str(),
-                 r.errors.empty() ? (file.string() + ": cannot load the scene").c_str() : r.errors.front().str().c_str(),
+                 r.errors.empty() ? (file.string() + ": cannot load the scene").c_str()
+                                  : r.errors.front().str().c_str(),
                  more.c_str());
     return std::nullopt;
   }

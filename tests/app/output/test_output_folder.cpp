@@ -114,24 +114,27 @@ TEST(OutputFolder, AnAbandonedRunLeavesTheOldSetAndNoStage) {
 TEST(OutputFolder, RunWithOutputCommitsFinishedRunsOnly) {
   testing::TempDir dir;
   fs::path out = dir.path() / "run";
-  EXPECT_EQ(run_with_output("place", &out, OutputKind::folder, [&] {
-              write(out / "place.json", "{}");
-              return 2;  // bad input found late
-            }),
+  EXPECT_EQ(run_with_output("place", &out, OutputKind::folder,
+                            [&] {
+                              write(out / "place.json", "{}");
+                              return 2;  // bad input found late
+                            }),
             2);
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_EQ(run_with_output("place", &out, OutputKind::folder, [&] {
-              write(out / "place.json", "{}");
-              write(out / "run.json", run_json("place"));
-              return 1;  // the task failed, its report written
-            }),
+  EXPECT_EQ(run_with_output("place", &out, OutputKind::folder,
+                            [&] {
+                              write(out / "place.json", "{}");
+                              write(out / "run.json", run_json("place"));
+                              return 1;  // the task failed, its report written
+                            }),
             1);
   EXPECT_EQ(out, dir.path() / "run");  // restored
   EXPECT_TRUE(fs::exists(out / "place.json"));
-  EXPECT_THROW(run_with_output("place", &out, OutputKind::folder, [&]() -> int {
-                 write(out / "place.json", "{\"half\": 1}");
-                 throw std::runtime_error("boom");
-               }),
+  EXPECT_THROW(run_with_output("place", &out, OutputKind::folder,
+                               [&]() -> int {
+                                 write(out / "place.json", "{\"half\": 1}");
+                                 throw std::runtime_error("boom");
+                               }),
                std::runtime_error);
   EXPECT_EQ(read(out / "place.json"), "{}");
   EXPECT_EQ(names(dir.path()), (std::set<std::string>{"run"}));
@@ -140,7 +143,8 @@ TEST(OutputFolder, RunWithOutputCommitsFinishedRunsOnly) {
 TEST(OutputFolder, BadOutputPathsAreBadInput) {
   testing::TempDir dir;
   const auto file = dir.write("file", "x");
-  for (const fs::path& p : {file, fs::path("/dev/null"), file / "sub", fs::path(""), fs::path("/")}) {
+  for (const fs::path& p :
+       {file, fs::path("/dev/null"), file / "sub", fs::path(""), fs::path("/")}) {
     auto s = begin_output(p, OutputKind::folder, "render", {});
     ASSERT_FALSE(s) << p;
     EXPECT_EQ(s.status().kind(), ErrorKind::kBadInput) << p;
@@ -162,7 +166,8 @@ TEST(OutputFolder, AFileOutputInAnExistingFolderStagesInsideItAndMovesTheFiles) 
     write(s->stage_dir / "ar_sheet.png", "png");
     ASSERT_TRUE(commit_output(*s).ok());
   }
-  EXPECT_EQ(names(dir.path()), (std::set<std::string>{"ar.mp4", "ar_sheet.png", "map.json", "run.json"}));
+  EXPECT_EQ(names(dir.path()),
+            (std::set<std::string>{"ar.mp4", "ar_sheet.png", "map.json", "run.json"}));
   EXPECT_EQ(read(dir.path() / "run.json"), run_json("explore"));
   {  // a file in a folder yet to be made: the folder appears at the commit
     auto s = begin_output(dir.path() / "new" / "tank.mp4", OutputKind::file, "ar", {});
@@ -187,7 +192,8 @@ TEST(OutputFolder, StaleStagesOfDeadProcessesAreRemoved) {
   auto s = begin_output(out, OutputKind::folder, "map", {});
   ASSERT_TRUE(s) << s.why();
   abandon_output(*s);
-  EXPECT_EQ(names(dir.path()), (std::set<std::string>{"run.partial-" + std::to_string(getppid()), "run.partial-notapid"}));
+  EXPECT_EQ(names(dir.path()), (std::set<std::string>{"run.partial-" + std::to_string(getppid()),
+                                                      "run.partial-notapid"}));
 }
 
 TEST(OutputFolder, SigtermRemovesTheStageAndEndsTheProcessByTheSignal) {
@@ -198,7 +204,8 @@ TEST(OutputFolder, SigtermRemovesTheStageAndEndsTheProcessByTheSignal) {
   if (child == 0) {
     auto s = begin_output(out, OutputKind::folder, "render", {});
     if (!s) _exit(3);
-    for (int i = 0; i < 50; ++i) write(s->staged_out / ("view_" + std::to_string(i % 5)) / std::to_string(i), "x");
+    for (int i = 0; i < 50; ++i)
+      write(s->staged_out / ("view_" + std::to_string(i % 5)) / std::to_string(i), "x");
     raise(SIGTERM);
     _exit(4);  // not reached
   }
