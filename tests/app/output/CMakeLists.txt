@@ -1,9 +1,11 @@
 # Whole output sets and the option checks (issue 19): app/output_folder.cpp and
-# app/cli_checks.cpp compiled into the test (stage, swap, merge, stale stages, signals), and
-# the command line end to end: a run killed at seeded moments leaves the old or the new set,
-# and the hostile-input run (tests/integration/hostile_inputs.sh).
+# app/cli_checks.cpp compiled into the test (stage, swap, merge, stale stages, signals), the
+# binary on re-runs, ar --out FOLDER and a scene without arm:, and the command line under fire:
+# a run killed at seeded moments leaves the old or the new set
+# (tests/integration/output_set_kill.sh), and the hostile-input run
+# (tests/integration/hostile_inputs.sh).
 activemap_add_test(app_output_tests
-  SOURCES test_output_folder.cpp test_cli_checks.cpp
+  SOURCES test_output_folder.cpp test_cli_checks.cpp test_output_cli.cpp
           ${CMAKE_SOURCE_DIR}/app/output_folder.cpp ${CMAKE_SOURCE_DIR}/app/cli_checks.cpp
           ${CMAKE_SOURCE_DIR}/app/run_info.cpp
   LIBS activemap_slam nlohmann_json::nlohmann_json)
