@@ -561,11 +561,11 @@ int run_cli(int argc, char** argv) {
       "view", "Interactive AR viewer: a resizable window over the simulated desk (--scene/--run), a TUM folder, a\n"
               "bag or a live camera until closed; click drops a --model on the surface, right-click pushes, keys\n"
               "pause/step/reset/cycle (docs/ar.md); --events FILE scripts clicks and keys. Needs DISPLAY (xvfb-run)");
-  view_cmd->add_option("--scene", vw.scene, "Simulated desk: scene YAML (default: the --run's)");
-  view_cmd->add_option("--run", vw.run, "Run folder of map/explore: its map.json and scene");
-  view_cmd->add_option("--map", vw.map, "Object map JSON (default: built from the frames)");
+  view_cmd->add_option("--scene", vw.scene, "Simulated desk: scene YAML (default: the --run's)")->check(checks::File());
+  view_cmd->add_option("--run", vw.run, "Run folder of map/explore: its map.json and scene")->check(checks::Folder());
+  view_cmd->add_option("--map", vw.map, "Object map JSON (default: built from the frames)")->check(checks::File());
   view_cmd->add_option("--path", vw.path, "Simulator: camera path (orbit, init, ...)")->capture_default_str();
-  view_cmd->add_option("--frames", vw.frames, "Simulator: frames of the path (0: its default)");
+  view_cmd->add_option("--frames", vw.frames, "Simulator: frames of the path (0: its default)")->check(checks::Int(0, 100000));
   view_cmd->add_flag("--no-noise", vw.no_noise, "Simulator: no sensor noise");
   auto* vw_tum = view_cmd->add_option("--tum", vw.tum, "Recorded TUM RGB-D folder instead");
   auto* vw_bag = view_cmd->add_option("--bag", vw.bag.file, "A ROS 1 bag instead")->excludes(vw_tum);
@@ -573,30 +573,42 @@ int run_cli(int argc, char** argv) {
   view_cmd->add_option("--live", vw.live_device, "A live OpenNI2 camera instead (first, index or URI)")
       ->expected(0, 1)->excludes(vw_tum)->excludes(vw_bag);
   view_cmd->add_option("--intrinsics", vw.intrinsics, "Recorded frames: fr1|fr2|fr3|fx,fy,cx,cy");
-  view_cmd->add_option("--stride", vw.stride, "Recorded frames: every n-th")->check(CLI::PositiveNumber);
-  view_cmd->add_option("--max-frames", vw.max_frames, "Recorded frames: at most this many (0 = all)");
+  view_cmd->add_option("--stride", vw.stride, "Recorded frames: every n-th")->check(checks::Int(1, 100000));
+  view_cmd->add_option("--max-frames", vw.max_frames, "Recorded frames: at most this many (0 = all)")
+      ->check(checks::Int(0, 10000000));
   view_cmd->add_option("--detector", vw.detector, "Recorded frames: FastestDet for the map (onnx or a model)");
   view_cmd->add_option("--detections", vw.detections, "Recorded frames: detection files instead");
   view_cmd->add_option("--poses", vw.poses, "truth (simulator default), tracked (recorded default), arm, groundtruth");
-  view_cmd->add_option("--seed", vw.seed, "Seed of the noise, tracker and mapper");
-  view_cmd->add_option("--model", vw.models, "glTF model to drop (repeatable; m cycles)")->required();
-  view_cmd->add_option("--size", vw.size_m, "Longest horizontal extent of a model, m")->capture_default_str();
-  view_cmd->add_option("--density", vw.density, "Density of the models, kg/m^3")->capture_default_str();
+  view_cmd->add_option("--seed", vw.seed, "Seed of the noise, tracker and mapper")->check(checks::Seed());
+  view_cmd->add_option("--model", vw.models, "glTF model to drop (repeatable; m cycles)")->required()->check(checks::File());
+  view_cmd->add_option("--size", vw.size_m, "Longest horizontal extent of a model, m")
+      ->check(checks::RealAbove(0.0, 2.0, "m"))
+      ->capture_default_str();
+  view_cmd->add_option("--density", vw.density, "Density of the models, kg/m^3")
+      ->check(checks::RealAbove(0.0, 100000.0, "kg/m^3"))
+      ->capture_default_str();
   view_cmd->add_option("--drop-height", vw.drop_height_m, "Release height above the clicked surface, m")
+      ->check(checks::Real(0.0, 2.0, "m"))
       ->capture_default_str();
   view_cmd->add_option("--push", vw.push_mps, "Right click: velocity change of the nearest model, m/s")
+      ->check(checks::Real(0.0, 20.0, "m/s"))
       ->capture_default_str();
   view_cmd->add_option("--occlusion", vw.occlusion, "map (simulator default), depth (recorded default) or none");
   view_cmd->add_flag("--wireframe", vw.wireframe, "Start with the map's wireframe on");
   view_cmd->add_flag("--no-labels", vw.no_labels, "Start with the object labels off");
   view_cmd->add_flag("--no-hud", vw.no_hud, "Start with the information panel off");
   view_cmd->add_flag("--paused", vw.start_paused, "Start paused");
-  view_cmd->add_option("--fps", vw.fps, "Frame rate (0: the source's timestamps)")->capture_default_str();
+  view_cmd->add_option("--fps", vw.fps, "Frame rate (0: the source's timestamps)")
+      ->check(checks::Real(0.0, 240.0))
+      ->capture_default_str();
   view_cmd->add_flag("--unpaced", vw.unpaced, "As fast as it goes (frame rate measurements)");
   view_cmd->add_option("--window-size", vw.window_size, "WxH (default: the camera's size)");
-  view_cmd->add_option("--events", vw.events, "Script of clicks and keys (docs/ar.md)");
-  view_cmd->add_option("--max-draws", vw.max_draws, "Close after this many drawn frames (0: never)");
-  view_cmd->add_option("--cache-frames", vw.cache_frames, "Frames kept in memory for looping")->capture_default_str();
+  view_cmd->add_option("--events", vw.events, "Script of clicks and keys (docs/ar.md)")->check(checks::File());
+  view_cmd->add_option("--max-draws", vw.max_draws, "Close after this many drawn frames (0: never)")
+      ->check(checks::Int(0, 100000000));
+  view_cmd->add_option("--cache-frames", vw.cache_frames, "Frames kept in memory for looping")
+      ->check(checks::Int(0, 100000))
+      ->capture_default_str();
   view_cmd->add_option("--out", vw.out, "Folder for screenshots, view.json, view_frames.csv")->capture_default_str();
 
   try {
