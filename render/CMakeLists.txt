@@ -9,6 +9,7 @@ add_library(activemap_render STATIC
   src/projection.cpp
   src/gl_scene_uniforms.cpp
   src/offscreen_renderer.cpp
+  src/recycled_images.cpp
   src/gltf_loader.cpp
   src/ar_compositor.cpp
   src/video_writer.cpp

@@ -4,9 +4,11 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <cstring>
 #include <string>
 
 #include "activemap/render/egl_context.hpp"
+#include "activemap/render/recycled_images.hpp"
 #include "activemap/render/render_error.hpp"
 #include "gl_mesh.hpp"
 #include "gl_program.hpp"
@@ -17,6 +19,20 @@
 namespace activemap::render {
 
 namespace {
+// GL_MESA_pack_invert: glReadPixels writes the rows top first (Mesa has it), so images need
+// no flip after the readback.
+constexpr GLenum kPackInvertMesa = 0x8758;
+
+bool has_extension(const char* name) {
+  GLint n = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+  for (GLint i = 0; i < n; ++i) {
+    const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    if (e && std::strcmp(e, name) == 0) return true;
+  }
+  return false;
+}
+
 // Colour, depth and id attachments of one size.
 struct Framebuffer {
   GLuint fbo = 0, colour = 0, depth_value = 0, ids = 0, depth_stencil = 0;
@@ -45,7 +61,7 @@ struct Framebuffer {
     };
     colour = make_rb(GL_RGBA8, GL_COLOR_ATTACHMENT0);
     depth_value = make_rb(GL_R32F, GL_COLOR_ATTACHMENT1);
-    ids = make_rb(GL_R32UI, GL_COLOR_ATTACHMENT2);
+    ids = make_rb(GL_R16UI, GL_COLOR_ATTACHMENT2);  // instance ids are 16-bit
     depth_stencil = make_rb(GL_DEPTH_COMPONENT32F, GL_DEPTH_ATTACHMENT);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
@@ -63,6 +79,7 @@ struct OffscreenRenderer::Impl {
   std::vector<DirectionalLight> lights;
   float ambient = 0.35f;
   Framebuffer fb;
+  bool pack_invert = false;
 
   ~Impl() {
     try {
@@ -79,6 +96,7 @@ struct OffscreenRenderer::Impl {
 
 OffscreenRenderer::OffscreenRenderer() : impl_(std::make_unique<Impl>()) {
   impl_->program = std::make_unique<GlProgram>(shaders::kSceneVertex, shaders::kSceneFragment);
+  impl_->pack_invert = has_extension("GL_MESA_pack_invert");
 }
 
 OffscreenRenderer::~OffscreenRenderer() = default;
@@ -157,27 +175,29 @@ RenderFrame OffscreenRenderer::render(const RenderCamera& cam) {
     s.meshes[static_cast<size_t>(it.mesh)]->draw();
   }
 
+  // One readback per image, straight into the frame's images (recycled buffers), in the
+  // formats they have: BGR bytes, float metres, 16-bit ids.
   RenderFrame out;
-  cv::Mat rgba(H, W, CV_8UC4), depth(H, W, CV_32FC1), ids32(H, W, CV_32SC1);
+  out.bgr = recycled_image(H, W, CV_8UC3);
+  out.depth = recycled_image(H, W, CV_32FC1);
+  out.ids = recycled_image(H, W, CV_16UC1);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  if (s.pack_invert) glPixelStorei(kPackInvertMesa, GL_TRUE);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
+  glReadPixels(0, 0, W, H, GL_BGR, GL_UNSIGNED_BYTE, out.bgr.data);
   glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, W, H, GL_RED, GL_FLOAT, depth.data);
+  glReadPixels(0, 0, W, H, GL_RED, GL_FLOAT, out.depth.data);
   glReadBuffer(GL_COLOR_ATTACHMENT2);
-  glReadPixels(0, 0, W, H, GL_RED_INTEGER, GL_UNSIGNED_INT, ids32.data);
+  glReadPixels(0, 0, W, H, GL_RED_INTEGER, GL_UNSIGNED_SHORT, out.ids.data);
+  if (s.pack_invert) glPixelStorei(kPackInvertMesa, GL_FALSE);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum err = glGetError(); err != GL_NO_ERROR)
     throw RenderError("OpenGL error " + std::to_string(err) + " while rendering");
-
-  // GL rows start at the bottom; images start at the top.
-  cv::Mat bgra;
-  cv::flip(rgba, bgra, 0);
-  cv::cvtColor(bgra, out.bgr, cv::COLOR_RGBA2BGR);
-  cv::flip(depth, out.depth, 0);
-  cv::Mat ids_flipped;
-  cv::flip(ids32, ids_flipped, 0);
-  ids_flipped.convertTo(out.ids, CV_16UC1);
+  if (!s.pack_invert) {  // GL rows start at the bottom; images start at the top
+    cv::flip(out.bgr, out.bgr, 0);
+    cv::flip(out.depth, out.depth, 0);
+    cv::flip(out.ids, out.ids, 0);
+  }
   // Depth beyond the far plane cannot occur (clipped); nothing hit stays 0.
   return out;
 }

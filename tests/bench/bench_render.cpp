@@ -32,13 +32,13 @@ void render_scene(benchmark::State& state, const std::string& file, bool noise) 
 
 int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("BM_Render/default", render_scene, "assets/scenes/default.yaml", false)
-      ->Unit(benchmark::kMillisecond);
+      ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
   benchmark::RegisterBenchmark("BM_RenderWithNoise/default", render_scene, "assets/scenes/default.yaml", true)
-      ->Unit(benchmark::kMillisecond);
+      ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
   for (int k = 1; k <= 7; ++k) {
     const std::string f = "assets/scenes/paper/scene" + std::to_string(k) + ".yaml";
     benchmark::RegisterBenchmark(("BM_Render/scene" + std::to_string(k)).c_str(), render_scene, f, false)
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "activemap/hw/sim/sensor_noise_normal_stream.hpp"
+#include "activemap/render/recycled_images.hpp"
 #include "activemap/hw/sim/sensor_noise_reference.hpp"
 #include "sensor_noise_depth_row.hpp"
 
@@ -48,7 +49,7 @@ cv::Mat apply_depth_noise(const cv::Mat& depth, const SensorNoiseSpec& s, double
   // A NaN step quantises nothing yet makes the quantum NaN: only the reference does that case.
   if (std::isnan(s.disparity_step_px)) return reference::apply_depth_noise(depth, s, fx, seed);
   const int H = depth.rows, W = depth.cols;
-  cv::Mat out(depth.size(), CV_32FC1);
+  cv::Mat out = render::recycled_image(H, W, CV_32FC1);
   NormalStream normal(seed);  // the draws of cv::RNG(seed).fill(NORMAL, 0, 1), row by row
   std::vector<float> n(static_cast<size_t>(W));
   detail::DepthRowModel m;
@@ -73,7 +74,7 @@ cv::Mat apply_rgb_noise(const cv::Mat& bgr, const SensorNoiseSpec& s, uint64_t s
   CV_Assert(bgr.type() == CV_8UC3);
   if (s.rgb_sigma <= 0.0) return bgr.clone();
   const int H = bgr.rows, W3 = bgr.cols * 3;
-  cv::Mat out(bgr.size(), CV_8UC3);
+  cv::Mat out = render::recycled_image(H, bgr.cols, CV_8UC3);
   NormalStream normal(seed);
   std::vector<float> n(static_cast<size_t>(W3));
   const float sigma = static_cast<float>(s.rgb_sigma);  // cv::RNG::fill's float parameters

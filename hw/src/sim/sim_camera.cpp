@@ -1,5 +1,6 @@
 #include "activemap/hw/sim/sim_camera.hpp"
 
+#include <future>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
@@ -12,6 +13,7 @@
 #include "activemap/hw/sim/sensor_noise.hpp"
 #include "activemap/hw/sim/sim_detector.hpp"
 #include "activemap/render/mesh_data.hpp"
+#include "activemap/render/recycled_images.hpp"
 
 namespace activemap::hw::sim {
 
@@ -190,14 +192,20 @@ SimFrame SimCamera::capture(const slam::Isometry3& T_world_camera, uint64_t inde
   f.depth_clean = rf.depth;
   const uint64_t sensor_seed = options_.seed.value_or(scene_.noise.seed);
   const uint64_t detector_seed = options_.seed.value_or(scene_.detector.seed);
+  // The depth model runs beside the RGB noise and the detector (each has its own seed, so
+  // the frame is the same as when they run one after another).
+  std::future<cv::Mat> depth;
   if (options_.sensor_noise && scene_.noise.enabled) {
-    f.depth = apply_depth_noise(rf.depth, scene_.noise, cam.K.fx, mix_seed(sensor_seed, 2 * index));
+    depth = std::async(std::launch::async, [&] {
+      return apply_depth_noise(rf.depth, scene_.noise, cam.K.fx, mix_seed(sensor_seed, 2 * index));
+    });
     f.bgr = apply_rgb_noise(rf.bgr, scene_.noise, mix_seed(sensor_seed, 2 * index + 1));
   } else {
     SensorNoiseSpec no_noise = scene_.noise;  // range limits still apply, no edges, no noise
     no_noise.edge_threshold_m = 1e9;
     no_noise.edge_threshold_rel = 0.0;
-    f.depth = rf.depth.clone();
+    f.depth = render::recycled_image(rf.depth.rows, rf.depth.cols, CV_32FC1);
+    rf.depth.copyTo(f.depth);
     for (int v = 0; v < f.depth.rows; ++v) {
       float* p = f.depth.ptr<float>(v);
       for (int u = 0; u < f.depth.cols; ++u)
@@ -213,6 +221,7 @@ SimFrame SimCamera::capture(const slam::Isometry3& T_world_camera, uint64_t inde
       onnx_ = std::make_unique<replay::FastestDetDetector>(o);
     }
     f.detections = filter_onnx_detections(onnx_->detect(f.bgr), rf.ids, scene_.detector);
+    if (depth.valid()) f.depth = depth.get();
     return f;
   }
   SimDetectorOptions dopt;
@@ -220,6 +229,7 @@ SimFrame SimCamera::capture(const slam::Isometry3& T_world_camera, uint64_t inde
   dopt.noise = options_.detector_noise && scene_.detector.enabled;
   f.detections = detect_from_ids(rf.ids, class_of_id_, scene_.detector, dopt,
                                  mix_seed(detector_seed, index));
+  if (depth.valid()) f.depth = depth.get();
   return f;
 }
 

@@ -1,6 +1,7 @@
 #include "activemap/hw/sim/sim_detector.hpp"
 
 #include "activemap/hw/sim/sim_camera.hpp"
+#include "activemap/render/recycled_images.hpp"
 #include "activemap/slam/seed_mix.hpp"
 
 #include <algorithm>
@@ -45,24 +46,29 @@ void add_false_positives(const cv::Mat& ids, const std::vector<std::string>& cla
 
 std::vector<IdStatistics> id_statistics(const cv::Mat& ids) {
   CV_Assert(ids.type() == CV_16UC1);
+  // A row is runs of one id (an object's or the desk's span): one map look-up per run.
   std::map<uint16_t, IdStatistics> stats;
   for (int v = 0; v < ids.rows; ++v) {
     const uint16_t* row = ids.ptr<uint16_t>(v);
-    for (int u = 0; u < ids.cols; ++u) {
+    for (int u = 0; u < ids.cols;) {
       const uint16_t id = row[u];
-      if (id == 0) continue;
-      auto [it, fresh] = stats.try_emplace(id);
-      IdStatistics& s = it->second;
-      if (fresh) {
-        s.id = id;
-        s.u_min = s.u_max = u;
-        s.v_min = s.v_max = v;
+      int end = u + 1;
+      while (end < ids.cols && row[end] == id) ++end;
+      if (id != 0) {
+        auto [it, fresh] = stats.try_emplace(id);
+        IdStatistics& s = it->second;
+        if (fresh) {
+          s.id = id;
+          s.u_min = s.u_max = u;
+          s.v_min = s.v_max = v;
+        }
+        s.pixels += end - u;
+        s.u_min = std::min(s.u_min, u);
+        s.u_max = std::max(s.u_max, end - 1);
+        s.v_min = std::min(s.v_min, v);
+        s.v_max = std::max(s.v_max, v);
       }
-      ++s.pixels;
-      s.u_min = std::min(s.u_min, u);
-      s.u_max = std::max(s.u_max, u);
-      s.v_min = std::min(s.v_min, v);
-      s.v_max = std::max(s.v_max, v);
+      u = end;
     }
   }
   std::vector<IdStatistics> out;
@@ -123,6 +129,7 @@ std::vector<slam::Detection> detect_from_ids(const cv::Mat& ids,
       d.score = std::clamp(score, 0.05, 0.999);
     }
     if (options.with_masks) {
+      d.mask = render::recycled_image(ids.rows, ids.cols, CV_8UC1);  // compare writes every pixel
       cv::compare(ids, cv::Scalar(s.id), d.mask, cv::CMP_EQ);
     }
     out.push_back(std::move(d));
