@@ -504,6 +504,9 @@ int run_cli(int argc, char** argv) {
   view_cmd->add_option("--events", vw.events, "Script of clicks and keys (docs/ar.md)");
   view_cmd->add_option("--max-draws", vw.max_draws, "Close after this many drawn frames (0: never)");
   view_cmd->add_option("--cache-frames", vw.cache_frames, "Frames kept in memory for looping")->capture_default_str();
+  view_cmd->add_flag("--prepare", vw.prepare,
+                     "Run the first pass (render/read, pose, map) before the window opens; the window then "
+                     "loops the frames from memory at the source's rate");
   view_cmd->add_option("--out", vw.out, "Folder for screenshots, view.json, view_frames.csv")->capture_default_str();
 
   try {

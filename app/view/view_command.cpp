@@ -135,6 +135,36 @@ int run_view(const ViewCommandOptions& o) {
   std::filesystem::create_directories(o.out, ec);
   if (ec) return bad_input("--out " + o.out.string() + ": " + ec.message());
 
+  view::ViewFrames frames(*in->frames, *in->poses, in->detections.get(), in->builder.get(), in->map,
+                          o.cache_frames);
+  double prepare_s = 0.0;
+  if (o.prepare) {
+    const std::optional<size_t> n = in->frames->size();
+    if (!n || *n > o.cache_frames)
+      return bad_input("--prepare needs a source of known length within --cache-frames (" +
+                       std::to_string(o.cache_frames) + "); " + in->frames->name() + " has " +
+                       (n ? std::to_string(*n) + " frames" : std::string("no known length (live)")));
+    const auto t0 = Clock::now();
+    double camera_ms = 0.0, track_ms = 0.0, map_ms = 0.0;
+    size_t done = 0;
+    const bool kept = frames.prepare([&](const view::ViewFrame& f) {
+      ++done;
+      camera_ms += f.camera_ms;
+      track_ms += f.track_ms;
+      map_ms += f.map_ms;
+      if (done == 1 || done % 10 == 0 || done == *n)
+        std::fprintf(stderr, "view: preparing frame %zu/%zu (%.1f s; a frame: camera %.1f ms, track %.1f, map %.1f)\n",
+                     done, *n, ms_between(t0, Clock::now()) / 1e3, camera_ms / static_cast<double>(done),
+                     track_ms / static_cast<double>(done), map_ms / static_cast<double>(done));
+    });
+    prepare_s = ms_between(t0, Clock::now()) / 1e3;
+    if (!kept) {
+      std::fprintf(stderr, "activemap view: --prepare: %s gave no frames to keep\n", in->frames->name().c_str());
+      return kExitFailure;
+    }
+    std::fprintf(stderr, "view: prepared %zu frames in %.1f s; the window loops them from memory\n", done, prepare_s);
+  }
+
   // --- the window and the compositor --------------------------------------------------------
   const slam::PinholeCamera K0 = in->frames->intrinsics();
   if (win_w == 0) {
@@ -153,8 +183,6 @@ int run_view(const ViewCommandOptions& o) {
     std::fprintf(stderr, "activemap view: %s\n", e.what());
     return kExitFailure;
   }
-  view::ViewFrames frames(*in->frames, *in->poses, in->detections.get(), in->builder.get(), in->map,
-                          o.cache_frames);
   spdlog::info("view: {} ({} model{}), window {}x{}, occlusion {}, out {}", title, models.size(),
                models.size() == 1 ? "" : "s", win_w, win_h, occlusion_name(*occlusion), o.out.string());
 
@@ -527,7 +555,9 @@ int run_view(const ViewCommandOptions& o) {
       {"map_objects", map.objects.size()},
       {"bodies", bodies},
       {"screenshots", shots},
-      {"unpaced", o.unpaced}};
+      {"unpaced", o.unpaced},
+      {"prepared", o.prepare},
+      {"prepare_s", prepare_s}};
   try {
     slam::io::write_file_atomic(o.out / "view.json", report.dump(2) + "\n");
     slam::io::write_file_atomic(o.out / "view_frames.csv", csv);

@@ -46,6 +46,7 @@ struct ViewCommandOptions {
   std::filesystem::path events;  // the event script
   long max_draws = 0;            // close after this many drawn frames (0: never)
   size_t cache_frames = 2000;    // frames kept for looping
+  bool prepare = false;          // the whole first pass before the window opens (view_frames.hpp prepare)
   std::filesystem::path out = "runs/view";  // screenshots, view.json, view_frames.csv
 };
 

@@ -28,7 +28,33 @@ ViewFrames::ViewFrames(hw::FrameSource& source, pipeline::PoseSource& poses, hw:
                  n ? std::to_string(*n) : std::string("live, no length"));
 }
 
+bool ViewFrames::prepare(const Progress& progress) {
+  if (cache_full_) return false;
+  ViewFrame f;
+  while (read_source(&f)) {
+    if (cache_full_) return false;  // more frames than its size said
+    if (progress) progress(f);
+  }
+  return !cache_full_ && !cache_.empty();
+}
+
 bool ViewFrames::next(ViewFrame* out) {
+  if (read_source(out)) return true;
+  if (cache_full_ || cache_.empty()) return false;
+  if (!looping_ || cursor_ >= cache_.size()) {
+    cursor_ = 0;
+    ++loop_;
+    looping_ = true;
+  }
+  *out = cache_[cursor_++];
+  out->cached = true;
+  out->loop = loop_;
+  out->camera_ms = out->track_ms = out->map_ms = 0.0;
+  out->mapped = false;
+  return true;
+}
+
+bool ViewFrames::read_source(ViewFrame* out) {
   while (!ended_) {
     const auto t_read = Clock::now();
     hw::FrameRead r = source_.next();
@@ -78,18 +104,7 @@ bool ViewFrames::next(ViewFrame* out) {
     *out = std::move(f);
     return true;
   }
-  if (cache_full_ || cache_.empty()) return false;
-  if (!looping_ || cursor_ >= cache_.size()) {
-    cursor_ = 0;
-    ++loop_;
-    looping_ = true;
-  }
-  *out = cache_[cursor_++];
-  out->cached = true;
-  out->loop = loop_;
-  out->camera_ms = out->track_ms = out->map_ms = 0.0;
-  out->mapped = false;
-  return true;
+  return false;
 }
 
 }  // namespace activemap::app::view

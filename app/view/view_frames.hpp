@@ -6,6 +6,7 @@
 // again). A source without a known length (a live camera) or longer than the cache is
 // not kept nor looped: its last frame is held when it ends. With a map given, nothing is
 // mapped.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,13 @@ class ViewFrames {
   // caller holds the last frame).
   bool next(ViewFrame* out);
 
+  // The whole first pass now (`view --prepare`): reads, poses and maps every frame of the
+  // source and keeps them, calling `progress` after each; the next() calls then loop from
+  // memory (loop 2 on). False, with nothing read, when the source cannot be kept (no known
+  // length, or longer than the cache).
+  using Progress = std::function<void(const ViewFrame&)>;
+  bool prepare(const Progress& progress);
+
   const slam::ObjectMap& map() const { return map_; }
   int map_revision() const { return map_revision_; }  // changes whenever the map does
   std::optional<size_t> size() const { return source_.size(); }
@@ -51,6 +59,8 @@ class ViewFrames {
   pipeline::PoseSource& poses_;
   hw::DetectionSource* detections_;
   pipeline::MapBuilder* builder_;
+  bool read_source(ViewFrame* out);  // the first pass's next frame; false at the source's end
+
   slam::ObjectMap map_;
   int map_revision_ = 0;
   size_t cache_limit_;

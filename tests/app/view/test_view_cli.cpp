@@ -280,3 +280,45 @@ TEST(ViewCommand, RightClickPushesTheNearestModelAndMCyclesTheModels) {
   EXPECT_LT(still, 0.01) << bodies.dump(2);
   EXPECT_LT(bodies[0].at("final_speed_mps").get<double>(), 0.02);  // at rest again
 }
+
+// --prepare: the first pass (render, map) runs before the window opens, with a progress
+// line; every drawn frame then comes from memory (loop 2 on) with the map the pass built.
+// A source that cannot be kept is refused with exit 2.
+TEST(ViewCommand, PrepareRunsTheFirstPassBeforeTheWindowAndLoopsFromMemory) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+  TempDir tmp;
+  const auto out = tmp.path() / "out";
+  const std::string base = "xvfb-run -a " + std::string(ACTIVEMAP_BINARY) + " -q view --scene " + kScene +
+                           " --model " + kTank + " --no-noise --frames 20 --unpaced --max-draws 30";
+  auto run = [](const std::string& cmd, std::string* output) {
+    FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+    char buf[4096];
+    for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) output->append(buf, n);
+    const int s = pclose(p);
+    return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  };
+  std::string output;
+  ASSERT_EQ(run(base + " --prepare --out " + out.string(), &output), 0) << output;
+  EXPECT_NE(output.find("view: preparing frame 20/20"), std::string::npos) << output;
+  EXPECT_NE(output.find("view: prepared 20 frames"), std::string::npos) << output;
+  const nlohmann::json report = read_json(out / "view.json");
+  EXPECT_TRUE(report.at("prepared").get<bool>());
+  EXPECT_GT(report.at("prepare_s").get<double>(), 0.0);
+  EXPECT_EQ(report.at("drawn_frames").get<long>(), 30);
+  EXPECT_EQ(report.at("cached_frames_drawn").get<long>(), 30);
+  EXPECT_GT(report.at("map_objects").get<size_t>(), 0u) << "the first pass mapped nothing";
+  const auto cached = csv_column(out / "view_frames.csv", "cached");
+  const auto loop = csv_column(out / "view_frames.csv", "loop");
+  const auto position = csv_column(out / "view_frames.csv", "position");
+  ASSERT_EQ(cached.size(), 30u);
+  for (size_t k = 0; k < cached.size(); ++k) {
+    EXPECT_EQ(cached[k], 1.0) << k;
+    EXPECT_EQ(loop[k], k < 20 ? 2.0 : 3.0) << k;
+    EXPECT_EQ(position[k], static_cast<double>(k % 20)) << k;
+  }
+  std::string refused;
+  EXPECT_EQ(run(base + " --prepare --cache-frames 5 --out " + (tmp.path() / "no").string(), &refused), 2) << refused;
+  EXPECT_NE(refused.find("activemap view: --prepare needs a source of known length within --cache-frames (5)"),
+            std::string::npos)
+      << refused;
+}

@@ -103,5 +103,45 @@ TEST(ViewFrames, ALiveSourceOrOneLongerThanTheCacheIsHeldAtItsEnd) {
   }
 }
 
+TEST(ViewFrames, PrepareRunsTheFirstPassThenTheFramesLoopFromMemory) {
+  SmallSource source(4, true, /*bad=*/2);
+  auto poses = poses_along_x(4);
+  ViewFrames frames(source, poses, nullptr, nullptr, slam::ObjectMap{}, 10);
+  std::vector<size_t> progressed;
+  ASSERT_TRUE(frames.prepare([&](const ViewFrame& f) {
+    EXPECT_FALSE(f.cached);
+    EXPECT_EQ(f.loop, 1);
+    progressed.push_back(f.position);
+  }));
+  EXPECT_EQ(progressed, (std::vector<size_t>{0, 1, 2}));  // the bad frame passed over
+  EXPECT_EQ(frames.bad_frames(), 1);
+  ViewFrame f;
+  for (size_t k = 0; k < 6; ++k) {  // the window's frames: from memory, from the first on
+    ASSERT_TRUE(frames.next(&f)) << k;
+    EXPECT_TRUE(f.cached) << k;
+    EXPECT_EQ(f.position, k % 3) << k;
+    EXPECT_EQ(f.loop, static_cast<int>(k / 3) + 2) << k;
+    ASSERT_TRUE(f.T_world_camera) << k;
+    const size_t source_index = std::vector<size_t>{0, 1, 3}[k % 3];  // frame 2 was bad
+    EXPECT_NEAR(f.T_world_camera->translation().x(), 0.01 * static_cast<double>(source_index), 1e-12) << k;
+    EXPECT_EQ(f.frame.bgr.at<cv::Vec3b>(0, 0)[0], source_index) << k;
+  }
+}
+
+TEST(ViewFrames, PrepareRefusesASourceThatCannotBeKeptAndReadsNothing) {
+  for (const bool known : {false, true}) {
+    SmallSource source(4, known);
+    auto poses = poses_along_x(4);
+    ViewFrames frames(source, poses, nullptr, nullptr, slam::ObjectMap{}, known ? 2 : 100);
+    int calls = 0;
+    EXPECT_FALSE(frames.prepare([&](const ViewFrame&) { ++calls; })) << known;
+    EXPECT_EQ(calls, 0);
+    ViewFrame f;
+    ASSERT_TRUE(frames.next(&f));  // the source is still at its start
+    EXPECT_EQ(f.position, 0u);
+    EXPECT_FALSE(f.cached);
+  }
+}
+
 }  // namespace
 }  // namespace activemap::app::view
