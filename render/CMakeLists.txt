@@ -10,6 +10,7 @@ add_library(activemap_render STATIC
   src/gl_scene_uniforms.cpp
   src/offscreen_renderer.cpp
   src/recycled_images.cpp
+  src/gl_readback.cpp
   src/gltf_loader.cpp
   src/ar_compositor.cpp
   src/video_writer.cpp

@@ -9,10 +9,12 @@
 #include <string>
 
 #include "activemap/render/egl_context.hpp"
+#include "activemap/render/recycled_images.hpp"
 #include "activemap/render/render_error.hpp"
 #include "ar_shaders.hpp"
 #include "gl_mesh.hpp"
 #include "gl_program.hpp"
+#include "gl_readback.hpp"
 #include "gl_scene_uniforms.hpp"
 #include "gl_texture.hpp"
 #include "shaders.hpp"
@@ -132,6 +134,7 @@ struct ArCompositor::Impl {
   std::vector<DirectionalLight> lights{{Eigen::Vector3f(0.3f, 0.2f, -1.0f), Eigen::Vector3f(1, 1, 1), 0.6f}};
   float ambient = 0.4f;
   ArFramebuffer fb;
+  bool pack_invert = false;
 
   ~Impl() {
     try {
@@ -181,6 +184,7 @@ ArCompositor::ArCompositor() : impl_(std::make_unique<Impl>()) {
   s.shadow = std::make_unique<GlProgram>(shaders::kSceneVertex, ar_shaders::kShadowFragment);
   s.quad = std::make_unique<GlMesh>(make_unit_quad());
   glGenVertexArrays(1, &s.empty_vao);
+  s.pack_invert = gl_has_pack_invert();
 }
 
 ArCompositor::~ArCompositor() = default;
@@ -404,21 +408,17 @@ ArFrame ArCompositor::compose(const RenderCamera& cam, const cv::Mat& camera_bgr
     glDepthFunc(GL_LESS);
   }
 
+  // Straight into the frame's images (recycled buffers, top row first), the mask
+  // thresholded in place.
   ArFrame out;
-  cv::Mat rgba(H, W, CV_8UC4), mask(H, W, CV_8UC1);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, W, H, GL_BGRA, GL_UNSIGNED_BYTE, rgba.data);
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, W, H, GL_RED, GL_UNSIGNED_BYTE, mask.data);
+  out.bgr = recycled_image(H, W, CV_8UC3);
+  out.virtual_mask = recycled_image(H, W, CV_8UC1);
+  read_attachment_top_first(GL_COLOR_ATTACHMENT0, GL_BGR, GL_UNSIGNED_BYTE, s.pack_invert, &out.bgr);
+  read_attachment_top_first(GL_COLOR_ATTACHMENT1, GL_RED, GL_UNSIGNED_BYTE, s.pack_invert, &out.virtual_mask);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum err = glGetError(); err != GL_NO_ERROR)
     throw RenderError("OpenGL error " + std::to_string(err) + " while compositing");
-  cv::Mat flipped;
-  cv::flip(rgba, flipped, 0);
-  cv::cvtColor(flipped, out.bgr, cv::COLOR_BGRA2BGR);
-  cv::flip(mask, flipped, 0);
-  cv::threshold(flipped, out.virtual_mask, 127, 255, cv::THRESH_BINARY);
+  cv::threshold(out.virtual_mask, out.virtual_mask, 127, 255, cv::THRESH_BINARY);
   return out;
 }
 

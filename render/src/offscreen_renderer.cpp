@@ -4,7 +4,6 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
-#include <cstring>
 #include <string>
 
 #include "activemap/render/egl_context.hpp"
@@ -12,6 +11,7 @@
 #include "activemap/render/render_error.hpp"
 #include "gl_mesh.hpp"
 #include "gl_program.hpp"
+#include "gl_readback.hpp"
 #include "gl_scene_uniforms.hpp"
 #include "gl_texture.hpp"
 #include "shaders.hpp"
@@ -19,20 +19,6 @@
 namespace activemap::render {
 
 namespace {
-// GL_MESA_pack_invert: glReadPixels writes the rows top first (Mesa has it), so images need
-// no flip after the readback.
-constexpr GLenum kPackInvertMesa = 0x8758;
-
-bool has_extension(const char* name) {
-  GLint n = 0;
-  glGetIntegerv(GL_NUM_EXTENSIONS, &n);
-  for (GLint i = 0; i < n; ++i) {
-    const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
-    if (e && std::strcmp(e, name) == 0) return true;
-  }
-  return false;
-}
-
 // Colour, depth and id attachments of one size.
 struct Framebuffer {
   GLuint fbo = 0, colour = 0, depth_value = 0, ids = 0, depth_stencil = 0;
@@ -96,7 +82,7 @@ struct OffscreenRenderer::Impl {
 
 OffscreenRenderer::OffscreenRenderer() : impl_(std::make_unique<Impl>()) {
   impl_->program = std::make_unique<GlProgram>(shaders::kSceneVertex, shaders::kSceneFragment);
-  impl_->pack_invert = has_extension("GL_MESA_pack_invert");
+  impl_->pack_invert = gl_has_pack_invert();
 }
 
 OffscreenRenderer::~OffscreenRenderer() = default;
@@ -181,23 +167,12 @@ RenderFrame OffscreenRenderer::render(const RenderCamera& cam) {
   out.bgr = recycled_image(H, W, CV_8UC3);
   out.depth = recycled_image(H, W, CV_32FC1);
   out.ids = recycled_image(H, W, CV_16UC1);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  if (s.pack_invert) glPixelStorei(kPackInvertMesa, GL_TRUE);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, W, H, GL_BGR, GL_UNSIGNED_BYTE, out.bgr.data);
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, W, H, GL_RED, GL_FLOAT, out.depth.data);
-  glReadBuffer(GL_COLOR_ATTACHMENT2);
-  glReadPixels(0, 0, W, H, GL_RED_INTEGER, GL_UNSIGNED_SHORT, out.ids.data);
-  if (s.pack_invert) glPixelStorei(kPackInvertMesa, GL_FALSE);
+  read_attachment_top_first(GL_COLOR_ATTACHMENT0, GL_BGR, GL_UNSIGNED_BYTE, s.pack_invert, &out.bgr);
+  read_attachment_top_first(GL_COLOR_ATTACHMENT1, GL_RED, GL_FLOAT, s.pack_invert, &out.depth);
+  read_attachment_top_first(GL_COLOR_ATTACHMENT2, GL_RED_INTEGER, GL_UNSIGNED_SHORT, s.pack_invert, &out.ids);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum err = glGetError(); err != GL_NO_ERROR)
     throw RenderError("OpenGL error " + std::to_string(err) + " while rendering");
-  if (!s.pack_invert) {  // GL rows start at the bottom; images start at the top
-    cv::flip(out.bgr, out.bgr, 0);
-    cv::flip(out.depth, out.depth, 0);
-    cv::flip(out.ids, out.ids, 0);
-  }
   // Depth beyond the far plane cannot occur (clipped); nothing hit stays 0.
   return out;
 }
