@@ -325,6 +325,8 @@ int run_ar(const ArCommandOptions& o) {
   for (int k = 0; k < 8; ++k) sheet_at.push_back(o.frames == 1 ? 0 : k * (o.frames - 1) / 7);
   double render_s = 0.0, composite_s = 0.0, physics_s = 0.0;
   bool window_closed = false;
+  const auto t_loop = std::chrono::steady_clock::now();
+  double loop_s = 0.0;  // the frame loop end to end: physics, camera, composite, video, window
   try {
     for (int i = 0; i < o.frames; ++i) {
       const auto a = std::chrono::steady_clock::now();
@@ -353,6 +355,7 @@ int run_ar(const ArCommandOptions& o) {
       if (viewer && !window_closed && !viewer->show(out.bgr)) window_closed = true;
       if ((i + 1) % 30 == 0 || i + 1 == o.frames) spdlog::info("frame {}/{}", i + 1, o.frames);
     }
+    loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop).count();
     video->close();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "activemap ar: %s\n", e.what());
@@ -397,7 +400,8 @@ int run_ar(const ArCommandOptions& o) {
   info.wall_s = std::chrono::duration<double>(t1 - t0).count();
   info.timings_s = {{"mean_frame_physics", physics_s / o.frames},
                     {"mean_frame_sim_camera", render_s / o.frames},
-                    {"mean_frame_composite", composite_s / o.frames}};
+                    {"mean_frame_composite", composite_s / o.frames},
+                    {"mean_frame_end_to_end", loop_s / o.frames}};
   // run.json beside the video, unless that folder is another command's run folder.
   bool other_run = false;
   if (std::ifstream in(dir / "run.json"); in) {
@@ -411,8 +415,10 @@ int run_ar(const ArCommandOptions& o) {
   std::printf("wrote %s (%s, %d frames %dx%d at %.0f fps), %s%s\n", video->path().c_str(), video->codec().c_str(),
               video->frames_written(), K.width, K.height, o.fps, sheet_file.c_str(),
               other_run ? "" : (", " + (dir / "run.json").string()).c_str());
-  std::printf("mean per frame: composite %.1f ms, simulated camera %.1f ms, physics %.2f ms\n",
-              1e3 * composite_s / o.frames, 1e3 * render_s / o.frames, 1e3 * physics_s / o.frames);
+  std::printf("mean per frame: composite %.1f ms, simulated camera %.1f ms, physics %.2f ms; end to end %.1f ms "
+              "(%.1f fps, video and window included)\n",
+              1e3 * composite_s / o.frames, 1e3 * render_s / o.frames, 1e3 * physics_s / o.frames,
+              1e3 * loop_s / o.frames, loop_s > 0.0 ? o.frames / loop_s : 0.0);
   return kExitOk;
 }
 
