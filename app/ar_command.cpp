@@ -20,6 +20,7 @@
 #include "activemap/hw/replay/detection_source.hpp"
 #include "activemap/hw/replay/tum_folder_reader.hpp"
 #include "activemap/hw/sim/sim_camera.hpp"
+#include "activemap/hw/sim/sim_frame_prefetch.hpp"
 #include "activemap/physics/world.hpp"
 #include "activemap/render/ar_compositor.hpp"
 #include "activemap/render/render_error.hpp"
@@ -288,14 +289,14 @@ int run_ar(const ArCommandOptions& o) {
   copt.detector_noise = false;
   copt.masks = false;
   copt.seed = o.seed;
-  std::unique_ptr<hw::sim::SimCamera> camera;
+  std::unique_ptr<hw::sim::SimFramePrefetch> camera;  // renders frame i + 1 while frame i is composited
   std::unique_ptr<render::ArCompositor> compositor;
   std::unique_ptr<render::VideoWriter> video;
   std::unique_ptr<render::WindowViewer> viewer;
   const slam::PinholeCamera& K = scene.camera.intrinsics;
   int model_index = -1;
   try {
-    camera = std::make_unique<hw::sim::SimCamera>(scene, copt);
+    camera = std::make_unique<hw::sim::SimFramePrefetch>(scene, copt, poses, o.fps);
     compositor = std::make_unique<render::ArCompositor>();
     model_index = compositor->add_model(model->gltf);
     compositor->set_solids(ar_solids_of_map(map));
@@ -335,7 +336,7 @@ int run_ar(const ArCommandOptions& o) {
         world.step(1.0 / o.fps);
       }
       const auto b = std::chrono::steady_clock::now();
-      const hw::sim::SimFrame f = camera->capture(poses[static_cast<size_t>(i)], static_cast<uint64_t>(i), i / o.fps);
+      const hw::sim::SimFrame f = camera->next();  // capture(poses[i], i, i / fps), rendered ahead
       const auto c = std::chrono::steady_clock::now();
       std::vector<render::ArInstance> instances;
       for (physics::BodyId id : bodies) {

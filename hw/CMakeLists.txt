@@ -13,6 +13,7 @@ add_library(activemap_hw STATIC
   src/sim/sim_detector.cpp
   src/sim/detector_calibration.cpp
   src/sim/sim_camera.cpp
+  src/sim/sim_frame_prefetch.cpp
   src/sim/wrist_camera.cpp
   src/sim/ground_truth.cpp
   src/sim/frame_writer.cpp

@@ -6,7 +6,7 @@ activemap_add_test(test_hw_sensor
   SOURCES test_sensor_noise.cpp test_sensor_noise_fast.cpp test_sim_detector.cpp
   LIBS activemap_hw)
 activemap_add_test(test_hw_sim_camera
-  SOURCES test_sim_camera.cpp
+  SOURCES test_sim_camera.cpp test_sim_frame_prefetch.cpp
   LIBS activemap_hw opencv_imgcodecs opencv_imgproc)
 target_include_directories(test_hw_sim_camera PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 activemap_add_test(test_hw_init_views_reachable
