@@ -129,6 +129,7 @@ std::optional<ViewInputs> open_view_inputs(const ViewCommandOptions& o, int* rc)
     so.noise = !o.no_noise;
     so.prior = poses != "truth";  // the arm's FK prior (IK per frame) only where a pose source uses it
     so.seed = o.seed;
+    so.render_ahead = true;  // the camera renders the next frames while this one is shown
     auto sim = open_sim_sequence_for_command("view", *scene, so, rc);
     if (!sim) return std::nullopt;
     if (poses == "truth") {

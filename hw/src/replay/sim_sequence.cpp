@@ -19,7 +19,12 @@ SimSequence::SimSequence(const sim::Scene& scene, SimSequenceOptions options)
   co.sensor_noise = options_.noise;
   co.detector_noise = options_.noise;
   co.seed = options_.seed;
-  camera_ = std::make_unique<sim::SimCamera>(scene_, co);
+  if (options_.render_ahead) {
+    std::vector<slam::Isometry3> poses = path_;
+    ahead_ = std::make_unique<sim::SimFramePrefetch>(scene_, co, std::move(poses), options_.frame_rate_hz);
+  } else {
+    camera_ = std::make_unique<sim::SimCamera>(scene_, co);
+  }
   arm_ = std::make_unique<arm::ArmModel>(arm::load_arm_model(scene_.arm));
   ik_ = std::make_unique<arm::InverseKinematics>(*arm_);
   q_seed_ = arm_->home();
@@ -27,6 +32,8 @@ SimSequence::SimSequence(const sim::Scene& scene, SimSequenceOptions options)
 }
 
 SimSequence::~SimSequence() = default;
+
+std::string SimSequence::renderer_name() const { return ahead_ ? ahead_->renderer_name() : camera_->renderer_name(); }
 
 std::string SimSequence::name() const {
   return "sim:" + scene_.file.filename().string() + " path " + options_.path;
@@ -37,6 +44,7 @@ slam::PinholeCamera SimSequence::intrinsics() const { return scene_.camera.intri
 bool SimSequence::skip() {
   if (cursor_ >= path_.size()) return false;
   ++cursor_;
+  if (ahead_) ahead_->next();  // rendered ahead all the same: taken and dropped
   return true;
 }
 
@@ -49,7 +57,7 @@ FrameRead SimSequence::next() {
   const size_t i = cursor_++;
   const slam::Isometry3& T = path_[i];
   const double t = timestamp(i);
-  sim::SimFrame f = camera_->capture(T, i, t);
+  sim::SimFrame f = ahead_ ? ahead_->next() : camera_->capture(T, i, t);
   out.kind = FrameRead::Kind::kFrame;
   out.index = i;
   out.frame.timestamp = t;

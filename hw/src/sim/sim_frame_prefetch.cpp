@@ -31,6 +31,7 @@ void SimFramePrefetch::run(const Scene& scene, const SimCameraOptions& options) 
   std::unique_ptr<SimCamera> camera;
   try {
     camera = std::make_unique<SimCamera>(scene, options);  // scene/options: the constructor's
+    renderer_name_ = camera->renderer_name();
   } catch (...) {
     std::lock_guard<std::mutex> lock(mutex_);
     error_ = std::current_exception();

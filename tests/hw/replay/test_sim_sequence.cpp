@@ -120,3 +120,41 @@ TEST(SimSequence, SkipPassesOverAFrameAndTheEndIsReported) {
   EXPECT_EQ(end.kind, hw::FrameRead::Kind::kEnd);
   EXPECT_FALSE(end.why.empty());
 }
+
+// render_ahead: the camera on a thread of its own gives the same frames (colour, depth,
+// detections, the arm prior), a skipped frame included, and the same end.
+TEST(SimSequence, RenderingAheadGivesTheSameFrames) {
+  const auto scene = default_scene();
+  hw::replay::SimSequenceOptions o;
+  o.path = "orbit";
+  o.frames = 6;
+  hw::replay::SimSequence plain(scene, o);
+  o.render_ahead = true;
+  hw::replay::SimSequence ahead(scene, o);
+  EXPECT_EQ(ahead.renderer_name(), plain.renderer_name());
+  for (size_t i = 0; i < 6; ++i) {
+    if (i == 2) {
+      EXPECT_TRUE(plain.skip());
+      EXPECT_TRUE(ahead.skip());
+      continue;
+    }
+    const auto a = plain.next(), b = ahead.next();
+    ASSERT_TRUE(a.ok() && b.ok()) << i;
+    EXPECT_EQ(b.frame.index, a.frame.index);
+    EXPECT_EQ(b.frame.timestamp, a.frame.timestamp);
+    EXPECT_EQ(cv::norm(a.frame.bgr, b.frame.bgr, cv::NORM_INF), 0.0) << i;
+    EXPECT_EQ(cv::norm(a.frame.depth, b.frame.depth, cv::NORM_INF), 0.0) << i;
+    ASSERT_EQ(a.frame.detections.size(), b.frame.detections.size()) << i;
+    for (size_t k = 0; k < a.frame.detections.size(); ++k) {
+      EXPECT_EQ(a.frame.detections[k].class_name, b.frame.detections[k].class_name);
+      EXPECT_EQ(a.frame.detections[k].x1, b.frame.detections[k].x1);
+      EXPECT_EQ(a.frame.detections[k].score, b.frame.detections[k].score);
+    }
+    ASSERT_EQ(a.frame.prior.has_value(), b.frame.prior.has_value()) << i;
+    if (a.frame.prior) {
+      EXPECT_TRUE(a.frame.prior->T_world_camera.isApprox(b.frame.prior->T_world_camera, 0.0)) << i;
+    }
+  }
+  EXPECT_EQ(ahead.next().kind, hw::FrameRead::Kind::kEnd);
+  EXPECT_FALSE(ahead.skip());
+}

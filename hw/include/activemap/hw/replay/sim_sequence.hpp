@@ -16,6 +16,7 @@
 #include "activemap/hw/arm/inverse_kinematics.hpp"
 #include "activemap/hw/frame_source.hpp"
 #include "activemap/hw/sim/sim_camera.hpp"
+#include "activemap/hw/sim/sim_frame_prefetch.hpp"
 #include "activemap/slam/frames/rgbd_frame.hpp"
 
 namespace activemap::hw::replay {
@@ -27,6 +28,10 @@ struct SimSequenceOptions {
   bool noise = true;               // sensor and detector models
   bool prior = true;               // arm FK prior on every reachable frame
   std::optional<uint64_t> seed;    // sensor, detector and encoder noise (default: the scene's)
+  // Render on a thread of its own, up to two frames ahead of next() (sim::SimFramePrefetch):
+  // the same frames; a skipped frame is rendered all the same. For a reader of every frame
+  // (the viewer), not for sessions that skip.
+  bool render_ahead = false;
 };
 
 class SimSequence final : public FrameSource {
@@ -47,13 +52,14 @@ class SimSequence final : public FrameSource {
   const std::vector<slam::Isometry3>& path() const { return path_; }
   double timestamp(size_t i) const { return static_cast<double>(i) / options_.frame_rate_hz; }
   int reachable_frames() const { return reachable_; }
-  std::string renderer_name() const { return camera_->renderer_name(); }
+  std::string renderer_name() const;
 
  private:
   sim::Scene scene_;
   SimSequenceOptions options_;
   std::vector<slam::Isometry3> path_;
-  std::unique_ptr<sim::SimCamera> camera_;
+  std::unique_ptr<sim::SimCamera> camera_;          // or, rendering ahead:
+  std::unique_ptr<sim::SimFramePrefetch> ahead_;
   std::unique_ptr<arm::ArmModel> arm_;
   std::unique_ptr<arm::InverseKinematics> ik_;
   arm::JointVector q_seed_;

@@ -8,6 +8,7 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -27,11 +28,14 @@ class SimFramePrefetch {
   // The next frame (0, 1, ... in order); rethrows a capture's exception. Past the last pose:
   // std::out_of_range.
   SimFrame next();
+  // The camera's GL_RENDERER string (read on its thread when it was made).
+  const std::string& renderer_name() const { return renderer_name_; }
 
  private:
   void run(const Scene& scene, const SimCameraOptions& options);
 
   std::vector<slam::Isometry3> poses_;
+  std::string renderer_name_;
   double fps_;
   size_t ahead_;
   std::mutex mutex_;
