@@ -78,6 +78,11 @@ TEST(ArCommand, DroppedTankHitsTheCupAndComesToRestOnTheDesk) {
   EXPECT_LT(res.at("body1_drop_final_speed_mps").get<double>(), 0.05) << r.output;  // at rest
   EXPECT_NEAR(res.at("body2_fixed_final_lowest_point_m").get<double>(), 0.22, 1e-3);  // fixed in space
   EXPECT_EQ(res.at("body2_fixed_hit_map_object").get<double>(), 0.0);
+  // The frame loop's end-to-end time (the camera renders ahead): at least the composite's.
+  EXPECT_NE(r.output.find(" fps, video and window included)"), std::string::npos) << r.output;
+  std::ifstream run_json(tmp.path() / "run.json");
+  const nlohmann::json timings = nlohmann::json::parse(run_json).at("timings_s");
+  EXPECT_GE(timings.at("mean_frame_end_to_end").get<double>(), timings.at("mean_frame_composite").get<double>());
 
   const auto info = activemap::render::read_video_info(out);
   EXPECT_EQ(info.frames, 48);
