@@ -20,6 +20,7 @@
 #include "activemap/hw/replay/detection_source.hpp"
 #include "activemap/hw/replay/tum_folder_reader.hpp"
 #include "activemap/hw/sim/sim_camera.hpp"
+#include "activemap/hw/sim/sim_frame_prefetch.hpp"
 #include "activemap/physics/world.hpp"
 #include "activemap/render/ar_compositor.hpp"
 #include "activemap/render/render_error.hpp"
@@ -289,14 +290,14 @@ int run_ar(const ArCommandOptions& o) {
   copt.detector_noise = false;
   copt.masks = false;
   copt.seed = o.seed;
-  std::unique_ptr<hw::sim::SimCamera> camera;
+  std::unique_ptr<hw::sim::SimFramePrefetch> camera;  // renders frame i + 1 while frame i is composited
   std::unique_ptr<render::ArCompositor> compositor;
   std::unique_ptr<render::VideoWriter> video;
   std::unique_ptr<render::WindowViewer> viewer;
   const slam::PinholeCamera& K = scene.camera.intrinsics;
   int model_index = -1;
   try {
-    camera = std::make_unique<hw::sim::SimCamera>(scene, copt);
+    camera = std::make_unique<hw::sim::SimFramePrefetch>(scene, copt, poses, o.fps);
     compositor = std::make_unique<render::ArCompositor>();
     model_index = compositor->add_model(model->gltf);
     compositor->set_solids(ar_solids_of_map(map));
@@ -326,6 +327,8 @@ int run_ar(const ArCommandOptions& o) {
   for (int k = 0; k < 8; ++k) sheet_at.push_back(o.frames == 1 ? 0 : k * (o.frames - 1) / 7);
   double render_s = 0.0, composite_s = 0.0, physics_s = 0.0;
   bool window_closed = false;
+  const auto t_loop = std::chrono::steady_clock::now();
+  double loop_s = 0.0;  // the frame loop end to end: physics, camera, composite, video, window
   try {
     for (int i = 0; i < o.frames; ++i) {
       const auto a = std::chrono::steady_clock::now();
@@ -334,7 +337,7 @@ int run_ar(const ArCommandOptions& o) {
         world.step(1.0 / o.fps);
       }
       const auto b = std::chrono::steady_clock::now();
-      const hw::sim::SimFrame f = camera->capture(poses[static_cast<size_t>(i)], static_cast<uint64_t>(i), i / o.fps);
+      const hw::sim::SimFrame f = camera->next();  // capture(poses[i], i, i / fps), rendered ahead
       const auto c = std::chrono::steady_clock::now();
       std::vector<render::ArInstance> instances;
       for (physics::BodyId id : bodies) {
@@ -354,6 +357,7 @@ int run_ar(const ArCommandOptions& o) {
       if (viewer && !window_closed && !viewer->show(out.bgr)) window_closed = true;
       if ((i + 1) % 30 == 0 || i + 1 == o.frames) spdlog::info("frame {}/{}", i + 1, o.frames);
     }
+    loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop).count();
     video->close();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "activemap ar: %s\n", e.what());
@@ -398,7 +402,8 @@ int run_ar(const ArCommandOptions& o) {
   info.wall_s = std::chrono::duration<double>(t1 - t0).count();
   info.timings_s = {{"mean_frame_physics", physics_s / o.frames},
                     {"mean_frame_sim_camera", render_s / o.frames},
-                    {"mean_frame_composite", composite_s / o.frames}};
+                    {"mean_frame_composite", composite_s / o.frames},
+                    {"mean_frame_end_to_end", loop_s / o.frames}};
   // run.json beside the video, unless that folder is another command's run folder.
   bool other_run = false;
   if (std::ifstream in(shown_path(dir) / "run.json"); in) {
@@ -412,8 +417,10 @@ int run_ar(const ArCommandOptions& o) {
   std::printf("wrote %s (%s, %d frames %dx%d at %.0f fps), %s%s\n", shown_path(video->path()).c_str(), video->codec().c_str(),
               video->frames_written(), K.width, K.height, o.fps, shown_path(sheet_file).c_str(),
               other_run ? "" : (", " + shown_path(dir / "run.json").string()).c_str());
-  std::printf("mean per frame: composite %.1f ms, simulated camera %.1f ms, physics %.2f ms\n",
-              1e3 * composite_s / o.frames, 1e3 * render_s / o.frames, 1e3 * physics_s / o.frames);
+  std::printf("mean per frame: composite %.1f ms, simulated camera %.1f ms, physics %.2f ms; end to end %.1f ms "
+              "(%.1f fps, video and window included)\n",
+              1e3 * composite_s / o.frames, 1e3 * render_s / o.frames, 1e3 * physics_s / o.frames,
+              1e3 * loop_s / o.frames, loop_s > 0.0 ? o.frames / loop_s : 0.0);
   return kExitOk;
 }
 

@@ -7,9 +7,11 @@
 #include <string>
 
 #include "activemap/render/egl_context.hpp"
+#include "activemap/render/recycled_images.hpp"
 #include "activemap/render/render_error.hpp"
 #include "gl_mesh.hpp"
 #include "gl_program.hpp"
+#include "gl_readback.hpp"
 #include "gl_scene_uniforms.hpp"
 #include "gl_texture.hpp"
 #include "shaders.hpp"
@@ -45,7 +47,7 @@ struct Framebuffer {
     };
     colour = make_rb(GL_RGBA8, GL_COLOR_ATTACHMENT0);
     depth_value = make_rb(GL_R32F, GL_COLOR_ATTACHMENT1);
-    ids = make_rb(GL_R32UI, GL_COLOR_ATTACHMENT2);
+    ids = make_rb(GL_R16UI, GL_COLOR_ATTACHMENT2);  // instance ids are 16-bit
     depth_stencil = make_rb(GL_DEPTH_COMPONENT32F, GL_DEPTH_ATTACHMENT);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
@@ -63,6 +65,7 @@ struct OffscreenRenderer::Impl {
   std::vector<DirectionalLight> lights;
   float ambient = 0.35f;
   Framebuffer fb;
+  bool pack_invert = false;
 
   ~Impl() {
     try {
@@ -79,6 +82,7 @@ struct OffscreenRenderer::Impl {
 
 OffscreenRenderer::OffscreenRenderer() : impl_(std::make_unique<Impl>()) {
   impl_->program = std::make_unique<GlProgram>(shaders::kSceneVertex, shaders::kSceneFragment);
+  impl_->pack_invert = gl_has_pack_invert();
 }
 
 OffscreenRenderer::~OffscreenRenderer() = default;
@@ -157,27 +161,18 @@ RenderFrame OffscreenRenderer::render(const RenderCamera& cam) {
     s.meshes[static_cast<size_t>(it.mesh)]->draw();
   }
 
+  // One readback per image, straight into the frame's images (recycled buffers), in the
+  // formats they have: BGR bytes, float metres, 16-bit ids.
   RenderFrame out;
-  cv::Mat rgba(H, W, CV_8UC4), depth(H, W, CV_32FC1), ids32(H, W, CV_32SC1);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, W, H, GL_RED, GL_FLOAT, depth.data);
-  glReadBuffer(GL_COLOR_ATTACHMENT2);
-  glReadPixels(0, 0, W, H, GL_RED_INTEGER, GL_UNSIGNED_INT, ids32.data);
+  out.bgr = recycled_image(H, W, CV_8UC3);
+  out.depth = recycled_image(H, W, CV_32FC1);
+  out.ids = recycled_image(H, W, CV_16UC1);
+  read_attachment_top_first(GL_COLOR_ATTACHMENT0, GL_BGR, GL_UNSIGNED_BYTE, s.pack_invert, &out.bgr);
+  read_attachment_top_first(GL_COLOR_ATTACHMENT1, GL_RED, GL_FLOAT, s.pack_invert, &out.depth);
+  read_attachment_top_first(GL_COLOR_ATTACHMENT2, GL_RED_INTEGER, GL_UNSIGNED_SHORT, s.pack_invert, &out.ids);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum err = glGetError(); err != GL_NO_ERROR)
     throw RenderError("OpenGL error " + std::to_string(err) + " while rendering");
-
-  // GL rows start at the bottom; images start at the top.
-  cv::Mat bgra;
-  cv::flip(rgba, bgra, 0);
-  cv::cvtColor(bgra, out.bgr, cv::COLOR_RGBA2BGR);
-  cv::flip(depth, out.depth, 0);
-  cv::Mat ids_flipped;
-  cv::flip(ids32, ids_flipped, 0);
-  ids_flipped.convertTo(out.ids, CV_16UC1);
   // Depth beyond the far plane cannot occur (clipped); nothing hit stays 0.
   return out;
 }
