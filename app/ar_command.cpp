@@ -57,24 +57,6 @@ struct Placement {
 
 const char* release_name(Release r) { return r == Release::drop ? "drop" : r == Release::place ? "place" : "fixed"; }
 
-// The scene named by a run folder's run.json (its config's scene, else its --scene
-// argument), "" when none.
-std::filesystem::path scene_of_run(const std::filesystem::path& run) {
-  std::ifstream in(run / "run.json");
-  if (!in) return {};
-  try {
-    const nlohmann::json j = nlohmann::json::parse(in);
-    if (j.contains("config") && j["config"].is_object() && j["config"].contains("scene") &&
-        j["config"]["scene"].is_string())
-      return j["config"]["scene"].get<std::string>();
-    const auto& argv = j.at("argv");
-    for (size_t i = 0; i + 1 < argv.size(); ++i)
-      if (argv[i].get<std::string>() == "--scene") return argv[i + 1].get<std::string>();
-  } catch (const std::exception&) {
-  }
-  return {};
-}
-
 // A 50-degree arc around `target`, 0.42 m away horizontally and 0.32 m above it, on the
 // side of the arm base (the camera looks away from the arm, as the wrist camera does).
 std::vector<slam::Isometry3> orbit_path(const Eigen::Vector3d& target, const Eigen::Vector2d& base_xy, int frames) {

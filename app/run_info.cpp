@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "activemap/slam/io/atomic_file.hpp"
@@ -52,6 +53,22 @@ void write_run_info(const std::filesystem::path& dir, const RunInfo& info) {
   }
   std::filesystem::create_directories(dir);
   slam::io::write_file_atomic(dir / "run.json", j.dump(2) + "\n");
+}
+
+std::filesystem::path scene_of_run(const std::filesystem::path& run) {
+  std::ifstream in(run / "run.json");
+  if (!in) return {};
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (j.contains("config") && j["config"].is_object() && j["config"].contains("scene") &&
+        j["config"]["scene"].is_string())
+      return j["config"]["scene"].get<std::string>();
+    const auto& argv = j.at("argv");
+    for (size_t i = 0; i + 1 < argv.size(); ++i)
+      if (argv[i].get<std::string>() == "--scene") return argv[i + 1].get<std::string>();
+  } catch (const std::exception&) {
+  }
+  return {};
 }
 
 }  // namespace activemap::app

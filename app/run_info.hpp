@@ -25,5 +25,8 @@ const std::vector<std::string>& command_line();
 // The subcommand of the command line ("render", "scene check"), for messages; "" when none.
 std::string command_name();
 void write_run_info(const std::filesystem::path& dir, const RunInfo& info);
+// The scene a run folder's run.json names (its config's scene, else its --scene argument),
+// "" when none or when run.json does not parse.
+std::filesystem::path scene_of_run(const std::filesystem::path& run);
 
 }  // namespace activemap::app

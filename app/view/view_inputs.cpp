@@ -9,6 +9,7 @@
 #include "../bag_input.hpp"
 #include "../live_input.hpp"
 #include "../pose_choice.hpp"
+#include "../run_info.hpp"
 #include "../scene_input.hpp"
 #include "../sim_input.hpp"
 #include "../tum_input.hpp"
@@ -25,23 +26,6 @@ std::optional<ViewInputs> bad(const std::string& msg, int* rc) {
   std::fprintf(stderr, "activemap view: %s\n", msg.c_str());
   *rc = kExitBadInput;
   return std::nullopt;
-}
-
-// The scene a run folder's run.json names (its config's scene, else its --scene), "" if none.
-std::filesystem::path scene_of_run(const std::filesystem::path& run) {
-  std::ifstream in(run / "run.json");
-  if (!in) return {};
-  try {
-    const nlohmann::json j = nlohmann::json::parse(in);
-    if (j.contains("config") && j["config"].is_object() && j["config"].contains("scene") &&
-        j["config"]["scene"].is_string())
-      return j["config"]["scene"].get<std::string>();
-    const auto& argv = j.at("argv");
-    for (size_t i = 0; i + 1 < argv.size(); ++i)
-      if (argv[i].get<std::string>() == "--scene") return argv[i + 1].get<std::string>();
-  } catch (const std::exception&) {
-  }
-  return {};
 }
 
 }  // namespace
