@@ -53,7 +53,7 @@ TEST(LargeMaps, ADeviceAsTheMapIsRefusedByName) {
   const auto r = testing::run_activemap("grasp --scene assets/scenes/default.yaml --map /dev/zero --out " +
                                         (dir.path() / "grasp").string());
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("/dev/zero: not a regular file"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("found /dev/zero: a device"), std::string::npos) << r.output;
 }
 
 }  // namespace

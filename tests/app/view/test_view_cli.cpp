@@ -202,10 +202,10 @@ TEST(ViewCommand, NoDisplayAndBadInputExitTwoWithAMessage) {
   tmp.write("bad.txt", "frame 3 click 10 20\nframe 4 key ctrl\n");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--events " + (tmp.path() / "bad.txt").string(), "bad.txt:2: unknown key \"ctrl\""},
-      {"--events " + (tmp.path() / "none.txt").string(), "cannot read the event script"},
+      {"--events " + (tmp.path() / "none.txt").string(), "--events: expected an existing file, found "},
       {"--window-size 800", "--window-size \"800\""},
       {"--occlusion sometimes", "--occlusion must be map, depth or none"},
-      {"--size 0", "--size must be in"},
+      {"--size 0", "--size: expected a finite number in (0, 2] m, found '0'"},
   };
   for (const auto& [args, expected] : cases) {
     const auto r = run_activemap(base + " " + args);

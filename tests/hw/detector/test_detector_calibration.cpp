@@ -153,13 +153,13 @@ TEST(DetectorStatsCommand, BadInputExitsTwoWithAMessage) {
   EXPECT_NE(r.output.find("activemap detector-stats: give --scenes"), std::string::npos) << r.output;
   r = activemap::testing::run_activemap("detector-stats --scenes assets/scenes/default.yaml --views sideways --out /tmp/activemap_dstats_unused");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--views 'sideways'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--views: sideways not in {init,random}"), std::string::npos) << r.output;
   r = activemap::testing::run_activemap("detector-stats --scenes assets/scenes/default.yaml --classes cup --out /tmp/activemap_dstats_unused");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--classes 'cup'"), std::string::npos) << r.output;
   r = activemap::testing::run_activemap("detector-stats --scenes assets/scenes/no_such.yaml --out /tmp/activemap_dstats_unused");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("no such file or folder"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--scenes: expected an existing file or folder, found assets/scenes/no_such.yaml"), std::string::npos) << r.output;
 }
 
 // bench --detector-model reaches every run (its run.json config) and the table's header.
