@@ -114,6 +114,17 @@ TEST(DetectionSource, ThreeSourcesBehindOneInterface) {
   ASSERT_FALSE(missing);
   EXPECT_EQ(missing.status().kind(), activemap::ErrorKind::kBadInput);
   EXPECT_NE(missing.why().find("missing"), std::string::npos);
+  {  // a folder of garbage: no file gives a detection
+    activemap::testing::TempDir junk;
+    std::ofstream(junk.path() / "1.000000.txt") << "}{[:,x 3e999 nan\n";
+    std::ofstream(junk.path() / "2.000000.txt") << "";
+    const auto garbage = r::make_detection_folder(junk.path());
+    ASSERT_FALSE(garbage);
+    EXPECT_EQ(garbage.status().kind(), activemap::ErrorKind::kBadInput);
+    EXPECT_NE(garbage.why().find("none of its 2 detection files holds a detection"), std::string::npos) << garbage.why();
+    std::ofstream(junk.path() / "1.000000.txt") << "";  // empty files: nothing detected, fine
+    EXPECT_TRUE(r::make_detection_folder(junk.path()));
+  }
 
   const auto none = r::make_fastestdet((dir.path() / "none.onnx").string());
   ASSERT_FALSE(none);

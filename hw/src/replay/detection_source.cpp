@@ -56,6 +56,24 @@ Result<std::unique_ptr<DetectionSource>> make_detection_folder(const std::filesy
   std::error_code ec;
   if (!std::filesystem::is_directory(folder, ec))
     return Status::bad_input(folder.string() + ": not a folder of detection files");
+  // A folder whose .txt files all fail to give a single detection, with at least one line
+  // that does not parse, is not a detection folder (an empty file is "nothing detected").
+  int files = 0;
+  std::string first_warning;
+  bool any_detection = false;
+  for (const auto& e : std::filesystem::directory_iterator(folder, ec)) {
+    if (e.path().extension() != ".txt") continue;
+    ++files;
+    const DetectionFileResult r = read_detection_file(e.path());
+    if (!r.detections.empty()) {
+      any_detection = true;
+      break;
+    }
+    if (first_warning.empty() && !r.warnings.empty()) first_warning = r.warnings.front();
+  }
+  if (files > 0 && !any_detection && !first_warning.empty())
+    return Status::bad_input(folder.string() + ": none of its " + std::to_string(files) +
+                             " detection files holds a detection (" + first_warning + ")");
   return std::unique_ptr<DetectionSource>(std::make_unique<DetectionFolder>(folder));
 }
 

@@ -21,7 +21,8 @@ using hw::DetectionSource;
 // The detections the frame already carries (the simulator's detector).
 std::unique_ptr<DetectionSource> make_frame_detections();
 
-// Detection files in `folder`. Bad input when the folder does not exist.
+// Detection files in `folder`. Bad input when the folder does not exist, or when none of
+// its .txt files gives a detection and one of them has a line that does not parse.
 Result<std::unique_ptr<DetectionSource>> make_detection_folder(const std::filesystem::path& folder);
 
 // FastestDet: `model` "onnx" or empty = assets/detector/FastestDet.onnx, else a model path
