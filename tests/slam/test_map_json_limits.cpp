@@ -57,6 +57,23 @@ TEST(MapJsonLimits, FieldsOutOfRangeNameTheField) {
   EXPECT_NE(table.find("table_plane.d must be a finite number within"), std::string::npos) << table;
 }
 
+TEST(MapJsonLimits, ClassVotesAreACountUpToTheObservations) {
+  const auto read = object_map_from_json(
+      R"({"objects": [)" + object("[0, 0, 0]", R"(, "observations": 5, "class_votes": 3)") + "]}", "m.json");
+  ASSERT_EQ(read.objects.size(), 1u);
+  EXPECT_EQ(read.objects.front().class_votes, 3);
+  const std::string more = map_error(R"({"objects": [)" + object("[0, 0, 0]", R"(, "observations": 2, "class_votes": 3)") + "]}");
+  EXPECT_NE(more.find("objects[0]: 'class_votes' must be a count from 0 to 'observations' (2), found 3"),
+            std::string::npos)
+      << more;
+  const std::string negative =
+      map_error(R"({"objects": [)" + object("[0, 0, 0]", R"(, "observations": 2, "class_votes": -1)") + "]}");
+  EXPECT_NE(negative.find("'class_votes' must be a count from 0"), std::string::npos) << negative;
+  const std::string text =
+      map_error(R"({"objects": [)" + object("[0, 0, 0]", R"(, "observations": 2, "class_votes": "two")") + "]}");
+  EXPECT_NE(text.find("objects[0]: 'class_votes' must be an integer"), std::string::npos) << text;
+}
+
 TEST(MapJsonLimits, TooManyObjectsIsRefusedBeforeReadingThem) {
   std::string text = R"({"objects": [)";
   for (int i = 0; i < 10001; ++i) text += (i ? ", " : "") + std::string("{}");
