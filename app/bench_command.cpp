@@ -62,6 +62,7 @@ ExploreOptions job_options(const BenchOptions& o, const BenchRun& j) {
   e.exploration.seed = static_cast<uint64_t>(j.seed);
   e.exploration.follow_leads = o.exploration.follow_leads && j.strategy == "object";
   e.exploration.class_uncertainty = o.exploration.class_uncertainty && j.strategy == "object";
+  if (j.strategy != "object") e.exploration.survey_weight = 0.0;
   e.noise = o.noise;
   e.noise_seed = static_cast<uint64_t>(j.seed);
   e.detector_model = o.detector_model;

@@ -325,6 +325,14 @@ int run_cli(int argc, char** argv) {
   expl_cmd->add_flag("--class-uncertainty,!--no-class-uncertainty", expl.exploration.class_uncertainty,
                      "object: an object whose detections disagree on its class, or are few, stays uncertain: its "
                      "views gain the class entropy and the stop rule waits for it (the default; beyond the paper)");
+  expl.exploration.survey_weight = kDefaultSurveyWeight;
+  expl_cmd->add_option("--survey", expl.exploration.survey_weight,
+                       "object: survey the desk for objects not found yet, weight W of a view's expected desk cells "
+                       "ruled out against f (the default; 0 or --no-survey: the paper's strategy; beyond the paper)")
+      ->check(checks::Real(0.0, 1000.0))
+      ->capture_default_str();
+  expl_cmd->add_flag("--no-survey", [&expl](int64_t) { expl.exploration.survey_weight = 0.0; },
+                     "object: no desk survey (--survey 0)");
   expl_cmd->add_option("--collision-margin", expl.exploration.collision_margin_m,
                        "The map's objects grow by this in the arm's collision scene, m")
       ->check(checks::Real(0.0, 0.5, "m"))
@@ -360,6 +368,13 @@ int run_cli(int argc, char** argv) {
   bench.exploration.class_uncertainty = true;
   bench_cmd->add_flag("--class-uncertainty,!--no-class-uncertainty", bench.exploration.class_uncertainty,
                       "object runs weigh class uncertainty (the default; explore --class-uncertainty)");
+  bench.exploration.survey_weight = kDefaultSurveyWeight;
+  bench_cmd->add_option("--survey", bench.exploration.survey_weight,
+                        "object runs survey the desk with this weight (explore --survey; 0: off)")
+      ->check(checks::Real(0.0, 1000.0))
+      ->capture_default_str();
+  bench_cmd->add_flag("--no-survey", [&bench](int64_t) { bench.exploration.survey_weight = 0.0; },
+                      "object runs do not survey the desk (--survey 0)");
   bench_cmd->add_flag("--no-noise", [&bench](int64_t) { bench.noise = false; }, "Turn the sensor and detector noise off");
   bench_cmd->add_option("--out", bench.out, "Output folder (created)")->required();
   add_detector_model(bench_cmd, &bench.detector_model);

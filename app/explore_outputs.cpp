@@ -66,6 +66,8 @@ std::string views_json(const ExploreResult& r, const std::string& strategy) {
                      {"arm_hit", v.arm_hit},
                      {"utility", v.utility},
                      {"rank_score", v.rank_score},
+                     {"survey_gain", v.survey_gain},
+                     {"survey_left", v.survey_left},
                      {"leads", v.leads},
                      {"candidates", v.candidates},
                      {"skipped", v.skipped},

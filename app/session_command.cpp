@@ -125,6 +125,7 @@ int run_session(const SessionOptions& o) {
   eo.exploration.strategy = "object";
   eo.exploration.follow_leads = true;
   eo.exploration.class_uncertainty = true;
+  eo.exploration.survey_weight = kDefaultSurveyWeight;
   eo.exploration.steps = o.steps;
   eo.detector_model = o.detector_model;
   if (o.seed) {  // as explore --seed: the sensor and detector noise too

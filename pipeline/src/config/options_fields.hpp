@@ -23,6 +23,8 @@ void visit_fields(ExplorationOptions& o, Visitor& v) {
   v("travel_scale_m", o.travel_scale_m);
   v("follow_leads", o.follow_leads);
   v("class_uncertainty", o.class_uncertainty);
+  v("survey_weight", o.survey_weight);
+  v("survey_done", o.survey_done);
   v("random_views", o.random_views);
   v("collision_margin_m", o.collision_margin_m);
   v("restart_after_lost", o.restart_after_lost);

@@ -33,6 +33,7 @@ using slam::mix_seed;
 namespace arm = hw::arm;
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
+constexpr int kSurveyTargets = 2;  // caps around the two least surveyed windows of the desk per step
 }  // namespace
 
 bool Workspace::validate(std::string* why) const {
@@ -70,6 +71,11 @@ bool ExplorationOptions::validate(std::string* why) const {
     *why = "collision_margin_m must be in 0..0.2 m";
     return false;
   }
+  if (!std::isfinite(survey_weight) || survey_weight < 0.0 || survey_weight > 1000.0 || !std::isfinite(survey_done) ||
+      survey_done < 0.0 || survey_done > 1.0) {
+    *why = "survey_weight must be in 0..1000 (0: no survey) and survey_done in 0..1";
+    return false;
+  }
   if (cluster_azimuth_step_deg < 1 || cluster_azimuth_step_deg > 180 || cluster_elevation_steps < 1 ||
       object_samples < 0 || min_candidates < 0 || random_views < 1 || restart_after_lost < 0 ||
       relocalise_keyframes < 1) {
@@ -96,6 +102,7 @@ struct ExplorationSession::Loop {
   slam::completeness::CompletenessMap grids;
   slam::DeskOccupancy seen;  // what depth showed on the desk: the obstacles the map does not explain
   slam::nbv::VolumeHistory volumes;
+  slam::nbv::DeskSurvey survey;  // object, survey_weight > 0: where an object not found yet may hide
   std::unique_ptr<slam::nbv::Strategy> strategy;
   std::vector<Isometry3> init;
   ExploreResult result;
@@ -149,7 +156,8 @@ struct ExplorationSession::Loop {
         ik(model),
         poses(pose_options(cfg)),
         run(std::move(shapes), map_options(cfg)),
-        seen(occupancy_options(ws)) {
+        seen(occupancy_options(ws)),
+        survey(ws.min_corner(), ws.max_corner(), ws.desk_height) {
     slam::nbv::StrategyOptions so;
     so.max_steps = cfg.steps;
     so.seed = cfg.seed;
@@ -162,6 +170,8 @@ struct ExplorationSession::Loop {
     so.base_xy = base_xy();
     so.travel_scale_m = cfg.travel_scale_m;
     so.follow_leads = cfg.follow_leads;
+    so.survey_weight = cfg.survey_weight;
+    so.survey_done = cfg.survey_done;
     strategy = slam::nbv::make_strategy(cfg.strategy, so);
     if (!strategy) throw std::invalid_argument("strategy '" + cfg.strategy + "' is not available in this build");
     init = slam::nbv::init_views(ws.min_corner(), ws.max_corner(), ws.desk_height, base_xy());
@@ -249,6 +259,7 @@ struct ExplorationSession::Loop {
     if (!run.add(fr, pose.T_world_camera, pose.lines)) return;
     ++result.mapped_frames;
     seen.add(fr, pose.T_world_camera, run.mapper().table_plane());
+    survey.add_frame(pose.T_world_camera, fr.K);
     const auto t3 = Clock::now();
     grids.update(run.mapper().map(), fr, pose.T_world_camera);
     grid_s += seconds_since(t3);
@@ -345,6 +356,7 @@ struct ExplorationSession::Loop {
     st.utility = v.utility;
     result.steps.push_back(st);
     v.objects_after = st.objects;
+    v.survey_left = survey.remaining();
     v.entropy_after = st.entropy;
     if (evaluation) {  // reads the map only: the exploration is the same without it
       const auto te = Clock::now();
@@ -429,6 +441,11 @@ struct ExplorationSession::Loop {
     }
     for (const auto& l : leads)
       add_cap(l.centre, 900000 + 1000 * static_cast<uint64_t>(step) + static_cast<uint64_t>(l.id));
+    // The least surveyed parts of the desk (the object strategy's survey).
+    int survey_targets = 0;
+    if (cfg.survey_weight > 0.0 && cfg.strategy == "object" && survey.remaining() > cfg.survey_done)
+      for (const auto& t : survey.targets(kSurveyTargets))
+        add_cap(t, 800000 + 1000 * static_cast<uint64_t>(step) + static_cast<uint64_t>(survey_targets++));
     for (int round = 0; round < 2 && static_cast<int>(all.size()) < cfg.min_candidates; ++round) {
       arm::ViewSamplingOptions ro;
       ro.random = true;
@@ -438,8 +455,8 @@ struct ExplorationSession::Loop {
       add(centre, ro);
     }
     candidate_s += seconds_since(t0);
-    spdlog::info("step {}: {} candidate views (cluster centre, {} uncertain objects, {} open leads)", step, all.size(),
-                 uncertain, leads.size());
+    spdlog::info("step {}: {} candidate views (cluster centre, {} uncertain objects, {} open leads, {} survey targets)",
+                 step, all.size(), uncertain, leads.size(), survey_targets);
     return all;
   }
 
@@ -472,6 +489,7 @@ struct ExplorationSession::Loop {
     ctx.grids = &grids;
     ctx.volumes = &volumes;
     ctx.K = camera.intrinsics();
+    if (cfg.survey_weight > 0.0) ctx.survey = &survey;
     std::vector<arm::CandidateView> cands;
     if (strategy->uses_candidates() && step < cfg.steps) {
       const std::vector<slam::BorderLead> leads =
@@ -500,6 +518,7 @@ struct ExplorationSession::Loop {
       tryv.T_planned = p.T_world_camera;
       tryv.utility = p.utility;
       tryv.rank_score = p.rank_score;
+      tryv.survey_gain = p.survey_gain;
       tryv.leads = p.leads;
       tryv.objects = p.objects;
       if (visit(p.T_world_camera, &tryv, &why)) {

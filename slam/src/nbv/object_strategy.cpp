@@ -1,10 +1,11 @@
 // `object`: the object-driven NBV (SPEC 4): every candidate scored by the utility f, best
 // first (optionally discounted by the camera's travel to it, and with open leads first,
 // see strategy.hpp); stops when s(x) = 0 for every object of the map and no lead is left
-// to follow, or when the budget is spent.
+// to follow (and, with the desk survey, the desk is surveyed), or when the budget is spent.
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <numeric>
 
 #include "strategies.hpp"
@@ -24,11 +25,15 @@ class ObjectStrategy final : public Strategy {
     if (o_.follow_leads)
       for (const ViewLead& l : ctx.leads)
         if (lead_claims_[l.id] < o_.lead_steps) leads.push_back(&l);
-    const bool certain = ctx.grids && ctx.map && ctx.volumes && exploration_done(*ctx.grids, *ctx.map, *ctx.volumes, o_.utility);
-    const std::string why_certain =
-        o_.follow_leads && !ctx.leads.empty()
-            ? "every object is certain (s(x) = 0 for all) and no open lead is left to follow"
-            : "every object is certain (s(x) = 0 for all)";
+    const DeskSurvey* survey = o_.survey_weight > 0.0 ? ctx.survey : nullptr;
+    bool surveyed = !survey || survey->remaining() <= o_.survey_done;
+    const bool objects_certain =
+        ctx.grids && ctx.map && ctx.volumes && exploration_done(*ctx.grids, *ctx.map, *ctx.volumes, o_.utility);
+    bool certain = surveyed && objects_certain;
+    std::string why_certain = o_.follow_leads && !ctx.leads.empty()
+                                  ? "every object is certain (s(x) = 0 for all) and no open lead is left to follow"
+                                  : "every object is certain (s(x) = 0 for all)";
+    if (survey) why_certain += " and the desk is surveyed";
     if (certain && leads.empty()) {  // nothing to score
       s.stop = true;
       s.why = why_certain;
@@ -36,6 +41,7 @@ class ObjectStrategy final : public Strategy {
     }
     std::vector<ViewProposal> all;
     size_t most_leads = 0;
+    double most_survey_gain = 0.0;
     for (size_t i = 0; i < ctx.candidates.size(); ++i) {
       ViewProposal p;
       p.T_world_camera = ctx.candidates[i];
@@ -46,15 +52,22 @@ class ObjectStrategy final : public Strategy {
         p.objects = std::move(v.objects);
       }
       p.rank_score = p.utility;
+      if (survey) {
+        p.survey_gain = survey->gain(ctx.candidates[i], ctx.K);
+        p.rank_score += o_.survey_weight * std::numbers::ln2 * p.survey_gain;
+        most_survey_gain = std::max(most_survey_gain, p.survey_gain);
+      }
       if (ctx.camera_position) {
         p.travel_m = (ctx.candidates[i].translation() - *ctx.camera_position).norm();
-        if (o_.travel_scale_m > 0.0) p.rank_score = p.utility * std::exp(-p.travel_m / o_.travel_scale_m);
+        if (o_.travel_scale_m > 0.0) p.rank_score *= std::exp(-p.travel_m / o_.travel_scale_m);
       }
       for (const ViewLead* l : leads)
         if (view_takes_in_lead(*l, ctx.candidates[i], ctx.K, o_.lead_view)) p.leads.push_back(l->id);
       most_leads = std::max(most_leads, p.leads.size());
       all.push_back(std::move(p));
     }
+    // No candidate that would still rule out a whole cell: the survey is as done as it gets.
+    if (!surveyed && most_survey_gain < 1.0) surveyed = true, certain = objects_certain;
     if (certain && most_leads == 0) {  // no candidate takes in a lead still worth a step
       s.stop = true;
       s.why = why_certain;

@@ -18,3 +18,7 @@ target_sources(activemap_slam PRIVATE
 target_sources(activemap_slam PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/lead_view.cpp
 )
+# The desk survey (beyond the paper): where an object not found yet may still hide.
+target_sources(activemap_slam PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/desk_survey.cpp
+)

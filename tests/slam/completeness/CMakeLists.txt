@@ -10,4 +10,5 @@ activemap_add_test(slam_completeness_tests
     test_completeness_bad_input.cpp
     test_view_utility.cpp
     test_object_strategy_leads.cpp
+    test_desk_survey.cpp
   LIBS activemap_slam)

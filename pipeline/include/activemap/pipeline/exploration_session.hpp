@@ -72,6 +72,12 @@ struct ExplorationOptions {
   // (beyond the paper; --class-uncertainty, slam/nbv/view_utility.hpp): views of it gain
   // H_c and the stop rule waits for p_c >= 0.8.
   bool class_uncertainty = false;
+  // object: survey the desk for objects the map does not hold yet (beyond the paper;
+  // --survey, slam/nbv/desk_survey.hpp): views rank by f + survey_weight ln 2 g, g the desk
+  // cells a view would newly rule out, candidates also around the least surveyed parts, and
+  // the stop rule waits until at most survey_done of the desk is left. 0: off.
+  double survey_weight = 0.0;
+  double survey_done = 0.1;
   // random: views kept per step (each around a uniform random point of the desk, from a
   // uniform cap position); the map is not consulted.
   int random_views = 8;
@@ -89,6 +95,8 @@ struct ExploreView {
   std::optional<slam::Isometry3> T_true;                     // evaluation: where the camera truly was
   double utility = 0.0;
   double rank_score = 0.0;            // what the strategy ranked by (f, or f discounted by travel)
+  double survey_gain = 0.0;           // object with the survey: expected desk cells the view rules out
+  double survey_left = 1.0;           // object with the survey: the desk's mean m after the view
   std::vector<int> leads;             // object: the open leads the view takes in (ids)
   int candidates = 0;                 // candidates the strategy saw
   int skipped = 0;                    // better-ranked views skipped (unreachable / blocked)

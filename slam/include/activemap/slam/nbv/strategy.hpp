@@ -15,7 +15,10 @@
 //              follow_leads): while the map has open leads (cut-off detections of
 //              something it does not hold, nbv/lead_view.hpp), views that take in the
 //              most of them come first, each lead for at most lead_steps steps, and the
-//              stop rule waits for them;
+//              stop rule waits for them. Also beyond the paper (survey_weight > 0): the
+//              desk survey (nbv/desk_survey.hpp) adds survey_weight ln 2 g to f, g the
+//              view's expected desk cells ruled out for objects not found yet, and the
+//              stop rule waits for the survey too;
 //   random   : the candidates in a seeded uniform random order (the app samples them
 //              without the map: uniform desk points seen from uniform caps);
 //   coverage : a boustrophedon (lawn-mower) sweep over the desk at a fixed height,
@@ -31,6 +34,7 @@
 #include "activemap/slam/geometry/pinhole_camera.hpp"
 #include "activemap/slam/geometry/pose.hpp"
 #include "activemap/slam/map/object_map.hpp"
+#include "activemap/slam/nbv/desk_survey.hpp"
 #include "activemap/slam/nbv/lead_view.hpp"
 #include "activemap/slam/nbv/view_utility.hpp"
 
@@ -44,6 +48,11 @@ struct StrategyOptions {
   bool follow_leads = false;    // object: views that take in open leads first (beyond the paper)
   int lead_steps = 2;           // object: NBV steps a lead may claim before it is given up
   LeadViewOptions lead_view;
+  // object: the desk survey (beyond the paper, desk_survey.hpp; 0: off). A view ranks by
+  // f + survey_weight * ln 2 * g, g its survey gain (expected cells ruled out), and the stop
+  // rule also waits until the survey's remaining() is at most survey_done.
+  double survey_weight = 0.0;
+  double survey_done = 0.1;
   // The desk (coverage): its corners on the surface, its height and the arm base (x, y).
   Eigen::Vector2d desk_min{0.1, -0.4}, desk_max{0.7, 0.4};
   double desk_z = 0.0;
@@ -63,6 +72,7 @@ struct StrategyContext {
   std::vector<Isometry3> candidates;            // reachable views of this step (T_world_camera)
   std::optional<Eigen::Vector3d> camera_position;  // where the camera is now (world, m)
   std::vector<ViewLead> leads;                  // open leads of the map (object, follow_leads)
+  const DeskSurvey* survey = nullptr;           // object, survey_weight > 0: the desk survey so far
 };
 
 // One proposed view.
@@ -72,6 +82,7 @@ struct ViewProposal {
   double utility = 0.0;                         // object: f; others: 0
   double travel_m = 0.0;                        // object: straight-line camera travel to the view
   double rank_score = 0.0;                      // object: what the ranking sorts by (f, or f discounted by travel)
+  double survey_gain = 0.0;                     // object with the survey: expected desk cells ruled out
   std::vector<int> leads;                       // object: ids of the open leads the view takes in
   std::vector<ObjectViewFeatures> objects;      // object: the per-object features x
 };
