@@ -4,6 +4,9 @@
 // tracking ms/frame (features + matching + pose, local BA excluded, one thread; wall clock
 // and the thread's CPU time, which a loaded machine inflates less) and the
 // local BA's median ms per keyframe. The Open3D peer runs in scripts/bench.sh.
+// BM_TrackVsPlainTum times ours and the plain frame-to-frame floor in the same process on the
+// same frames, one after the other in every iteration: ratio_to_plain = our mean CPU ms per
+// frame / the floor's (ORB extraction included on both, our local BA excluded).
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
 
@@ -110,6 +113,59 @@ void BM_PlainFrameToFrameTum(benchmark::State& state, const std::string& name, i
   state.SetLabel(name + " every " + std::to_string(stride) + ", plain ORB + PnP-RANSAC frame to frame");
 }
 
+// Ours and the floor, one after the other on the same frames, every iteration; the mean
+// per-frame time over all iterations (wall and thread CPU), its ratio, both ATEs.
+void BM_TrackVsPlainTum(benchmark::State& state, const std::string& name, int stride) {
+  cv::setNumThreads(1);
+  std::optional<hw::replay::TumFolderReader> reader;
+  std::vector<slam::RgbdFrame> frames;
+  if (!open_tum(state, name, stride, &reader, &frames)) return;
+  bench::FrameTime ours, plain;
+  size_t ours_frames = 0, plain_frames = 0;
+  double ours_ate = 0.0, plain_ate = 0.0;
+  int tracked = 0;
+  for (auto _ : state) {
+    slam::tracking::Tracker tracker;
+    Run run;
+    for (const auto& f : frames) {
+      const auto r = tracker.track(f);
+      ours.wall_ms += r.track_ms;
+      ours.cpu_ms += r.track_cpu_ms;
+      ++ours_frames;
+      add(&run, f, r);
+    }
+    std::vector<bench::FrameTime> times;
+    const std::vector<slam::Isometry3> poses = bench::plain_frame_to_frame(frames, &times);
+    for (const auto& t : times) {
+      plain.wall_ms += t.wall_ms;
+      plain.cpu_ms += t.cpu_ms;
+      ++plain_frames;
+    }
+    state.PauseTiming();
+    const auto tp = tracker.final_poses();
+    std::vector<slam::eval::StampedPose> est, est_plain;
+    for (size_t i = 0; i < tp.size(); ++i) est.push_back({tracker.records()[i].timestamp, tp[i]});
+    for (size_t i = 0; i < poses.size(); ++i) est_plain.push_back({frames[i].timestamp, poses[i]});
+    ours_ate = slam::eval::trajectory_errors(slam::eval::associate(est, reader->groundtruth())).ate_rmse_m;
+    plain_ate = slam::eval::trajectory_errors(slam::eval::associate(est_plain, reader->groundtruth())).ate_rmse_m;
+    tracked = run.tracked;
+    state.ResumeTiming();
+  }
+  if (ours_frames == 0 || plain_frames == 0) return;
+  const double n = static_cast<double>(ours_frames), m = static_cast<double>(plain_frames);
+  state.counters["ours_ms"] = ours.wall_ms / n;
+  state.counters["ours_cpu_ms"] = ours.cpu_ms / n;
+  state.counters["plain_ms"] = plain.wall_ms / m;
+  state.counters["plain_cpu_ms"] = plain.cpu_ms / m;
+  state.counters["ratio_to_plain"] = (ours.cpu_ms / n) / (plain.cpu_ms / m);
+  state.counters["ratio_to_plain_wall"] = (ours.wall_ms / n) / (plain.wall_ms / m);
+  state.counters["ate_cm"] = ours_ate * 100;
+  state.counters["plain_ate_cm"] = plain_ate * 100;
+  state.counters["frames"] = static_cast<double>(frames.size());
+  state.counters["tracked"] = tracked;
+  state.SetLabel(name + " every " + std::to_string(stride) + ", ours then the plain floor, mean ms per frame");
+}
+
 void BM_TrackSimOrbit(benchmark::State& state, bool prior) {
   cv::setNumThreads(1);
   const auto scene = hw::sim::load_scene_or_throw(std::filesystem::path(ACTIVEMAP_SOURCE_DIR) / "assets/scenes/default.yaml");
@@ -149,6 +205,12 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)->Iterations(1);
   benchmark::RegisterBenchmark("BM_PlainFrameToFrameTum/fr1_desk/1", BM_PlainFrameToFrameTum, "tum_fr1_desk_9f", 1)
       ->Unit(benchmark::kMillisecond)->Iterations(1);
+  for (int stride : {1, 3, 6})
+    benchmark::RegisterBenchmark(("BM_TrackVsPlainTum/fr1_xyz/" + std::to_string(stride)).c_str(), BM_TrackVsPlainTum,
+                                 "tum_fr1_xyz_37f", stride)
+        ->Unit(benchmark::kMillisecond)->Iterations(3);
+  benchmark::RegisterBenchmark("BM_TrackVsPlainTum/fr1_desk/1", BM_TrackVsPlainTum, "tum_fr1_desk_9f", 1)
+      ->Unit(benchmark::kMillisecond)->Iterations(3);
   benchmark::RegisterBenchmark("BM_TrackSimOrbit/prior", BM_TrackSimOrbit, true)->Unit(benchmark::kMillisecond)->Iterations(1);
   benchmark::RegisterBenchmark("BM_TrackSimOrbit/no_prior", BM_TrackSimOrbit, false)
       ->Unit(benchmark::kMillisecond)->Iterations(1);

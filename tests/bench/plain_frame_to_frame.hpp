@@ -5,6 +5,8 @@
 // brute-force Hamming with a 0.8 ratio test; the previous frame's keypoints with depth give
 // 3D points in its camera, cv::solvePnPRansac (3 px, 200 iterations) gives the relative
 // pose, and poses are chained. A frame with fewer than 12 inliers keeps the last motion.
+// `times`, when given, gets every frame's processing time (ORB extraction to pose), the span
+// the tracker's TrackResult::track_ms covers.
 #include <opencv2/calib3d.hpp>
 #include <opencv2/features2d.hpp>
 
@@ -12,10 +14,12 @@
 
 #include "activemap/slam/frames/feature_builder.hpp"
 #include "activemap/slam/frames/rgbd_frame.hpp"
+#include "frame_clock.hpp"
 
 namespace activemap::bench {
 
-inline std::vector<slam::Isometry3> plain_frame_to_frame(const std::vector<slam::RgbdFrame>& frames) {
+inline std::vector<slam::Isometry3> plain_frame_to_frame(const std::vector<slam::RgbdFrame>& frames,
+                                                         std::vector<FrameTime>* times = nullptr) {
   slam::FeatureOptions fo;
   fo.detect_lines = false;
   const slam::FeatureBuilder builder(fo);
@@ -24,6 +28,7 @@ inline std::vector<slam::Isometry3> plain_frame_to_frame(const std::vector<slam:
   slam::FrameFeatures prev;
   const cv::BFMatcher matcher(cv::NORM_HAMMING);
   for (const auto& frame : frames) {
+    const FrameClock clock;
     slam::FrameFeatures f = builder.build(frame);
     if (!poses.empty() && f.size() > 0 && prev.size() > 0) {
       std::vector<std::vector<cv::DMatch>> knn;
@@ -59,6 +64,7 @@ inline std::vector<slam::Isometry3> plain_frame_to_frame(const std::vector<slam:
     }
     poses.push_back(T_world_camera);
     if (f.size() > 0) prev = std::move(f);
+    if (times) times->push_back(clock.elapsed());
   }
   return poses;
 }
