@@ -12,6 +12,7 @@ target_sources(activemap_slam PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/local_map.cpp
   ${CMAKE_CURRENT_LIST_DIR}/feature_matcher.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pnp_ransac.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/pose_lm.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pose_refiner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/depth_pyramid.cpp
   ${CMAKE_CURRENT_LIST_DIR}/depth_icp.cpp

@@ -18,7 +18,13 @@ struct PoseCorrespondence {
   double sigma_px = 1.0;    // keypoint scale: 1.2^octave
 };
 
+// How each round's cost is minimised: Levenberg-Marquardt written out (pose_lm.hpp, the
+// default), or a Ceres problem of auto-differentiated cost functors (the former way; the same
+// cost, kept as the reference the tests compare with).
+enum class PoseSolver { kLevenbergMarquardt, kCeres };
+
 struct RefineOptions {
+  PoseSolver solver = PoseSolver::kLevenbergMarquardt;
   int rounds = 3;
   int iterations = 8;          // per round
   double chi2_2dof = 5.991;    // Huber and outlier threshold, reprojection only (px^2 in sigma units)
