@@ -84,7 +84,7 @@ bool ViewFrames::read_source(ViewFrame* out) {
       std::vector<std::string> warnings;
       if (detections_) detections_->detect(f.frame, &warnings);
       for (const auto& w : warnings) spdlog::warn("{}", w);
-      f.mapped = builder_->add(f.frame, pose.T_world_camera, pose.lines);
+      f.mapped = builder_->add(f.frame, pose.T_world_camera, pose.line_segments());
       if (f.mapped) {
         map_ = builder_->map();
         ++map_revision_;

@@ -246,7 +246,7 @@ struct ExplorationSession::Loop {
     detections.detect(fr, &warnings);
     for (const auto& w : warnings) spdlog::warn("{}", w);
     detect_s += seconds_since(t2);
-    if (!run.add(fr, pose.T_world_camera, pose.lines)) return;
+    if (!run.add(fr, pose.T_world_camera, pose.line_segments())) return;
     ++result.mapped_frames;
     seen.add(fr, pose.T_world_camera, run.mapper().table_plane());
     const auto t3 = Clock::now();

@@ -82,7 +82,7 @@ bool MappingSession::step() {
   detections_.detect(frame, &warnings);
   for (const auto& w : warnings) spdlog::warn("{}", w);
   detect_s_ += seconds_since(t2);
-  if (!builder_.add(frame, pose.T_world_camera, pose.lines)) return true;
+  if (!builder_.add(frame, pose.T_world_camera, pose.line_segments())) return true;
   result_.mapped_poses.push_back({frame.timestamp, pose.T_world_camera});
   if (evaluation_)
     if (const auto T_true = evaluation_->truth_T_world_camera(frame))

@@ -44,7 +44,8 @@ PoseEstimate TrackedPoses::estimate(const slam::RgbdFrame& frame) {
   e.keyframe = r.keyframe;
   e.usable = r.state != TrackingState::kLost && r.state != TrackingState::kSkipped;
   if (!e.usable) e.why = "tracking " + e.state + (r.note.empty() ? "" : ": " + r.note);
-  e.lines = &tracker_->last_features().lines;
+  const slam::tracking::Tracker* tracker = tracker_.get();
+  e.lines = [tracker] { return &tracker->last_lines(); };
   e.track = r;
   return e;
 }

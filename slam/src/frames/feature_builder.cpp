@@ -65,8 +65,28 @@ void compensate_rolling_shutter(FrameFeatures* f, const FrameFeatures& raw, cons
   }
 }
 
-FrameFeatures FeatureBuilder::build(const RgbdFrame& frame) const {
+std::vector<LineSegment2> FeatureBuilder::build_lines(const RgbdFrame& frame, const cv::Mat& gray) const {
+  if (gray.empty()) return {};
+  std::vector<LineSegment2> lines = extract_lines(gray, options_.lines);
+  if (frame.has_distortion() && !lines.empty()) {
+    std::vector<cv::Point2f> ends;
+    ends.reserve(2 * lines.size());
+    for (const auto& l : lines) {
+      ends.emplace_back(static_cast<float>(l.a.x()), static_cast<float>(l.a.y()));
+      ends.emplace_back(static_cast<float>(l.b.x()), static_cast<float>(l.b.y()));
+    }
+    undistort_pixels(frame, &ends);
+    for (size_t i = 0; i < lines.size(); ++i) {
+      lines[i].a = {ends[2 * i].x, ends[2 * i].y};
+      lines[i].b = {ends[2 * i + 1].x, ends[2 * i + 1].y};
+    }
+  }
+  return lines;
+}
+
+FrameFeatures FeatureBuilder::build(const RgbdFrame& frame, cv::Mat* gray_out) const {
   FrameFeatures f;
+  if (gray_out) *gray_out = cv::Mat();
   if (frame.bgr.empty() || frame.bgr.depth() != CV_8U) return f;
   cv::Mat gray;
   if (frame.bgr.channels() == 3) cv::cvtColor(frame.bgr, gray, cv::COLOR_BGR2GRAY);
@@ -95,22 +115,8 @@ FrameFeatures FeatureBuilder::build(const RgbdFrame& frame) const {
     ++f.valid_depth_count;
   }
 
-  if (options_.detect_lines) {
-    f.lines = extract_lines(gray, options_.lines);
-    if (frame.has_distortion() && !f.lines.empty()) {
-      std::vector<cv::Point2f> ends;
-      ends.reserve(2 * f.lines.size());
-      for (const auto& l : f.lines) {
-        ends.emplace_back(static_cast<float>(l.a.x()), static_cast<float>(l.a.y()));
-        ends.emplace_back(static_cast<float>(l.b.x()), static_cast<float>(l.b.y()));
-      }
-      undistort_pixels(frame, &ends);
-      for (size_t i = 0; i < f.lines.size(); ++i) {
-        f.lines[i].a = {ends[2 * i].x, ends[2 * i].y};
-        f.lines[i].b = {ends[2 * i + 1].x, ends[2 * i + 1].y};
-      }
-    }
-  }
+  if (options_.detect_lines) f.lines = build_lines(frame, gray);
+  if (gray_out) *gray_out = gray;
   return f;
 }
 

@@ -69,7 +69,31 @@ double Tracker::velocity_scale(double dt) const {
   return std::clamp(dt / span, 0.0, 4.0);
 }
 
-Tracker::Tracker(TrackerOptions options) : options_(options), builder_(options_.features) {}
+namespace {
+FeatureOptions without_lines(FeatureOptions o) {
+  o.detect_lines = false;  // on demand: Tracker::last_lines()
+  return o;
+}
+}  // namespace
+
+Tracker::Tracker(TrackerOptions options) : options_(options), builder_(without_lines(options_.features)) {}
+
+const std::vector<LineSegment2>& Tracker::last_lines() const {
+  if (!last_lines_) {
+    last_lines_.emplace();
+    if (options_.features.detect_lines) *last_lines_ = builder_.build_lines(last_frame_, last_gray_);
+  }
+  return *last_lines_;
+}
+
+void Tracker::keep_last(const RgbdFrame& frame, const FrameFeatures& f, const cv::Mat& gray) {
+  last_features_ = f;
+  last_frame_ = RgbdFrame{};  // what build_lines needs: the camera and its distortion
+  last_frame_.K = frame.K;
+  last_frame_.distortion = frame.distortion;
+  last_gray_ = gray;
+  last_lines_.reset();
+}
 
 Isometry3 Tracker::predict(const RgbdFrame& frame) const {
   if (options_.use_prior && frame.prior && last_prior_)
@@ -223,7 +247,8 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
     record(frame, r);
     return r;
   }
-  FrameFeatures f = builder_.build(frame);
+  cv::Mat gray;
+  FrameFeatures f = builder_.build(frame, &gray);
   if (options_.compensate_depth_time && frame.depth_time_offset != 0.0 && have_prev_ && t_last_ > t_prev_) {
     // Constant velocity: the camera moves by T_prev^-1 T_last every (t_last - t_prev).
     const Isometry3 T_rgb_depth =
@@ -266,7 +291,7 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
     t_last_ = frame.timestamp;
     have_last_ = true;
     last_prior_ = frame.prior;
-    last_features_ = f;
+    keep_last(frame, f, gray);
     clock.stamp(&r);
     record(frame, r);
     return r;
@@ -463,7 +488,7 @@ TrackResult Tracker::track(const RgbdFrame& frame) {
     }
   }
   first_keyframe_compensated_ = true;
-  last_features_ = f;
+  keep_last(frame, f, gray);
   clock.stamp(&r);
   record(frame, r, &f, &inlier_matches);  // before BA: a keyframe's record is relative to itself
   if (make_keyframe) {

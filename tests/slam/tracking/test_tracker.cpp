@@ -64,7 +64,21 @@ TEST(Tracker, TracksASyntheticPathInTheFirstFramesWorld) {
   }
   EXPECT_LT(max_error(tracker), 0.005);
   EXPECT_GE(tracker.map().keyframes().size(), 2u);
-  EXPECT_FALSE(tracker.last_features().lines.empty());
+  // Lines are not part of tracking: detected on demand, the same as the feature builder's.
+  EXPECT_TRUE(tracker.last_features().lines.empty());
+  ASSERT_FALSE(tracker.last_lines().empty());
+  EXPECT_EQ(&tracker.last_lines(), &tracker.last_lines());  // detected once
+  const auto f = FeatureBuilder().build(frame_at(room, kFrames - 1, false));
+  ASSERT_EQ(tracker.last_lines().size(), f.lines.size());
+  for (size_t i = 0; i < f.lines.size(); ++i) {
+    EXPECT_EQ(tracker.last_lines()[i].a, f.lines[i].a);
+    EXPECT_EQ(tracker.last_lines()[i].b, f.lines[i].b);
+  }
+  TrackerOptions no_lines = exact_depth();
+  no_lines.features.detect_lines = false;
+  Tracker without(no_lines);
+  without.track(frame_at(room, 0, false));
+  EXPECT_TRUE(without.last_lines().empty());
 }
 
 TEST(Tracker, PriorKeepsTheErrorSmall) {

@@ -7,6 +7,7 @@
 //   ArmPoses         the arm's forward kinematics: the frame's pose prior (FK of the joint
 //                    readings); a frame without one has no pose
 // The last two choose keyframes by the camera's motion (pipeline/keyframe_gate.hpp).
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,9 +28,11 @@ struct PoseEstimate {
   bool keyframe = false;  // the source's keyframe decision
   std::string state;      // "tracking", "lost", ..., "groundtruth", "arm", "no pose"
   std::string why;        // when !usable: why there is no trustworthy pose
-  // The frame's line segments when the source extracted them (the tracker does); else null
-  // and the mapper extracts its own. Valid until the next estimate().
-  const std::vector<slam::LineSegment2>* lines = nullptr;
+  // The frame's line segments when the source has them (the tracker detects them on this
+  // call, for the frames that are mapped: tracking does not need them); unset or null: the
+  // mapper extracts its own. Valid until the next estimate().
+  std::function<const std::vector<slam::LineSegment2>*()> lines;
+  const std::vector<slam::LineSegment2>* line_segments() const { return lines ? lines() : nullptr; }
   std::optional<slam::tracking::TrackResult> track;  // TrackedPoses only
 };
 

@@ -41,8 +41,13 @@ class FeatureBuilder {
  public:
   explicit FeatureBuilder(FeatureOptions options = {});
   // Never throws on bad images: an empty or non-8-bit colour image gives no features, a
-  // depth image of another size gives no depth.
-  FrameFeatures build(const RgbdFrame& frame) const;
+  // depth image of another size gives no depth. `gray`, when given, gets the grey image the
+  // features came from (empty when there was none), for build_lines later.
+  FrameFeatures build(const RgbdFrame& frame, cv::Mat* gray = nullptr) const;
+  // The line segments of the frame's grey image (FastLineDetector), undistorted as the
+  // keypoints are; what build() puts in FrameFeatures::lines when options.detect_lines.
+  std::vector<LineSegment2> build_lines(const RgbdFrame& frame, const cv::Mat& gray) const;
+  const FeatureOptions& options() const { return options_; }
 
  private:
   FeatureOptions options_;

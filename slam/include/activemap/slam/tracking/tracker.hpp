@@ -125,7 +125,14 @@ class Tracker {
   TrackResult track(const RgbdFrame& frame);
 
   const LocalMap& map() const { return map_; }
-  const FrameFeatures& last_features() const { return last_features_; }  // lines included
+  // The last tracked frame's features; its `lines` stay empty: the tracker does not need
+  // them, so it does not detect them (7 ms a frame, issue 18); last_lines() does, once, when
+  // a consumer (the mapper, for the frames it maps) asks.
+  const FrameFeatures& last_features() const { return last_features_; }
+  // The line segments of the last frame whose features last_features() holds (undistorted,
+  // FeatureBuilder::build_lines), detected on the first call after that frame; empty when
+  // options().features.detect_lines is off. Valid until the next track().
+  const std::vector<LineSegment2>& last_lines() const;
   const TrackerOptions& options() const { return options_; }
   const std::vector<FrameRecord>& records() const { return records_; }
   // T_world_camera of every record after the latest bundle adjustment.
@@ -140,6 +147,7 @@ class Tracker {
   std::optional<std::pair<size_t, DepthIcpResult>> relocalise_on_depth(const DepthPyramid& current,
                                                                        const Isometry3& T_pred) const;
   void drop_old_depth();
+  void keep_last(const RgbdFrame& frame, const FrameFeatures& f, const cv::Mat& gray);
   std::vector<MatchCandidate> local_candidates() const;
   Isometry3 predict(const RgbdFrame& frame) const;
   double velocity_scale(double dt) const;  // dt / (t_last - t_prev), 1 without timing
@@ -151,6 +159,9 @@ class Tracker {
   FeatureBuilder builder_;
   LocalMap map_;
   FrameFeatures last_features_;
+  RgbdFrame last_frame_;   // the camera of last_features_' frame and its grey image,
+  cv::Mat last_gray_;      // for last_lines()
+  mutable std::optional<std::vector<LineSegment2>> last_lines_;
   bool have_last_ = false, have_prev_ = false, lost_ = false;
   Isometry3 T_last_ = Isometry3::Identity(), T_prev_ = Isometry3::Identity();
   double t_last_ = 0.0, t_prev_ = 0.0;  // s
