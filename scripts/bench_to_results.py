@@ -41,8 +41,11 @@ def table(data):
 
 def peer_table(ours, peers):
     """Side-by-side tracking table: bench_tracking's BM_TrackTum runs against peer_*.json."""
-    by_key, plain = {}, {}
+    by_key, plain, vs = {}, {}, {}
     for b in ours.get("benchmarks", []):
+        m = re.match(r"BM_TrackVsPlainTum/(\w+)/(\d+)", b.get("name", ""))
+        if m and b.get("run_type") != "aggregate":
+            vs[("tum_%s" % m.group(1), int(m.group(2)))] = b
         m = re.match(r"BM_TrackTum/(\w+)/(\d+)", b.get("name", ""))
         if m and b.get("run_type") != "aggregate":
             by_key[("tum_%s" % m.group(1), int(m.group(2)))] = b
@@ -55,21 +58,23 @@ def peer_table(ours, peers):
         "wall clock, and the tracking thread's CPU time, which a machine loaded by other work inflates less).",
         "",
         "Plain frame to frame: ORB + PnP-RANSAC between consecutive frames and nothing else",
-        "(tests/bench/plain_frame_to_frame.hpp), the floor the tracking issue names.",
+        "(tests/bench/plain_frame_to_frame.hpp), the floor the tracking issue names. ours / plain:",
+        "BM_TrackVsPlainTum, both timed in the same process on the same frames, mean CPU ms per frame",
+        "(ORB extraction included on both, our local BA excluded).",
         "",
-        "| sequence | frames | ours ATE (cm) | Open3D ATE (cm) | plain frame-to-frame ATE (cm) | ours ms/frame | ours CPU ms/frame | Open3D ms/frame | our local BA ms/keyframe |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| sequence | frames | ours ATE (cm) | Open3D ATE (cm) | plain frame-to-frame ATE (cm) | ours ms/frame | ours CPU ms/frame | Open3D ms/frame | ours / plain time | our local BA ms/keyframe |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for p in sorted(peers, key=lambda p: (p["sequence"], p["stride"])):
         seq = os.path.basename(p["sequence"].rstrip("/"))
         key = (seq.replace("_37f", "").replace("_9f", ""), p["stride"])
         b = by_key.get(key, {})
         fmt = lambda v, f="%.3f": (f % v) if isinstance(v, (int, float)) else "-"
-        lines.append("| %s every %d | %d | %s | %s | %s | %s | %s | %s | %s |" % (
+        lines.append("| %s every %d | %d | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             seq, p["stride"], p["frames"], fmt(b.get("ate_cm")), fmt(p["ate_rmse_m"] * 100),
             fmt(plain.get(key, {}).get("ate_cm")),
             fmt(b.get("track_ms"), "%.1f"), fmt(b.get("track_cpu_ms"), "%.1f"), fmt(p["ms_per_frame_median"], "%.1f"),
-            fmt(b.get("ba_ms"), "%.1f")))
+            fmt(vs.get(key, {}).get("ratio_to_plain"), "%.2f"), fmt(b.get("ba_ms"), "%.1f")))
     return "\n".join(lines) + "\n"
 
 
