@@ -91,7 +91,9 @@ void Tracker::keep_last(const RgbdFrame& frame, const FrameFeatures& f, const cv
   last_frame_ = RgbdFrame{};  // what build_lines needs: the camera and its distortion
   last_frame_.K = frame.K;
   last_frame_.distortion = frame.distortion;
-  last_gray_ = gray;
+  // A grey input image is the caller's buffer: copied, so that a source reusing it cannot
+  // change the lines asked for later.
+  last_gray_ = gray.data == frame.bgr.data ? gray.clone() : gray;
   last_lines_.reset();
 }
 
