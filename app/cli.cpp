@@ -328,7 +328,7 @@ int run_cli(int argc, char** argv) {
   expl.exploration.survey_weight = kDefaultSurveyWeight;
   expl_cmd->add_option("--survey", expl.exploration.survey_weight,
                        "object: survey the desk for objects not found yet, weight W of a view's expected desk cells "
-                       "ruled out against f (the default; 0 or --no-survey: the paper's strategy; beyond the paper)")
+                       "ruled out against f (0, the default, or --no-survey: the paper's strategy; beyond the paper; try 0.5)")
       ->check(checks::Real(0.0, 1000.0))
       ->capture_default_str();
   expl_cmd->add_flag("--no-survey", [&expl](int64_t) { expl.exploration.survey_weight = 0.0; },

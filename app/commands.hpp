@@ -23,8 +23,9 @@ using pipeline::seconds_since;
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
-// explore/bench/session: the object strategy's desk-survey weight (--survey; docs/explore.md).
-inline constexpr double kDefaultSurveyWeight = 0.5;
+// explore/bench/session: the object strategy's desk-survey weight (--survey; docs/explore.md):
+// off, since it lowered the seed-1 calibration runs (docs/explore.md, "Desk survey").
+inline constexpr double kDefaultSurveyWeight = 0.0;
 // The exit status of an error (docs/pipeline.md, "Errors"): bad input 2, else 1.
 inline int exit_code(const Status& s) {
   return s.ok() ? kExitOk : s.kind() == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
