@@ -8,6 +8,10 @@
 //   BM_MapperPerKeyframe/cabinet_budget_N  with a budget of N points (the default: 8000)
 //   BM_MapperPerKeyframe/sceneN          a paper desk scene, the four init views (as `activemap
 //                                        map --views init`)
+//   BM_MapperPerKeyframe/household/NAME  a household scene (assets/scenes/household), the same
+//   BM_MapperPerKeyframe/..._ring        the same scene along the ring path, 16 views all around
+//                                        its objects, every one mapped (issue 18: an exploration
+//                                        maps each object in many keyframes, not only four)
 // One iteration maps the whole sequence with a fresh mapper. Counters: ms_per_kf_median (the
 // median over every keyframe of every iteration; cpu_ms_per_kf_median: the thread's CPU time, which
 // a machine loaded by other work inflates less), ms_per_kf_max, the stages' medians (ms, wall:
@@ -24,6 +28,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "activemap/hw/replay/sim_sequence.hpp"
@@ -181,12 +186,24 @@ int main(int argc, char** argv) {
         BM_MapperPerKeyframe, "assets/scenes/cabinet.yaml", "ring", 24, 2, budget)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(3);
-  for (int n : {1, 4, 5, 7})
-    benchmark::RegisterBenchmark(
-        ("BM_MapperPerKeyframe/scene" + std::to_string(n)).c_str(), BM_MapperPerKeyframe,
-        "assets/scenes/paper/scene" + std::to_string(n) + ".yaml", "init", 61, 20, -1)
+  // Issue 18: every paper and household scene, the init views and a ring of 16 views (an
+  // exploration's many keyframes per object: each object seen from all around).
+  std::vector<std::pair<std::string, std::string>> scenes;  // name, file
+  for (int n = 1; n <= 7; ++n)
+    scenes.emplace_back("scene" + std::to_string(n), "assets/scenes/paper/scene" + std::to_string(n) + ".yaml");
+  for (const char* h : {"breakfast", "coffee_break", "kids_corner", "lunch_clutter", "pantry_shelf_edge",
+                        "side_edges", "tall_hides_small"})
+    scenes.emplace_back(std::string("household/") + h, std::string("assets/scenes/household/") + h + ".yaml");
+  for (const auto& [name, file] : scenes) {
+    benchmark::RegisterBenchmark(("BM_MapperPerKeyframe/" + name).c_str(), BM_MapperPerKeyframe, file, "init", 61,
+                                 20, -1)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(3);
+    benchmark::RegisterBenchmark(("BM_MapperPerKeyframe/" + name + "_ring").c_str(), BM_MapperPerKeyframe, file,
+                                 "ring", 16, 1, -1)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(3);
+  }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

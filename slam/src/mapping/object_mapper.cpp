@@ -12,6 +12,7 @@
 
 #include "activemap/slam/eval/iou_solid.hpp"
 #include "activemap/slam/mapping/detection_points.hpp"
+#include "activemap/slam/mapping/incremental_isolation.hpp"
 #include "activemap/slam/mapping/object_lines.hpp"
 #include "activemap/slam/mapping/object_voxels.hpp"
 #include "activemap/slam/mapping/occluded_sides.hpp"
@@ -52,6 +53,8 @@ struct Track {
   ObjectShape shape = ObjectShape::unknown;
   bool shape_stale = false;  // its class changed: the shape is resolved again at the next refit
   ObjectVoxels voxels;  // one point per voxel, the grid bounded by the points budget
+  IncrementalIsolation isolation;  // its forest and its points' scores (options.incremental_isolation)
+  objects::CylinderCircles circles;  // its last cylinder fit's circles: the next one starts there
   std::vector<Eigen::Vector3d> centroid_history;
   std::vector<objects::ObjectObservation> observations;
   std::vector<objects::LineView> line_views;
@@ -60,6 +63,10 @@ struct Track {
   uint64_t last_keyframe = 0;
   OrientedBox box;
   bool box_valid = false;
+  // The initial cuboid of the last refit and whether its box came from the optimisation
+  // (the warm start's test: has little changed since?).
+  std::optional<OrientedBox> last_initial;
+  bool box_optimised = false;
   bool moved = false;  // moved by the robot and not seen since (move_object)
   int inside_of = -1;  // put inside this object by the robot (set_inside)
 
@@ -160,6 +167,8 @@ struct ObjectMapper::Impl {
     for (const auto& p : t.points()) pts.push_back(T * p);
     t.voxels = ObjectVoxels(options.voxel_m, options.max_object_points, options.seed);
     t.voxels.add(pts);
+    t.isolation.reset();
+    t.circles = {};
     for (auto& c : t.centroid_history) c = T * c;
     t.box.centre = T * t.box.centre;
     t.box.R_world_object = T.linear() * t.box.R_world_object;
@@ -201,7 +210,7 @@ struct ObjectMapper::Impl {
     if (t.shape == ObjectShape::cylinder) {
       const Eigen::Hyperplane<double, 3> plane(table.normal, table.d);
       const objects::CylinderFit c = objects::fit_upright_cylinder(pts, &plane, options.cylinder_top, options.cylinder_wall_circle,
-                                                                   options.cylinder_taper);
+                                                                   options.cylinder_taper, &t.circles);
       if (c.status != objects::Status::ok || !(c.radius > 0.0) || !(c.half_height > 0.0)) return std::nullopt;
       OrientedBox b;
       b.centre = c.centre;
@@ -226,8 +235,25 @@ struct ObjectMapper::Impl {
     return b;
   }
 
-  // The joint optimisation of a cuboid (SPEC 2.6); the box unchanged when it fails.
-  OrientedBox optimised_cuboid(const Track& t, const OrientedBox& b, const std::vector<Eigen::Vector3d>& pts) const {
+  // Issue 18: the optimisation starts from the object's last optimised cuboid, with at most
+  // kWarmIterations iterations, when the new initial cuboid lies within kWarm* of the last
+  // one (one more view of an object already well seen: its optimum moved little); the
+  // iterations it leaves continue at the next refit.
+  static constexpr double kWarmCentre_m = 0.005, kWarmExtent_m = 0.005, kWarmYaw_rad = 0.035;
+  static constexpr int kWarmIterations = 5;
+  bool warm_start(const Track& t, const OrientedBox& initial, ObjectShape previous_shape) const {
+    if (!t.box_valid || !t.box_optimised || !t.last_initial || previous_shape != ObjectShape::cuboid) return false;
+    const OrientedBox& last = *t.last_initial;
+    if ((initial.centre - last.centre).norm() > kWarmCentre_m) return false;
+    if ((initial.half_extents - last.half_extents).cwiseAbs().maxCoeff() > kWarmExtent_m) return false;
+    const Eigen::Matrix3d dR = last.R_world_object.transpose() * initial.R_world_object;
+    return Eigen::AngleAxisd(dR).angle() <= kWarmYaw_rad;
+  }
+
+  // The joint optimisation of a cuboid (SPEC 2.6) from `start` (the initial cuboid, or the
+  // last optimised one when warm); the box unchanged when it fails.
+  OrientedBox optimised_cuboid(const Track& t, const OrientedBox& b, const std::vector<Eigen::Vector3d>& pts,
+                               int max_iterations) const {
     if (!options.optimise || t.observations.empty()) return b;
     std::vector<double> line_yaws;
     for (const auto& v : t.line_views) {
@@ -236,6 +262,7 @@ struct ObjectMapper::Impl {
     }
     objects::OptimiseObjectOptions oo;
     oo.seed = objects::isolation_seed(options.seed + 1, static_cast<uint64_t>(t.id));
+    if (max_iterations > 0) oo.max_iterations = max_iterations;
     const objects::OptimiseObjectResult r = objects::optimise_object(b, t.observations, pts, line_yaws, table.normal, oo);
     const bool ok = r.status == objects::Status::ok && r.box.half_extents.allFinite() &&
                     r.box.half_extents.minCoeff() > 0.0 && r.box.centre.allFinite();
@@ -260,12 +287,20 @@ struct ObjectMapper::Impl {
     const bool reshaped = t.shape_stale;
     StageTimes local;
     StageTimes& st = times ? *times : local;
-    std::vector<Eigen::Vector3d> pts = t.points();
     auto tic = Clock::now();
-    if (options.isolation_forest && static_cast<int>(pts.size()) >= 30) {
+    std::vector<Eigen::Vector3d> pts;
+    if (options.isolation_forest && static_cast<int>(t.points().size()) >= 30) {
       objects::IsolationForestOptions io;
       io.seed = objects::isolation_seed(options.seed, static_cast<uint64_t>(t.id));
-      pts = objects::remove_isolation_outliers(pts, io);
+      if (options.incremental_isolation) {
+        IncrementalIsolationOptions ii;
+        ii.forest = io;
+        pts = t.isolation.inliers(t.points(), ii);
+      } else {
+        pts = objects::remove_isolation_outliers(t.points(), io);
+      }
+    } else {
+      pts = t.points();
     }
     st.isolation_ms += ms_since(tic);
     tic = Clock::now();
@@ -279,10 +314,13 @@ struct ObjectMapper::Impl {
       if (!keeps_consistent(t, *initial, previous_shape, reshaped)) return;
       t.box = *initial;
       t.box_valid = true;
+      t.box_optimised = false;
       return;
     }
     tic = Clock::now();
-    OrientedBox b = optimised_cuboid(t, *initial, pts);
+    const bool warm = warm_start(t, *initial, previous_shape);
+    t.last_initial = *initial;
+    OrientedBox b = warm ? optimised_cuboid(t, t.box, pts, kWarmIterations) : optimised_cuboid(t, *initial, pts, 0);
     st.optimise_ms += ms_since(tic);
     // Beyond SPEC 2.6: the optimisation may not give up the object's own points. Its box
     // terms follow the detection boxes; boxes a few pixels off each (a real detector's)
@@ -299,6 +337,7 @@ struct ObjectMapper::Impl {
     if (b.half_extents.minCoeff() > 0.0 && b.centre.allFinite() && keeps_consistent(t, b, previous_shape, reshaped)) {
       t.box = b;
       t.box_valid = true;
+      t.box_optimised = options.optimise;
     }
   }
 
@@ -391,6 +430,8 @@ struct ObjectMapper::Impl {
           a.shape = b.shape;
         }
         a.voxels.add(b.voxels);
+        a.isolation.reset();
+        a.circles = {};
         a.centroid_history.insert(a.centroid_history.end(), b.centroid_history.begin(), b.centroid_history.end());
         a.observations.insert(a.observations.end(), b.observations.begin(), b.observations.end());
         a.line_views.insert(a.line_views.end(), b.line_views.begin(), b.line_views.end());

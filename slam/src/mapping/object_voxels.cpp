@@ -37,12 +37,23 @@ bool ObjectVoxels::kept(const VoxelKey& k) const {
 
 void ObjectVoxels::add(const std::vector<Eigen::Vector3d>& points) {
   const double inv = 1.0 / cell_m_;
+  std::vector<Eigen::Vector3d> added;
   for (const auto& p : points) {
     const VoxelKey k = VoxelKey::of(p, inv);
-    if (kept(k)) voxels_.try_emplace(k, p);
+    if (kept(k) && voxels_.try_emplace(k, p).second && sorted_valid_) added.push_back(p);
   }
-  sorted_valid_ = false;
+  merge_sorted(std::move(added));
   enforce_budget();
+}
+
+// Issue 18: the sorted points kept up to date (the new ones sorted and merged in) rather than
+// sorted afresh at the next points(): the same order, in O(N + n log n).
+void ObjectVoxels::merge_sorted(std::vector<Eigen::Vector3d> added) {
+  if (!sorted_valid_ || added.empty()) return;
+  std::sort(added.begin(), added.end(), less_xyz);
+  const auto mid = static_cast<std::ptrdiff_t>(sorted_.size());
+  sorted_.insert(sorted_.end(), added.begin(), added.end());
+  std::inplace_merge(sorted_.begin(), sorted_.begin() + mid, sorted_.end(), less_xyz);
 }
 
 void ObjectVoxels::add(const ObjectVoxels& other) {
@@ -88,7 +99,9 @@ void ObjectVoxels::thin_to(int level) {
   if (level <= level_) return;
   level_ = level;
   std::erase_if(voxels_, [&](const auto& kv) { return !kept(kv.first); });
-  sorted_valid_ = false;
+  // Every point lies in the voxel it keys (add computes the key from the point).
+  const double inv = 1.0 / cell_m_;
+  if (sorted_valid_) std::erase_if(sorted_, [&](const Eigen::Vector3d& p) { return !kept(VoxelKey::of(p, inv)); });
 }
 
 }  // namespace activemap::slam

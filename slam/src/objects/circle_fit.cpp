@@ -84,27 +84,37 @@ CircleFit fit_circle_kasa(const std::vector<Eigen::Vector2d>& input) {
   return f;
 }
 
-CircleFit fit_circle(const std::vector<Eigen::Vector2d>& input, int max_iterations) {
-  CircleFit f = fit_circle_kasa(input);
-  if (f.status != Status::ok) return f;
-  bool all_finite = true;
-  const auto pts = finite_points(input, &all_finite);
+namespace {
+// A step this short (m) ends the Gauss-Newton refinement: at convergence the step is rounding
+// noise, and halving it 20 times, each a pass over the points, found nothing (issue 18).
+constexpr double kMinStep_m = 1e-12;
+// A Gauss-Newton step this short (m) ends it: converged (Gauss-Newton's steps shrink
+// quadratically, 1e-9 m is a millionth of a millimetre).
+constexpr double kConverged_m = 1e-9;
+
+// Gauss-Newton with step halving on sum (|p - c| - r)^2 from f's circle (f.status ok).
+CircleFit refine_circle(const std::vector<Eigen::Vector2d>& pts, CircleFit f, int max_iterations) {
   Eigen::Vector3d x(f.centre.x(), f.centre.y(), f.radius);
-  auto cost = [&](const Eigen::Vector3d& v) {
+  // |p - c| of every point at x (and at a trial circle): the cost and the next Jacobian share
+  // them.
+  std::vector<double> dist(pts.size()), trial(pts.size());
+  auto cost = [&](const Eigen::Vector3d& v, std::vector<double>* d) {
     double s = 0.0;
-    for (const auto& p : pts) {
-      const double e = (p - v.head<2>()).norm() - v[2];
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const double n = (pts[i] - v.head<2>()).norm();
+      (*d)[i] = n;
+      const double e = n - v[2];
       s += e * e;
     }
     return s;
   };
-  double c0 = cost(x);
+  double c0 = cost(x, &dist);
   for (int it = 0; it < max_iterations; ++it) {
     Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
     Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
-    for (const auto& p : pts) {
-      const Eigen::Vector2d d = p - x.head<2>();
-      const double n = d.norm();
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const Eigen::Vector2d d = pts[i] - x.head<2>();
+      const double n = dist[i];
       if (n < 1e-12) continue;
       const Eigen::Vector3d J(-d.x() / n, -d.y() / n, -1.0);
       const double r = n - x[2];
@@ -115,31 +125,77 @@ CircleFit fit_circle(const std::vector<Eigen::Vector2d>& input, int max_iteratio
     if (!step.allFinite()) break;
     double t = 1.0;
     bool improved = false;
-    for (int h = 0; h < 20; ++h, t *= 0.5) {
+    const double step_norm = step.norm();
+    for (int h = 0; h < 20 && t * step_norm >= kMinStep_m; ++h, t *= 0.5) {
       const Eigen::Vector3d xn = x + t * step;
-      const double cn = cost(xn);
+      const double cn = cost(xn, &trial);
       if (cn <= c0 && xn[2] > 0.0) {
         x = xn;
+        dist.swap(trial);
         improved = c0 - cn > 1e-18 * std::max(1.0, c0);
         c0 = cn;
         break;
       }
     }
     f.iterations = it + 1;
-    if (!improved || step.norm() < 1e-12) break;
+    if (!improved || step_norm < kConverged_m) break;
   }
   f.centre = x.head<2>();
   f.radius = x[2];
   f.rms = rms_of(pts, f.centre, f.radius);
   return f;
 }
+}  // namespace
+
+CircleFit fit_circle(const std::vector<Eigen::Vector2d>& input, int max_iterations) {
+  CircleFit f = fit_circle_kasa(input);
+  if (f.status != Status::ok) return f;
+  bool all_finite = true;
+  return refine_circle(finite_points(input, &all_finite), f, max_iterations);
+}
+
+CircleFit fit_circle_from(const std::vector<Eigen::Vector2d>& input, const CircleFit& start, int max_iterations) {
+  if (start.status != Status::ok || !start.centre.allFinite() || !(start.radius > 0.0)) return fit_circle(input, max_iterations);
+  bool all_finite = true;
+  const auto pts = finite_points(input, &all_finite);
+  CircleFit f;
+  if (!all_finite) {
+    f.status = Status::non_finite_input;
+    return f;
+  }
+  if (pts.size() < 3) {
+    f.status = Status::too_few_points;
+    return f;
+  }
+  f.centre = start.centre;
+  f.radius = start.radius;
+  return refine_circle(pts, f, max_iterations);
+}
 
 namespace {
 constexpr double kMaxRadiusPerDiagonal = 0.75;
 }  // namespace
 
+namespace {
+CircleFit boundary_rounds(const std::vector<Eigen::Vector2d>& input, const CircleFit* start, double inside_margin_m,
+                          int rounds, int min_kept);
+}  // namespace
+
 CircleFit fit_circle_boundary(const std::vector<Eigen::Vector2d>& input, double inside_margin_m, int rounds,
                               int min_kept) {
+  return boundary_rounds(input, nullptr, inside_margin_m, rounds, min_kept);
+}
+
+CircleFit fit_circle_boundary_from(const std::vector<Eigen::Vector2d>& input, const CircleFit& start,
+                                   double inside_margin_m, int rounds, int min_kept) {
+  return boundary_rounds(input, &start, inside_margin_m, rounds, min_kept);
+}
+
+namespace {
+constexpr double kWarmCentre_m = 0.01, kWarmRadiusBelow_m = 0.002;
+
+CircleFit boundary_rounds(const std::vector<Eigen::Vector2d>& input, const CircleFit* start, double inside_margin_m,
+                          int rounds, int min_kept) {
   CircleFit f = fit_circle(input);
   if (f.status != Status::ok) return f;
   // A circle through the points spans at least an 80 deg arc of it (a wall seen from one
@@ -159,18 +215,32 @@ CircleFit fit_circle_boundary(const std::vector<Eigen::Vector2d>& input, double 
     return f;
   }
   size_t kept_before = input.size();
+  if (start && start->status == Status::ok && start->centre.allFinite() && std::isfinite(start->radius) &&
+      (start->centre - f.centre).norm() <= kWarmCentre_m && start->radius >= f.radius - kWarmRadiusBelow_m &&
+      start->radius <= max_radius) {
+    f.centre = start->centre;
+    f.radius = start->radius;
+    f.rms = rms_of(input, f.centre, f.radius);
+    kept_before = 0;  // the first round always refits
+  }
   for (int round = 0; round < rounds; ++round) {
     std::vector<Eigen::Vector2d> outer;
     for (const auto& p : input)
       if ((p - f.centre).norm() >= f.radius - inside_margin_m) outer.push_back(p);
     if (outer.size() == kept_before || static_cast<int>(outer.size()) < min_kept) break;
-    const CircleFit g = fit_circle(outer);
+    // From the last round's circle (issue 18): it lies near this round's, where a fresh
+    // algebraic start lies inside it and needs several more Gauss-Newton steps.
+    const CircleFit g = fit_circle_from(outer, f);
     if (g.status != Status::ok || g.radius > max_radius) break;
+    // A circle that moved less than a micrometre keeps the next round's set (issue 18).
+    const bool settled = (g.centre - f.centre).norm() < 1e-6 && std::abs(g.radius - f.radius) < 1e-6;
     f = g;
     kept_before = outer.size();
+    if (settled) break;
   }
   return f;
 }
+}  // namespace
 
 namespace {
 constexpr double kWallBottomGap_m = 0.005;  // wall points: above the table by this, m
@@ -185,6 +255,20 @@ double quantile(std::vector<double> v, double q) {
 }
 constexpr double kBand_m = 0.015;         // height bands of the taper test, m
 constexpr int kMinBandPoints = 15;
+// Issue 18: the boundary circle fits (20 rounds of Gauss-Newton over the points) take at
+// most this many points, every k-th of the top view (the mapper's points come sorted by x,
+// so a stride is a spatially even sample): an object seen from all around holds 8000 points,
+// and 1000 fix a circle to a few tenths of a millimetre under 2-4 mm of depth noise.
+constexpr size_t kMaxCirclePoints = 1000;
+
+std::vector<Eigen::Vector2d> bounded_sample(const std::vector<Eigen::Vector2d>& pts) {
+  if (pts.size() <= kMaxCirclePoints) return pts;
+  const size_t k = (pts.size() + kMaxCirclePoints - 1) / kMaxCirclePoints;
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(pts.size() / k + 1);
+  for (size_t i = 0; i < pts.size(); i += k) out.push_back(pts[i]);
+  return out;
+}
 constexpr double kMinBandArc_rad = 1.05;  // 60 deg of the circle seen in a band
 constexpr double kTaperMargin_m = 0.001;  // a band this much wider than the circle: a taper
 constexpr double kMaxTaperRatio = 1.4;
@@ -240,7 +324,7 @@ double robust_cylinder_top(const std::vector<double>& heights, const std::vector
 
 CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
                                  const Eigen::Hyperplane<double, 3>* table, CylinderTop top_rule, bool wall_circle,
-                                 bool tapered_envelope) {
+                                 bool tapered_envelope, CylinderCircles* circles) {
   CylinderFit out;
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
   double bottom_plane = 0.0;
@@ -254,6 +338,7 @@ CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_worl
     bottom_plane = -table->offset() / norm;  // the plane's height along n
   }
   const Eigen::Matrix3d R_t = table_aligned_rotation(n, 0.0);
+  const CircleFit wall_start = circles ? circles->wall : CircleFit{};
   std::vector<Eigen::Vector2d> top;
   std::vector<double> heights;
   heights.reserve(points_world.size());
@@ -269,7 +354,11 @@ CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_worl
     zmax = std::max(zmax, q.z());
     heights.push_back(q.z());
   }
-  CircleFit c = fit_circle_boundary(top);
+  CircleFit c = circles ? fit_circle_boundary_from(bounded_sample(top), circles->top) : fit_circle_boundary(bounded_sample(top));
+  if (circles) {
+    circles->top = c;
+    circles->wall.status = Status::skipped;
+  }
   out.status = c.status;
   if (c.status != Status::ok) return out;
   if (top_rule == CylinderTop::robust && !heights.empty())
@@ -286,7 +375,9 @@ CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_worl
     for (size_t i = 0; i < heights.size(); ++i)
       if (heights[i] > z0 + kWallBottomGap_m && heights[i] < zmax - kWallTopGap_m) wall.push_back(top[i]);
     if (static_cast<int>(wall.size()) >= kMinWallPoints) {
-      const CircleFit w = fit_circle_boundary(wall);
+      const CircleFit w = circles && wall_start.status == Status::ok ? fit_circle_boundary_from(bounded_sample(wall), wall_start)
+                                                                     : fit_circle_boundary(bounded_sample(wall));
+      if (circles) circles->wall = w;
       // A correction of the rim's pull, not a new circle: a wall fit on a short or stray arc
       // can run far (and a larger circle gathers more points at the next association).
       if (w.status == Status::ok && std::abs(w.radius - c.radius) <= kMaxWallCorrection_m &&

@@ -109,54 +109,91 @@ class Tree {
 };
 }  // namespace
 
+struct IsolationForestModel::Trees {
+  std::vector<Tree> trees;
+  int psi = 0;
+  double c_psi = 0.0;
+};
+
+IsolationForestModel::IsolationForestModel() = default;
+IsolationForestModel::~IsolationForestModel() = default;
+IsolationForestModel::IsolationForestModel(const IsolationForestModel&) = default;
+IsolationForestModel& IsolationForestModel::operator=(const IsolationForestModel&) = default;
+IsolationForestModel::IsolationForestModel(IsolationForestModel&&) noexcept = default;
+IsolationForestModel& IsolationForestModel::operator=(IsolationForestModel&&) noexcept = default;
+
+bool IsolationForestModel::empty() const { return !trees_ || trees_->trees.empty(); }
+int IsolationForestModel::subsample() const { return trees_ ? trees_->psi : 0; }
+
+IsolationForestModel IsolationForestModel::fit(const std::vector<Eigen::Vector3d>& points,
+                                               const IsolationForestOptions& options) {
+  IsolationForestModel m;
+  std::vector<int> finite;
+  finite.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+    if (points[i].allFinite()) finite.push_back(static_cast<int>(i));
+  const int n = static_cast<int>(finite.size());
+  if (n < options.min_points || n < 4 || options.trees <= 0) return m;
+  auto f = std::make_shared<Trees>();
+  f->psi = std::max(2, std::min(options.max_subsample, n / 2));
+  f->c_psi = isolation_c(f->psi);
+  const int height_limit = static_cast<int>(std::ceil(std::log2(static_cast<double>(f->psi))));
+  std::mt19937_64 rng(options.seed);
+  f->trees.reserve(options.trees);
+  std::vector<int> pool = std::move(finite);
+  for (int t = 0; t < options.trees; ++t) {
+    // Subsample psi points without replacement (partial Fisher-Yates).
+    for (int i = 0; i < f->psi; ++i) {
+      std::uniform_int_distribution<int> pick(i, n - 1);
+      std::swap(pool[i], pool[pick(rng)]);
+    }
+    f->trees.emplace_back(points, std::vector<int>(pool.begin(), pool.begin() + f->psi), height_limit, rng);
+  }
+  m.trees_ = std::move(f);
+  return m;
+}
+
+std::vector<double> IsolationForestModel::scores(const std::vector<Eigen::Vector3d>& points) const {
+  std::vector<double> out(points.size(), std::nan(""));
+  if (empty()) return out;
+  std::vector<int> finite;
+  finite.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+    if (points[i].allFinite()) finite.push_back(static_cast<int>(i));
+  // Tree by tree (one tree stays in the cache), each point's sum in tree order.
+  std::vector<double> sums(finite.size(), 0.0);
+  for (const Tree& tree : trees_->trees) tree.add_path_lengths(points, finite, &sums);
+  for (size_t j = 0; j < finite.size(); ++j) {
+    const double eh = sums[j] / static_cast<double>(trees_->trees.size());
+    out[static_cast<size_t>(finite[j])] = std::exp2(-eh / trees_->c_psi);
+  }
+  return out;
+}
+
 IsolationForestResult isolation_forest(const std::vector<Eigen::Vector3d>& points,
                                        const IsolationForestOptions& options) {
   IsolationForestResult r;
   const size_t n_all = points.size();
-  r.scores.assign(n_all, std::nan(""));
   r.keep.assign(n_all, 0);
-  std::vector<int> finite;
-  finite.reserve(n_all);
+  size_t n_finite = 0;
   for (size_t i = 0; i < n_all; ++i)
     if (points[i].allFinite()) {
-      finite.push_back(static_cast<int>(i));
       r.keep[i] = 1;
+      ++n_finite;
     }
-  r.removed = static_cast<int>(n_all - finite.size());
-  const int n = static_cast<int>(finite.size());
-  if (n < options.min_points || n < 4 || options.trees <= 0) {
+  r.removed = static_cast<int>(n_all - n_finite);
+  const IsolationForestModel model = IsolationForestModel::fit(points, options);
+  if (model.empty()) {
+    r.scores.assign(n_all, std::nan(""));
     r.status = Status::skipped;
     return r;
   }
-  const int psi = std::max(2, std::min(options.max_subsample, n / 2));
-  const int height_limit = static_cast<int>(std::ceil(std::log2(static_cast<double>(psi))));
-  std::mt19937_64 rng(options.seed);
-  std::vector<Tree> trees;
-  trees.reserve(options.trees);
-  std::vector<int> pool = finite;
-  for (int t = 0; t < options.trees; ++t) {
-    // Subsample psi points without replacement (partial Fisher-Yates).
-    for (int i = 0; i < psi; ++i) {
-      std::uniform_int_distribution<int> pick(i, n - 1);
-      std::swap(pool[i], pool[pick(rng)]);
-    }
-    trees.emplace_back(points, std::vector<int>(pool.begin(), pool.begin() + psi), height_limit,
-                       rng);
-  }
-  const double c_psi = isolation_c(psi);
-  // Tree by tree (one tree stays in the cache), each point's sum in tree order as before.
-  std::vector<double> sums(finite.size(), 0.0);
-  for (const Tree& tree : trees) tree.add_path_lengths(points, finite, &sums);
-  for (size_t j = 0; j < finite.size(); ++j) {
-    const int i = finite[j];
-    const double eh = sums[j] / static_cast<double>(trees.size());
-    const double s = std::exp2(-eh / c_psi);
-    r.scores[i] = s;
-    if (s > options.threshold) {
+  r.scores = model.scores(points);
+  for (size_t i = 0; i < n_all; ++i)
+    if (r.keep[i] && r.scores[i] > options.threshold) {
       r.keep[i] = 0;
       ++r.removed;
     }
-  }
   return r;
 }
 

@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <numeric>
 #include <random>
@@ -72,8 +73,9 @@ OptimiseObjectResult optimise_object(const OrientedBox& initial,
                                                      o.tightness_sigma_px, o.tightness_border_px, ob->occluded),
                                nullptr, x.data());
   }
+  const auto rotation = std::make_shared<PointInsideAnalyticCost::RotationCache>();
   for (const auto& p : pts)
-    problem.AddResidualBlock(PointInsideCost::create(p, o.point_sigma_m),
+    problem.AddResidualBlock(new PointInsideAnalyticCost(p, o.point_sigma_m, rotation),
                              new ceres::CauchyLoss(o.point_cauchy_m / o.point_sigma_m), x.data());
   for (double yaw : line_yaws_world)
     if (std::isfinite(yaw))

@@ -35,6 +35,9 @@ ShapeFitChoice choose_shape_by_fit(const std::vector<Eigen::Vector3d>& points_wo
   if (top.size() < 10) return choice;
   const std::vector<Eigen::Vector2d> outline = top_view_outline(top);
   const CircleFit circle = fit_circle(outline);
+  // The rectangles' bounds over the points are those over their convex hull's corners (a
+  // subset of the points, the same projections): 30-60 corners, not 8000 points (issue 18).
+  const Polygon2 hull = convex_hull(top);
   // Rectangle fit: over yaws in 1-deg steps on [-45, 45), the axis-aligned bounds of the
   // points in that frame, scored by the outline's distance to the rectangle boundary.
   // (The minimum-area rectangle alone is ambiguous for an L of two faces.)
@@ -45,7 +48,7 @@ ShapeFitChoice choose_shape_by_fit(const std::vector<Eigen::Vector3d>& points_wo
     const double c = std::cos(yaw), s = std::sin(yaw);
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()),
                     hi = -lo;
-    for (const auto& p : top) {
+    for (const auto& p : hull) {
       const Eigen::Vector2d q(c * p.x() + s * p.y(), -s * p.x() + c * p.y());
       lo = lo.cwiseMin(q);
       hi = hi.cwiseMax(q);

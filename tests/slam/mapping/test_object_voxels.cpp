@@ -150,3 +150,25 @@ TEST(ObjectVoxels, EmptyInputAndABadCellSizeDoNotBreakIt) {
   EXPECT_TRUE(v.points().empty());
   EXPECT_TRUE(v.centroid().isZero());
 }
+
+// Issue 18: the sorted points are kept sorted as batches arrive and the budget thins them;
+// they equal those of a cloud sorted once, after the same adds.
+TEST(ObjectVoxels, PointsStaySortedAcrossAddsAndThinning) {
+  const auto pts = box_surface({0.2, 0.15, 0.1}, 30000, 0.004, 11);
+  ObjectVoxels read_between(0.004, 3000, 5), read_at_end(0.004, 3000, 5);
+  int thinned = 0;
+  for (size_t b = 0; b < pts.size(); b += 2500) {
+    const std::vector<Eigen::Vector3d> batch(pts.begin() + static_cast<std::ptrdiff_t>(b),
+                                             pts.begin() + static_cast<std::ptrdiff_t>(std::min(b + 2500, pts.size())));
+    const int level = read_between.level();
+    read_between.add(batch);
+    read_at_end.add(batch);
+    thinned += read_between.level() > level;
+    const auto& p = read_between.points();  // sorted now, then updated by the next add
+    ASSERT_EQ(p.size(), read_between.size());
+    ASSERT_EQ(p, sorted(p));
+  }
+  EXPECT_GE(thinned, 2);  // the budget thinned the sorted points more than once
+  EXPECT_EQ(read_between.points(), read_at_end.points());
+  EXPECT_EQ(read_between.points(), sorted(read_between.points()));
+}

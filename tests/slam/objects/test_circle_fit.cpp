@@ -228,3 +228,50 @@ TEST(CircleFit, TaperedCupIsAsWideAsItsRim) {
   EXPECT_NEAR(straight.radius, 0.035, 1e-4);
   EXPECT_TRUE(std::isnan(widest_band_radius({}, {}, Eigen::Vector2d::Zero(), 0.0, 0.1)));
 }
+
+// Issue 18: the boundary fit warm-started from the last keyframe's circle, and the cylinder
+// fit that keeps its circles: a second view adds points; from the first view's circle the
+// rounds reach the cold fit's circle (within 0.3 mm); a start far off is not used.
+TEST(CylinderFit, BoundaryFitFromTheLastCircleMatchesTheColdFit) {
+  std::mt19937_64 rng(22);
+  std::normal_distribution<double> n(0.0, 0.0015);
+  std::uniform_real_distribution<double> u(0.0, 1.0), z(0.012, 0.10);
+  const double r = 0.04, cx = 0.5, cy = -0.1;
+  auto view = [&](double from_rad, double to_rad, std::vector<Eigen::Vector3d>* pts) {
+    for (int i = 0; i < 600; ++i) {  // the top disc
+      const double rr = r * std::sqrt(u(rng)), t = 2.0 * M_PI * u(rng);
+      pts->emplace_back(cx + rr * std::cos(t) + n(rng), cy + rr * std::sin(t) + n(rng), 0.10 + n(rng));
+    }
+    for (int i = 0; i < 500; ++i) {  // a stretch of the wall
+      const double t = from_rad + (to_rad - from_rad) * u(rng);
+      pts->emplace_back(cx + r * std::cos(t) + n(rng), cy + r * std::sin(t) + n(rng), z(rng));
+    }
+  };
+  std::vector<Eigen::Vector3d> pts;
+  view(-1.0, 1.0, &pts);
+  const Eigen::Hyperplane<double, 3> table(Eigen::Vector3d::UnitZ(), 0.0);
+  CylinderCircles circles;
+  const auto first = fit_upright_cylinder(pts, &table, CylinderTop::robust, true, true, &circles);
+  ASSERT_EQ(first.status, Status::ok);
+  ASSERT_EQ(circles.top.status, Status::ok);
+  view(0.5, 2.5, &pts);  // the second view
+  const auto warm = fit_upright_cylinder(pts, &table, CylinderTop::robust, true, true, &circles);
+  const auto cold = fit_upright_cylinder(pts, &table, CylinderTop::robust, true, true);
+  ASSERT_EQ(warm.status, Status::ok);
+  ASSERT_EQ(cold.status, Status::ok);
+  EXPECT_NEAR(warm.radius, cold.radius, 3e-4);
+  EXPECT_NEAR((warm.centre - cold.centre).norm(), 0.0, 3e-4);
+  EXPECT_NEAR(warm.radius, r, 0.002);
+
+  std::vector<Eigen::Vector2d> top;
+  for (const auto& p : pts) top.push_back(p.head<2>());
+  const CircleFit plain_boundary = fit_circle_boundary(top);
+  const CircleFit from_last = fit_circle_boundary_from(top, circles.top);
+  EXPECT_NEAR(from_last.radius, plain_boundary.radius, 3e-4);
+  // A start 5 cm away is not used: the rounds begin at the plain fit, as without one.
+  CircleFit far = circles.top;
+  far.centre += Eigen::Vector2d(0.05, 0.0);
+  const CircleFit from_far = fit_circle_boundary_from(top, far);
+  EXPECT_EQ(from_far.radius, plain_boundary.radius);
+  EXPECT_EQ(from_far.centre, plain_boundary.centre);
+}

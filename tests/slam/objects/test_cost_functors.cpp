@@ -86,6 +86,29 @@ TEST(CostFunctors, PointInsideJacobian) {
   EXPECT_EQ(J.norm(), 0.0);
 }
 
+// Issue 18: the written-out Jacobian of the points term equals autodiff's, outside on one,
+// two or three axes, inside, and on either side of the centre; the shared rotation cache
+// follows the parameters from one evaluation to the next.
+TEST(CostFunctors, PointInsideAnalyticEqualsAutodiff) {
+  const auto cache = std::make_shared<PointInsideAnalyticCost::RotationCache>();
+  ObjectParameters x = generic_x();
+  for (int pose = 0; pose < 2; ++pose) {
+    if (pose == 1) x = {0.40, 0.08, 0.05, -4 * kDeg, 6 * kDeg, -70 * kDeg, std::log(0.05), std::log(0.07), std::log(0.03)};
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.51, 0.03, 0.125), Eigen::Vector3d(0.33, 0.11, 0.0),
+                                     Eigen::Vector3d(0.42, 0.15, 0.055), Eigen::Vector3d(0.42, 0.06, 0.06),
+                                     Eigen::Vector3d(0.30, -0.02, 0.13)}) {
+      std::unique_ptr<ceres::CostFunction> autodiff(PointInsideCost::create(p));
+      const PointInsideAnalyticCost analytic(p, 0.005, cache);
+      Eigen::VectorXd ra, rb;
+      Eigen::MatrixXd Ja, Jb;
+      evaluate(*autodiff, x, &ra, &Ja);
+      evaluate(analytic, x, &rb, &Jb);
+      EXPECT_NEAR((ra - rb).norm(), 0.0, 1e-12) << p.transpose();
+      EXPECT_NEAR((Ja - Jb).cwiseAbs().maxCoeff(), 0.0, 1e-9) << p.transpose() << "\nautodiff\n" << Ja << "\nanalytic\n" << Jb;
+    }
+  }
+}
+
 TEST(CostFunctors, TightnessJacobian) {
   const ImageBox det{200, 150, 420, 330};
   expect_jacobian_matches<TightnessCost, 4>(new TightnessCost(camera(), kCam, det),

@@ -72,3 +72,21 @@ TEST(IsolationForest, SmallInputSkippedAndNanPointsDropped) {
   const auto same = isolation_forest(std::vector<Eigen::Vector3d>(100, Eigen::Vector3d::Ones()));
   EXPECT_EQ(same.status, Status::ok);
 }
+
+// Issue 18: the fitted model scores as isolation_forest does, and scores points it was not
+// fitted on: a new far point high, a new point inside the blob low.
+TEST(IsolationForest, FittedModelScoresLikeTheForestAndScoresNewPoints) {
+  std::vector<Eigen::Vector3d> outliers;
+  const auto pts = blob_with_outliers(1000, 4, &outliers);
+  const IsolationForestOptions o{.seed = isolation_seed(7, 3)};
+  const IsolationForestModel model = IsolationForestModel::fit(pts, o);
+  ASSERT_FALSE(model.empty());
+  EXPECT_EQ(model.subsample(), 256);
+  EXPECT_EQ(model.scores(pts), isolation_forest(pts, o).scores);
+  const auto fresh = model.scores({{0.4, 0.1, 0.05}, {0.1, 0.45, 0.3}, {std::nan(""), 0.0, 0.0}});
+  EXPECT_LT(fresh[0], 0.5);
+  EXPECT_GT(fresh[1], 0.6);
+  EXPECT_TRUE(std::isnan(fresh[2]));
+  EXPECT_TRUE(IsolationForestModel::fit(std::vector<Eigen::Vector3d>(29, Eigen::Vector3d::Ones()), o).empty());
+  EXPECT_TRUE(IsolationForestModel().empty());
+}

@@ -47,6 +47,10 @@ struct ObjectMapperOptions {
   int max_object_points = 8000;
   double min_score = 0.0;           // detections below are ignored
   bool isolation_forest = true;
+  // Issue 18 (mapping/incremental_isolation.hpp): each object's forest is fitted once and kept,
+  // scoring only its new points, and fitted again when its points doubled or a new side
+  // appeared; false: SPEC 2.4's forest fitted afresh on all its points at every refit.
+  bool incremental_isolation = true;
   bool slice_refinement = true;
   bool optimise = true;
   // Objects of different classes merge when this fraction of the smaller one's volume

@@ -35,7 +35,8 @@ class ObjectVoxels {
   // Adds another object's points (a merge), at the smaller kept share of the two.
   void add(const ObjectVoxels& other);
 
-  // The points, sorted by (x, y, z) (a deterministic order); cached until the next add.
+  // The points, sorted by (x, y, z) (a deterministic order); sorted once, then kept sorted
+  // as points come and go.
   const std::vector<Eigen::Vector3d>& points() const;
   Eigen::Vector3d centroid() const;
   size_t size() const { return voxels_.size(); }
@@ -46,6 +47,7 @@ class ObjectVoxels {
 
  private:
   void thin_to(int level);
+  void merge_sorted(std::vector<Eigen::Vector3d> added);
   void enforce_budget();
 
   double cell_m_;

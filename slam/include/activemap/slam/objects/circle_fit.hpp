@@ -21,6 +21,9 @@ CircleFit fit_circle_kasa(const std::vector<Eigen::Vector2d>& points);
 // Kasa start, then geometric refinement (Gauss-Newton with step halving on
 // sum (|p - c| - r)^2). Needs 3 finite, non-collinear points.
 CircleFit fit_circle(const std::vector<Eigen::Vector2d>& points, int max_iterations = 50);
+// The same refinement from `start`'s circle (a fit of nearly the same points); fit_circle
+// when start is not a valid circle.
+CircleFit fit_circle_from(const std::vector<Eigen::Vector2d>& points, const CircleFit& start, int max_iterations = 50);
 
 // The circle of a point set's outer boundary: a camera above a closed cylinder sees its
 // top disc (points inside the circle) and part of its wall (points on it), so a plain
@@ -33,6 +36,12 @@ CircleFit fit_circle(const std::vector<Eigen::Vector2d>& points, int max_iterati
 // after it (a round beyond it has kept one side of the cloud only).
 CircleFit fit_circle_boundary(const std::vector<Eigen::Vector2d>& points, double inside_margin_m = 0.002,
                               int rounds = 20, int min_kept = 12);
+// The same rounds from `start` (the boundary circle of nearly the same points, e.g. the last
+// keyframe's; issue 18: 2-3 rounds instead of 10-20) when it lies near this fit's: its centre
+// within 1 cm of the plain fit's, its radius at least the plain fit's less 2 mm and within
+// the 80 deg bound; otherwise from the plain fit, as above.
+CircleFit fit_circle_boundary_from(const std::vector<Eigen::Vector2d>& points, const CircleFit& start,
+                                   double inside_margin_m = 0.002, int rounds = 20, int min_kept = 12);
 
 struct CylinderFit {
   Status status = Status::ok;
@@ -60,10 +69,17 @@ enum class CylinderTop {
 // of the points in each 1.5 cm height band that has at least 15 points over a 60 deg arc;
 // when the widest band lies more than 1 mm outside the circle (and within 1.4 x its
 // radius, the bands never narrowing upwards) the radius is that band's.
+// circles (issue 18): when given, the boundary fits start from its circles (the last fit of
+// the same object, fit_circle_boundary_from) and it receives this fit's. The boundary fits
+// take at most 1000 points, an even stride of them.
+struct CylinderCircles {
+  CircleFit top, wall;  // status not ok: none yet
+  CylinderCircles() { top.status = wall.status = Status::skipped; }
+};
 CylinderFit fit_upright_cylinder(const std::vector<Eigen::Vector3d>& points_world,
                                  const Eigen::Hyperplane<double, 3>* table = nullptr,
                                  CylinderTop top = CylinderTop::highest, bool wall_circle = false,
-                                 bool tapered_envelope = false);
+                                 bool tapered_envelope = false, CylinderCircles* circles = nullptr);
 
 // The widest height band of an upright solid about `centre` (top view, m): over bands of
 // 1.5 cm between z_low and z_high, those with at least 15 points over a 60 deg arc, the

@@ -5,6 +5,7 @@
 // range; score s(x) = 2^(-E[h(x)] / c(psi)); remove s > 0.6; skipped when N < 30.
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "activemap/slam/objects/status.hpp"
@@ -32,6 +33,32 @@ struct IsolationForestResult {
 
 IsolationForestResult isolation_forest(const std::vector<Eigen::Vector3d>& points,
                                        const IsolationForestOptions& options = {});
+
+// A fitted forest (issue 18): the trees isolation_forest builds, kept to score points it was not
+// fitted on (an object's new points, mapping/incremental_isolation.hpp). fit() draws exactly what
+// isolation_forest draws, so fit(P).scores(P) equals isolation_forest(P).scores.
+class IsolationForestModel {
+ public:
+  IsolationForestModel();
+  ~IsolationForestModel();
+  IsolationForestModel(const IsolationForestModel&);
+  IsolationForestModel& operator=(const IsolationForestModel&);
+  IsolationForestModel(IsolationForestModel&&) noexcept;
+  IsolationForestModel& operator=(IsolationForestModel&&) noexcept;
+
+  // The forest of the finite points; empty() when isolation_forest would skip them (fewer
+  // than max(4, min_points) finite points, or no trees).
+  static IsolationForestModel fit(const std::vector<Eigen::Vector3d>& points,
+                                  const IsolationForestOptions& options = {});
+  bool empty() const;
+  int subsample() const;  // psi
+  // s(x) per point; NaN for a non-finite point or an empty model.
+  std::vector<double> scores(const std::vector<Eigen::Vector3d>& points) const;
+
+ private:
+  struct Trees;
+  std::shared_ptr<const Trees> trees_;  // immutable once fitted: copies share it
+};
 
 // The kept points.
 std::vector<Eigen::Vector3d> remove_isolation_outliers(const std::vector<Eigen::Vector3d>& points,
