@@ -1,11 +1,61 @@
 #include "activemap/slam/objects/initial_pose.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "activemap/slam/objects/tight_box.hpp"
 
 namespace activemap::slam::objects {
+
+namespace {
+// Issue 18: the points that can bound a tight box of any yaw about the table normal: the
+// corners of the convex hull of the top view (the extremes of a linear function over the
+// points lie there) and the lowest and the highest point along the normal. The 32 candidate
+// boxes are then computed over some 50 points instead of all of them (8000 on an object seen
+// from all around), with the same bounds (up to the rounding of the yaw's rotation).
+std::vector<Eigen::Vector3d> bounding_points(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& normal) {
+  const Eigen::Matrix3d R_t = table_aligned_rotation(normal, 0.0);
+  std::vector<Eigen::Vector3d> local;
+  local.reserve(pts.size());
+  for (const auto& p : pts) local.push_back(R_t.transpose() * p);
+  std::vector<size_t> order(pts.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return local[a].x() < local[b].x() || (local[a].x() == local[b].x() && local[a].y() < local[b].y());
+  });
+  auto cross = [&](size_t o, size_t a, size_t b) {
+    return (local[a].x() - local[o].x()) * (local[b].y() - local[o].y()) -
+           (local[a].y() - local[o].y()) * (local[b].x() - local[o].x());
+  };
+  // Andrew's monotone chain over the indices; collinear points on an edge are left out (they
+  // bound no more than the edge's corners).
+  std::vector<size_t> hull(2 * order.size() + 1);
+  size_t k = 0;
+  for (size_t i = 0; i < order.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], order[i]) <= 0) --k;
+    hull[k++] = order[i];
+  }
+  for (size_t i = order.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], order[i - 1]) <= 0) --k;
+    hull[k++] = order[i - 1];
+  }
+  hull.resize(k);
+  size_t lowest = 0, highest = 0;
+  for (size_t i = 1; i < local.size(); ++i) {
+    if (local[i].z() < local[lowest].z()) lowest = i;
+    if (local[i].z() > local[highest].z()) highest = i;
+  }
+  hull.push_back(lowest);
+  hull.push_back(highest);
+  std::sort(hull.begin(), hull.end());
+  hull.erase(std::unique(hull.begin(), hull.end()), hull.end());
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(hull.size());
+  for (size_t i : hull) out.push_back(pts[i]);
+  return out;
+}
+}  // namespace
 
 InitialCuboid initial_cuboid(const std::vector<Eigen::Vector3d>& points_world,
                              const Eigen::Vector3d& table_normal,
@@ -37,8 +87,9 @@ InitialCuboid initial_cuboid(const std::vector<Eigen::Vector3d>& points_world,
   std::vector<double> areas;
   double smallest_area = std::numeric_limits<double>::infinity();
   int smallest = -1;
+  const std::vector<Eigen::Vector3d> bounds = bounding_points(pts, table_normal);
   for (size_t k = 0; k < out.candidate_yaws.size(); ++k) {
-    const auto box = tight_box(pts, table_aligned_rotation(table_normal, out.candidate_yaws[k]));
+    const auto box = tight_box(bounds, table_aligned_rotation(table_normal, out.candidate_yaws[k]));
     boxes.push_back(*box);  // pts are finite: always a box
     areas.push_back(box->half_extents.x() * box->half_extents.y());
     if (areas.back() < smallest_area) {

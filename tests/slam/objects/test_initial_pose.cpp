@@ -39,6 +39,22 @@ TEST(InitialPose, YawRecoveredFromFacePointsWithoutLines) {
   }
 }
 
+// Issue 18: the candidate boxes come from the points that can bound them (the top view's
+// hull corners, the lowest and highest point); each is the tight box over all the points.
+TEST(InitialPose, CandidateBoxesAreTheTightBoxesOverAllPoints) {
+  const Eigen::Vector3d n = Eigen::Vector3d(0.02, -0.01, 1.0).normalized();
+  const auto truth = test::upright_box({0.4, 0.1, 0.05}, 25 * kDeg, {0.07, 0.04, 0.05});
+  const auto pts = test::face_points(truth, 2000, 0.003, 5);
+  const auto init = initial_cuboid(pts, n, {});
+  ASSERT_EQ(init.status, Status::ok);
+  ASSERT_GT(init.candidate_yaws.size(), 30u);
+  const auto all = tight_box(pts, table_aligned_rotation(n, init.yaw));
+  ASSERT_TRUE(all.has_value());
+  EXPECT_NEAR((init.box.centre - all->centre).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((init.box.half_extents - all->half_extents).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((init.box.R_world_object - all->R_world_object).norm(), 0.0, 1e-15);
+}
+
 TEST(LineScore, ProjectedEdgesPickTheTrueYaw) {
   const PinholeCamera cam;
   const auto truth = test::upright_box({0.45, 0.05, 0.05}, 15 * kDeg, {0.07, 0.04, 0.05});
