@@ -453,3 +453,42 @@ TEST(ObjectMapper, AnObjectPutInsideAnotherIsNotMergedWithIt) {
     EXPECT_EQ(mapper.map().objects.size(), told ? 2u : 1u) << (told ? "kept apart" : "merged, as before");
   }
 }
+
+// Issue 18: twelve views all around the box and the cup, as an exploration maps them: the
+// incremental forest, the warm-started circles and optimisation keep both objects on their true
+// solids, as the forest refitted from scratch at every keyframe does (its maps within a few mm).
+TEST(ObjectMapper, ARingOfViewsWithTheIncrementalStagesMatchesTheTruth) {
+  const auto solids = desk();
+  std::vector<RgbdFrame> frames;
+  std::vector<Isometry3> poses;
+  const Eigen::Vector3d centre(0.46, 0.0, 0.0);
+  for (int k = 0; k < 12; ++k) {
+    const double a = 2.0 * M_PI * k / 12.0;
+    Isometry3 T;
+    frames.push_back(render(solids, centre + Eigen::Vector3d(0.32 * std::cos(a), 0.32 * std::sin(a), 0.40), centre, &T,
+                            static_cast<uint64_t>(k)));
+    poses.push_back(T);
+  }
+  auto map_with = [&](bool incremental) {
+    ObjectMapperOptions o;
+    o.incremental_isolation = incremental;
+    ObjectMapper mapper(shapes(), o);
+    mapper.set_table_plane(TablePlane{});
+    for (size_t k = 0; k < frames.size(); ++k) mapper.add_keyframe(frames[k], poses[k], {});
+    return mapper.map();
+  };
+  const ObjectMap fast = map_with(true), scratch = map_with(false);
+  ASSERT_EQ(fast.objects.size(), 2u);
+  ASSERT_EQ(scratch.objects.size(), 2u);
+  for (const auto& t : solids) {
+    const MapObject* a = find(fast, t.class_name);
+    const MapObject* b = find(scratch, t.class_name);
+    ASSERT_NE(a, nullptr) << t.class_name;
+    ASSERT_NE(b, nullptr) << t.class_name;
+    EXPECT_EQ(a->shape, t.shape);
+    EXPECT_GT(eval::iou_3d(solid_of(*a), solid_of(t)), 0.9) << t.class_name;  // measured: box 0.97, cup > 0.99
+    EXPECT_LT((a->centre - t.centre).norm(), 0.003) << t.class_name;
+    EXPECT_LT((a->centre - b->centre).norm(), 0.002) << t.class_name;
+    EXPECT_LT((a->half_extents - b->half_extents).cwiseAbs().maxCoeff(), 0.002) << t.class_name;
+  }
+}
