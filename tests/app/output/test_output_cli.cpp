@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
+#include <sstream>
 
 #include "common/run_activemap.hpp"
 #include "common/temp_dir.hpp"
@@ -66,9 +66,15 @@ TEST(OutputCli, ASceneWithoutAnArmSectionGetsTheDefaultArm) {
   activemap::testing::TempDir dir;
   std::ifstream in("assets/scenes/default.yaml");
   const std::string scene((std::istreambuf_iterator<char>(in)), {});
-  // Drop the arm: block (up to the next top-level key).
-  const std::string no_arm =
-      std::regex_replace(scene, std::regex("\narm:\n(  [^\n]*\n|\n)*"), "\n");
+  // Drop the arm: block (its indented and blank lines, up to the next top-level key).
+  std::string no_arm;
+  std::istringstream lines(scene);
+  bool in_arm = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line == "arm:") in_arm = true;
+    else if (in_arm && !line.empty() && line[0] != ' ') in_arm = false;
+    if (!in_arm) no_arm += line + "\n";
+  }
   ASSERT_EQ(no_arm.find("\narm:"), std::string::npos);
   const auto file = dir.write("no_arm.yaml", no_arm);
   EXPECT_EQ(run_activemap("scene check --quiet " + file.string()).status, 0);
