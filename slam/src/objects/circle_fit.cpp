@@ -33,20 +33,28 @@ std::vector<Eigen::Vector2d> finite_points(const std::vector<Eigen::Vector2d>& i
   }
   return out;
 }
+
+// The finite points of `input` in *pts; false (and f's status set) when a point is not
+// finite or fewer than 3 are left.
+bool usable_points(const std::vector<Eigen::Vector2d>& input, std::vector<Eigen::Vector2d>* pts, CircleFit* f) {
+  bool all_finite = true;
+  *pts = finite_points(input, &all_finite);
+  if (!all_finite) {
+    f->status = Status::non_finite_input;
+    return false;
+  }
+  if (pts->size() < 3) {
+    f->status = Status::too_few_points;
+    return false;
+  }
+  return true;
+}
 }  // namespace
 
 CircleFit fit_circle_kasa(const std::vector<Eigen::Vector2d>& input) {
   CircleFit f;
-  bool all_finite = true;
-  const auto pts = finite_points(input, &all_finite);
-  if (!all_finite) {
-    f.status = Status::non_finite_input;
-    return f;
-  }
-  if (pts.size() < 3) {
-    f.status = Status::too_few_points;
-    return f;
-  }
+  std::vector<Eigen::Vector2d> pts;
+  if (!usable_points(input, &pts, &f)) return f;
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (const auto& p : pts) mean += p;
   mean /= static_cast<double>(pts.size());
@@ -156,17 +164,9 @@ CircleFit fit_circle(const std::vector<Eigen::Vector2d>& input, int max_iteratio
 
 CircleFit fit_circle_from(const std::vector<Eigen::Vector2d>& input, const CircleFit& start, int max_iterations) {
   if (start.status != Status::ok || !start.centre.allFinite() || !(start.radius > 0.0)) return fit_circle(input, max_iterations);
-  bool all_finite = true;
-  const auto pts = finite_points(input, &all_finite);
   CircleFit f;
-  if (!all_finite) {
-    f.status = Status::non_finite_input;
-    return f;
-  }
-  if (pts.size() < 3) {
-    f.status = Status::too_few_points;
-    return f;
-  }
+  std::vector<Eigen::Vector2d> pts;
+  if (!usable_points(input, &pts, &f)) return f;
   f.centre = start.centre;
   f.radius = start.radius;
   return refine_circle(pts, f, max_iterations);
