@@ -443,7 +443,7 @@ struct ExplorationSession::Loop {
       add_cap(l.centre, 900000 + 1000 * static_cast<uint64_t>(step) + static_cast<uint64_t>(l.id));
     // The least surveyed parts of the desk (the object strategy's survey).
     int survey_targets = 0;
-    if (cfg.survey_weight > 0.0 && cfg.strategy == "object" && survey.remaining() > cfg.survey_done)
+    if (cfg.survey_weight > 0.0 && survey.remaining() > cfg.survey_done)
       for (const auto& t : survey.targets(kSurveyTargets))
         add_cap(t, 800000 + 1000 * static_cast<uint64_t>(step) + static_cast<uint64_t>(survey_targets++));
     for (int round = 0; round < 2 && static_cast<int>(all.size()) < cfg.min_candidates; ++round) {
