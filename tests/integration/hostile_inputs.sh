@@ -203,6 +203,8 @@ bad explore "${S[@]}" --frame-spacing nan --out @O@
 bad explore "${S[@]}" --frame-spacing 0 --out @O@
 bad explore "${S[@]}" --frame-spacing -0.1 --out @O@
 bad explore "${S[@]}" --frame-spacing inf --out @O@
+bad explore "${S[@]}" --survey nan --out @O@
+bad explore "${S[@]}" --survey -1 --out @O@
 bad explore "${S[@]}" --seed -1 --out @O@
 bad explore "${S[@]}" --steps -1 --out @O@
 bad explore "${S[@]}" --steps 100000 --out @O@
@@ -228,6 +230,7 @@ bad bench --scenes "$SCENE" --seeds -1 --out @O@
 bad bench --scenes "$SCENE" --jobs 0 --out @O@
 bad bench --scenes "$SCENE" --jobs 100000 --out @O@
 bad bench --scenes "$SCENE" --steps -1 --out @O@
+bad bench --scenes "$SCENE" --survey nan --out @O@
 bad bench --scenes "$SCENE" --strategies bogus --out @O@
 bad bench --scenes "$SCENE" --shard 0/4 --out @O@
 bad bench --scenes "$SCENE" --shard 5/4 --out @O@

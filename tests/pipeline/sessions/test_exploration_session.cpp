@@ -142,6 +142,16 @@ TEST(ExplorationSession, OptionsAndWorkspaceAreValidated) {
   o = {};
   o.collision_margin_m = -0.01;
   EXPECT_FALSE(o.validate(&why));
+  o = {};
+  o.survey_weight = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(o.validate(&why));
+  EXPECT_NE(why.find("survey_weight"), std::string::npos) << why;
+  o = {};
+  o.survey_weight = -1.0;
+  EXPECT_FALSE(o.validate(&why));
+  o = {};
+  o.survey_done = 1.5;
+  EXPECT_FALSE(o.validate(&why));
   Workspace w;
   EXPECT_TRUE(w.validate(&why));
   w.desk_size.x() = 0.0;
